@@ -1,0 +1,86 @@
+cmake_minimum_required(VERSION 3.16)
+project(pioneer_tracking)
+
+# C++17, no compiler extensions. Release unless told otherwise: the closed-loop tests and the
+# benchmarks simulate many minutes of robot time.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  DEPENDS EIGEN3
+)
+
+# Warnings are errors on the project's own code only (not on Eigen, gtest or ROS headers, which
+# come in as SYSTEM include directories).
+function(strict_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Werror)
+endfunction()
+
+###########################################################################
+# The ROS-free core: Eigen and the standard library only. Nothing ROS is on its include path;
+# test check-core_ros_free proves no ROS header is reachable from it (Debian installs ROS headers
+# in /usr/include, so the include path alone would not stop one).
+add_library(${PROJECT_NAME}_core
+  src/core/closed_loop.cpp
+  src/core/controller.cpp
+  src/core/dynamic_model.cpp
+  src/core/metrics.cpp
+  src/core/parameters.cpp
+  src/core/trajectory.cpp
+  src/core/types.cpp
+)
+target_include_directories(${PROJECT_NAME}_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(${PROJECT_NAME}_core PUBLIC Eigen3::Eigen)
+strict_warnings(${PROJECT_NAME}_core)
+
+# A small example of the core: one closed loop (circle or eight) written to CSV + JSON.
+add_executable(${PROJECT_NAME}_example src/tools/example.cpp)
+target_link_libraries(${PROJECT_NAME}_example ${PROJECT_NAME}_core)
+strict_warnings(${PROJECT_NAME}_example)
+
+###########################################################################
+# Install: the core library and headers are exported so that another package can link the
+# controller (find_package(catkin REQUIRED COMPONENTS pioneer_tracking)).
+install(TARGETS ${PROJECT_NAME}_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(TARGETS ${PROJECT_NAME}_example
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/
+  DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+  FILES_MATCHING PATTERN "*.hpp"
+)
+
+###########################################################################
+# Tests: gtest on the core (exact values from the equations), plus checks recorded as test
+# results (scripts/junit_check.py): the core is ROS-free, catkin_lint is clean, the code is
+# clang-formatted. scripts/test.sh runs them all and counts the result files.
+if(CATKIN_ENABLE_TESTING)
+  foreach(name parameters dynamic_model trajectory controller metrics closed_loop)
+    catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
+    target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
+    strict_warnings(test_${name})
+  endforeach()
+
+  set(_check "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/junit_check.py")
+  set(_results ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME})
+  catkin_run_tests_target(check core_ros_free check-core_ros_free.xml
+    COMMAND "${_check} ${_results}/check-core_ros_free.xml checks core_is_ros_free -- ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_core_ros_free.py --self-test --cxx ${CMAKE_CXX_COMPILER} --eigen ${EIGEN3_INCLUDE_DIR} --root ${PROJECT_SOURCE_DIR}")
+  catkin_run_tests_target(check catkin_lint check-catkin_lint.xml
+    COMMAND "${_check} ${_results}/check-catkin_lint.xml checks catkin_lint_clean -- catkin_lint -W2 --strict ${CMAKE_SOURCE_DIR}/${PROJECT_NAME}")
+  catkin_run_tests_target(check clang_format check-clang_format.xml
+    COMMAND "${_check} ${_results}/check-clang_format.xml checks clang_format_clean -- bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check")
+endif()

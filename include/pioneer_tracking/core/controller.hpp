@@ -1,0 +1,115 @@
+// The linear-algebra trajectory-tracking controller of the paper (Section 3 and Appendix):
+// at every sample k it computes, in closed form and without any matrix inversion,
+//
+//   (A13)  xd = x_ref(k+1) − k_x (x_ref(k) − x_k),   yd = y_ref(k+1) − k_y (y_ref(k) − y_k)
+//          Δx = xd − x_k,   Δy = yd − y_k
+//   (A10)  ψez(k+1) = ψ_k + (−Δx sinψ_k + Δy cosψ_k) / a
+//   (A14)  ψd = ψez(k+1) − k_ψ wrap(ψez(k) − ψ_k),   Δψ = ψd − ψ_k   (Δψ is NOT wrapped)
+//   (15)   ud = k_u (Δx cosψ_k + Δy sinψ_k) / To
+//          ωd = k_ω (−a Δx sinψ_k + a Δy cosψ_k + Δψ) / (To (a² + 1))
+//          — the least-squares solution of B v = c, eqs. (11)–(14)
+//   (7)    uc = θ1 (ud − u_k)/To − θ3 ω_k² + θ4 u_k
+//          ωc = θ2 (ωd − ω_k)/To + θ5 u_k ω_k + θ6 ω_k
+//          — the least-squares solution of A μ = b, eqs. (3)–(6), with δ = 0 (Remark 1)
+//   (A2)   |u| ≤ u_max, |ω| ≤ ω_max on the desired velocities and on the command sent
+//
+// Deviations and choices (also in the README, "Deviations from the paper"):
+//  * One-sample delay: eq. (15) computes the velocity needed *during* [k, k+1]; eq. (7) reaches
+//    it only *at* k+1 (the paper relabels it ud(k+1); proof step A17 assumes it acts at k). On a
+//    straight line with the Euler plant and a perfect model the error therefore obeys
+//    e(k+2) − e(k+1) + k_u (1 − k_x) e(k) = 0, not e(k+1) = k_x e(k). Implemented as printed.
+//  * Angle wrapping: only the heading difference ψez(k) − ψ_k is wrapped. Δψ is left alone: with
+//    k_ψ = 0 it is a lateral step divided by a, not an angle difference, and wrapping it would
+//    reverse the turn once the lateral error exceeds π·a.
+//  * Limits: the desired velocities (ud, ωd) are clamped before eq. (7) (A2 bounds the robot's
+//    velocities, so an unreachable desired velocity is not asked for) and the command (uc, ωc)
+//    is clamped again, because the dynamic compensation can ask for more than u_max to
+//    accelerate. Without allow_reverse the linear command stays ≥ 0: the LMS200 sees only
+//    forward, so the robot never backs into what it cannot see. The paper preset keeps (A2) as
+//    printed (|u| ≤ u_max, reversing allowed); the project's default does not reverse.
+//  * Gains: the paper never prints them; paperPreset() is k_x = k_y = 0.9, k_ψ = 0,
+//    k_u = k_ω = 1 (the edge of the paper's ranges, which its stability proof effectively uses).
+//  * Bad input never throws: a non-finite state or reference gives a zero command and
+//    `valid == false`, and leaves the controller's memory (ψez) untouched.
+#pragma once
+
+#include "pioneer_tracking/core/dynamic_model.hpp"
+#include "pioneer_tracking/core/parameters.hpp"
+#include "pioneer_tracking/core/trajectory.hpp"
+#include "pioneer_tracking/core/types.hpp"
+
+namespace pioneer_tracking {
+
+/// All parameters of LinearAlgebraController. Defaults are the project's default preset.
+struct ControllerParams {
+  ModelParams model;     ///< the controller's internal model (θ and a); nominal θ by default
+  double period = 0.1;   ///< To [s], the sample period the law is designed for
+  double k_x = 0.9;      ///< weight of the x error, (A13), in (0, 1)
+  double k_y = 0.9;      ///< weight of the y error, (A13), in (0, 1)
+  double k_psi = 0.0;    ///< weight of the heading error, (A14), in [0, 1)
+  double k_u = 1.0;      ///< scale of ud, eq. (15), in (0, 1]
+  double k_omega = 1.0;  ///< scale of ωd, eq. (15), in (0, 1]
+  double u_max = 0.6;    ///< [m/s] limit on |u| (A2); the paper uses 0.6 (0.4 in the office)
+  double omega_max = 60.0 * M_PI / 180.0;  ///< [rad/s] limit on |ω| (A2); the paper: 60 °/s
+  bool allow_reverse = false;              ///< allow uc < 0 (the LMS200 sees only forward)
+  bool kinematic_only = false;             ///< skip eq. (7): send (ud, ωd) directly (a baseline)
+
+  /// The "paper" preset: k_x = k_y = 0.9, k_ψ = 0, k_u = k_ω = 1, u_max 0.6 m/s, ω_max 60 °/s,
+  /// and |u| ≤ u_max as (A2) prints it (reversing allowed).
+  static ControllerParams paperPreset();
+  /// The project's default: the paper's gains and limits, but no reversing (see the README).
+  static ControllerParams defaults();
+
+  static const ParamTable<ControllerParams>& params();
+  /// Every value in its range (see params()).
+  ParamErrors validate() const;
+};
+
+/// The reference point now and one sample ahead: x_ref(k) and x_ref(k+1).
+struct ReferencePair {
+  Vec2 now = Vec2::Zero();   ///< x_ref(k) [m]
+  Vec2 next = Vec2::Zero();  ///< x_ref(k+1) [m]
+};
+
+/// Result of one control step, with the intermediate quantities of the law for logging.
+struct ControllerOutput {
+  Command command;               ///< (uc, ωc) to send: finite and within the limits
+  bool valid = false;            ///< false when the input was not finite (command is then zero)
+  Vec2 desired = Vec2::Zero();   ///< (xd, yd), (A13) [m]
+  double psi_ez = 0.0;           ///< ψez(k+1), (A10) [rad]
+  double psi_d = 0.0;            ///< ψd, (A14) [rad]
+  double delta_psi = 0.0;        ///< Δψ = ψd − ψ_k [rad]
+  double u_d = 0.0;              ///< ud from eq. (15) before limits [m/s]
+  double omega_d = 0.0;          ///< ωd from eq. (15) before limits [rad/s]
+  Command raw;                   ///< (uc, ωc) from eq. (7) (or ud, ωd) before the final clamp
+  bool saturated_u = false;      ///< a limit acted on the linear channel
+  bool saturated_omega = false;  ///< a limit acted on the angular channel
+};
+
+class LinearAlgebraController {
+ public:
+  /// Throws InvalidParameter when `params` does not validate (start-up only).
+  explicit LinearAlgebraController(const ControllerParams& params);
+
+  const ControllerParams& params() const { return params_; }
+
+  /// Forgets ψez(k): the next step starts with ψez(0) = ψ_0. Call when (re)starting a trajectory.
+  void reset();
+
+  /// One control step at sample k for measured state `x` (controlled point) and references.
+  /// Never throws.
+  ControllerOutput step(const State& x, const ReferencePair& ref);
+
+  /// Same, with x_ref(k) = traj(t) and x_ref(k+1) = traj(t + To).
+  ControllerOutput step(const State& x, const Trajectory& traj, double t);
+
+  /// The limits of the linear channel: [0 or −u_max, u_max] [m/s].
+  double uMin() const { return params_.allow_reverse ? -params_.u_max : 0.0; }
+
+ private:
+  ControllerParams params_;
+  bool has_psi_ez_ = false;
+  double psi_ez_ = 0.0;  ///< ψez(k), stored from the previous step
+};
+
+}  // namespace pioneer_tracking

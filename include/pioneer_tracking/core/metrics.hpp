@@ -1,0 +1,87 @@
+// Tracking metrics as the paper defines them (Remarks 5 and 6).
+//
+// The error at time t is the distance between the reference point x_ref(t) and the robot's
+// controlled point at the same t. It counts only once the robot "has reached the geometric
+// pre-defined path" (Remark 5), and only while the force field is not acting (Remark 6): samples
+// flagged `excluded` are left out, and the excluded intervals are recorded.
+//
+// "Reached" is the project's reading of Remark 5: the error has come below `reach_threshold`
+// AND the approach is over, i.e. the error has stopped decreasing (the next sample is not lower by
+// more than `settle_step`). The reach instant is that sample. Why not simply "first below the
+// threshold": a robot converging from afar crosses the threshold while still approaching, so the
+// maximum after that instant is the threshold itself (≈ 47 mm for the paper's circle with a
+// 50 mm threshold) and says nothing about tracking; the paper's figures of merit (20 mm circle,
+// 60 mm eight) are clearly taken after the approach. A robot that reaches the path and then
+// leaves it again (an overshoot) is counted: its later error is part of the maximum.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "pioneer_tracking/core/parameters.hpp"
+#include "pioneer_tracking/core/types.hpp"
+
+namespace pioneer_tracking {
+
+struct MetricsParams {
+  double reach_threshold = 0.05;  ///< [m] the error must be below this to count as reached
+  double settle_step = 1e-4;      ///< [m] approach over when the error drops less than this
+                                  ///< from one sample to the next
+
+  static const ParamTable<MetricsParams>& params();
+  ParamErrors validate() const;
+};
+
+/// A closed time interval [begin, end] [s].
+struct Interval {
+  double begin = 0.0;
+  double end = 0.0;
+};
+
+struct TrackingSummary {
+  std::size_t samples = 0;         ///< samples added
+  std::size_t counted = 0;         ///< samples in max/RMS/integral (after reach, not excluded)
+  bool reached = false;            ///< the error ever fell below reach_threshold
+  double reach_time = 0.0;         ///< [s] first such sample (meaningful when reached)
+  double max_error = 0.0;          ///< [m] after reaching, outside excluded samples
+  double max_error_time = 0.0;     ///< [s] when max_error occurred
+  double rms_error = 0.0;          ///< [m] root mean square over the counted samples
+  double integral_error = 0.0;     ///< [m·s] Σ e_k·(t_k − t_{k−1}) over the counted samples
+  double final_error = 0.0;        ///< [m] error of the last sample
+  double excluded_time = 0.0;      ///< [s] time spent in excluded samples (Σ dt)
+  std::vector<Interval> excluded;  ///< excluded intervals, from first to last flagged sample
+  double path_length = 0.0;        ///< [m] length travelled by the controlled point
+  double duration = 0.0;           ///< [s] time of the last sample minus the first
+};
+
+/// Accumulates the metrics sample by sample (O(1) per sample except the interval list).
+class TrackingMetrics {
+ public:
+  /// Throws InvalidParameter when `params` does not validate.
+  explicit TrackingMetrics(const MetricsParams& params = {});
+
+  /// Adds one sample at time t [s] (non-decreasing). `excluded` marks samples during which the
+  /// force field acts. Non-finite samples are ignored and counted in rejected().
+  void add(double t, const Vec2& reference, const Vec2& actual, bool excluded = false);
+
+  TrackingSummary summary() const;
+  std::size_t rejected() const { return rejected_; }
+
+ private:
+  MetricsParams params_;
+  TrackingSummary s_;
+  double sum_sq_ = 0.0;
+  void count(double t, double e, double dt);
+
+  bool have_prev_ = false;
+  double prev_t_ = 0.0;
+  double prev_e_ = 0.0;
+  double prev_dt_ = 0.0;
+  bool prev_excluded_ = true;
+  double first_t_ = 0.0;
+  Vec2 prev_actual_ = Vec2::Zero();
+  bool in_excluded_ = false;
+  std::size_t rejected_ = 0;
+};
+
+}  // namespace pioneer_tracking

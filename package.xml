@@ -1,0 +1,26 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>pioneer_tracking</name>
+  <version>0.1.0</version>
+  <description>
+    Precise trajectory tracking for the Pioneer 3-DX with reactive avoidance of static and
+    moving obstacles: the closed-form "linear algebra" controller built on the robot's identified
+    dynamic model, and the "modified force field" of Scaglia, Rosales et al., Robotica 2009.
+    A ROS-free core library (Eigen and the standard library only) with thin ROS nodes around it.
+  </description>
+  <maintainer email="pioneer-tracking@example.org">pioneer_tracking maintainers</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <!-- The ROS-free core: Eigen only. -->
+  <depend>eigen</depend>
+
+  <!-- Tests and checks run by `make run_tests` (see scripts/test.sh). -->
+  <test_depend>rosunit</test_depend>
+  <test_depend>python3-catkin-lint</test_depend>
+  <test_depend>clang-format</test_depend>
+
+  <export>
+  </export>
+</package>

@@ -1,0 +1,12 @@
+# Sourced by the project's scripts: the environment ROS 1 tools need on this kind of machine.
+# - Debian's /usr/bin/python3 first: `python3` may be a pyenv shim without the ROS modules.
+# - the workspace lives in .ws/ inside the checkout (src/pioneer_tracking -> the repository).
+PT_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+PT_WS=${PT_WS:-$PT_ROOT/.ws}
+export PATH=/usr/bin:/bin:$PATH
+export PYTHONNOUSERSITE=1
+unset PYTHONHOME PYTHONPATH
+# Anything that starts a ROS master stays on loopback.
+export ROS_HOSTNAME=localhost
+unset ROS_IP
+export ROS_MASTER_URI=${ROS_MASTER_URI:-http://localhost:11311}

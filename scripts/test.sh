@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The test command: install what is missing, build, run every test (gtest on the core, the checks
+# recorded as tests; rostests as they arrive), and end with one line `N passed, N failed`
+# counted from the JUnit result files. Exits non-zero on any failure, on a build failure, or when
+# no test ran.
+#   bash scripts/test.sh
+set -uo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+source "$here/env.sh"
+
+if ! bash "$here/install-deps.sh"; then
+  echo "0 passed, 1 failed"
+  echo "test.sh: installing the dependencies failed" >&2
+  exit 1
+fi
+if ! bash "$here/build.sh" --tests; then
+  echo "test.sh: the build failed" >&2
+  echo "0 passed, 1 failed"
+  exit 1
+fi
+
+results="$PT_WS/build/test_results/pioneer_tracking"
+rm -rf "$results"
+cd "$PT_WS"
+# run_tests keeps going past failing tests; the verdict comes from the result files.
+catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 run_tests -j1 || true
+echo
+echo "== results: $results"
+/usr/bin/python3 "$here/count_results.py" "$results" --expect-file "$PT_ROOT/test/expected_tests.txt"

@@ -1,0 +1,138 @@
+#include "pioneer_tracking/core/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pioneer_tracking/core/angles.hpp"
+
+namespace pioneer_tracking {
+
+ControllerParams ControllerParams::paperPreset() {
+  ControllerParams p;
+  p.model = ModelParams{};
+  p.period = 0.1;
+  p.k_x = p.k_y = 0.9;
+  p.k_psi = 0.0;
+  p.k_u = p.k_omega = 1.0;
+  p.u_max = 0.6;
+  p.omega_max = 60.0 * M_PI / 180.0;
+  p.allow_reverse = true;  // (A2) is symmetric: |u| <= u_max
+  p.kinematic_only = false;
+  return p;
+}
+
+ControllerParams ControllerParams::defaults() { return ControllerParams{}; }
+
+const ParamTable<ControllerParams>& ControllerParams::params() {
+  using P = ControllerParams;
+  static const ParamTable<P> table = [] {
+    ParamTable<P> t = {
+        makeParam("period", &P::period, Range::openClosed(0.0, 1.0), "s",
+                  "sample period To the law is designed for (the odometry period)"),
+        makeParam("k_x", &P::k_x, Range::open(0.0, 1.0), "",
+                  "weight of the x error in the desired point, eq. (A13)"),
+        makeParam("k_y", &P::k_y, Range::open(0.0, 1.0), "",
+                  "weight of the y error in the desired point, eq. (A13)"),
+        makeParam("k_psi", &P::k_psi, Range::closedOpen(0.0, 1.0), "",
+                  "weight of the heading error, eq. (A14); 0 in the paper preset"),
+        makeParam("k_u", &P::k_u, Range::openClosed(0.0, 1.0), "",
+                  "scale of the desired linear velocity, eq. (15); < 1 leaves a lag"),
+        makeParam("k_omega", &P::k_omega, Range::openClosed(0.0, 1.0), "",
+                  "scale of the desired angular velocity, eq. (15)"),
+        makeParam("u_max", &P::u_max, Range::openClosed(0.0, 2.2), "m/s",
+                  "limit on |u| and |uc| (A2); the Pioneer 3-DX's absolute maximum is 2.2 m/s"),
+        makeParam("omega_max", &P::omega_max, Range::openClosed(0.0, 500.0 * M_PI / 180.0), "rad/s",
+                  "limit on |omega| and |omega_c| (A2); absolute maximum 500 deg/s"),
+        makeParam("allow_reverse", &P::allow_reverse, Range{}, "",
+                  "allow negative linear commands (the LMS200 sees only forward)"),
+        makeParam("kinematic_only", &P::kinematic_only, Range{}, "",
+                  "skip the dynamic compensation of eq. (7) (kinematic baseline)"),
+    };
+    for (auto& s : nestParams(ModelParams::params(), "model/", &P::model)) t.push_back(s);
+    return t;
+  }();
+  return table;
+}
+
+ParamErrors ControllerParams::validate() const { return validateTable(*this, params()); }
+
+LinearAlgebraController::LinearAlgebraController(const ControllerParams& params) : params_(params) {
+  throwIfInvalid(params_.validate());
+}
+
+void LinearAlgebraController::reset() {
+  has_psi_ez_ = false;
+  psi_ez_ = 0.0;
+}
+
+namespace {
+double clampTo(double v, double lo, double hi, bool& saturated) {
+  if (v < lo) {
+    saturated = true;
+    return lo;
+  }
+  if (v > hi) {
+    saturated = true;
+    return hi;
+  }
+  return v;
+}
+}  // namespace
+
+ControllerOutput LinearAlgebraController::step(const State& x, const ReferencePair& ref) {
+  ControllerOutput out;
+  if (!x.isFinite() || !ref.now.allFinite() || !ref.next.allFinite()) return out;
+
+  const ControllerParams& p = params_;
+  const double To = p.period;
+  const double a = p.model.a;
+  const Theta& th = p.model.theta;
+  const double c = std::cos(x.psi);
+  const double s = std::sin(x.psi);
+
+  // (A13) desired next position
+  out.desired =
+      Vec2(ref.next.x() - p.k_x * (ref.now.x() - x.x), ref.next.y() - p.k_y * (ref.now.y() - x.y));
+  const double dx = out.desired.x() - x.x;
+  const double dy = out.desired.y() - x.y;
+
+  // (A10), (A14): zero-error orientation and desired heading
+  out.psi_ez = x.psi + (-dx * s + dy * c) / a;
+  const double psi_ez_k = has_psi_ez_ ? psi_ez_ : x.psi;
+  out.psi_d = out.psi_ez - p.k_psi * wrapToPi(psi_ez_k - x.psi);
+  out.delta_psi = out.psi_d - x.psi;
+
+  // (15) least-squares kinematic solution
+  out.u_d = p.k_u * (dx * c + dy * s) / To;
+  out.omega_d = p.k_omega * (-a * dx * s + a * dy * c + out.delta_psi) / (To * (a * a + 1.0));
+
+  // (A2) the desired velocities must be reachable
+  const double u_lo = uMin();
+  const double ud = clampTo(out.u_d, u_lo, p.u_max, out.saturated_u);
+  const double wd = clampTo(out.omega_d, -p.omega_max, p.omega_max, out.saturated_omega);
+
+  if (p.kinematic_only) {
+    out.raw = Command{ud, wd};
+  } else {
+    // (7) dynamic compensation, δ = 0 (Remark 1)
+    out.raw.u = th.theta1 * (ud - x.u) / To - th.theta3 * x.omega * x.omega + th.theta4 * x.u;
+    out.raw.omega =
+        th.theta2 * (wd - x.omega) / To + th.theta5 * x.u * x.omega + th.theta6 * x.omega;
+  }
+  out.command.u = clampTo(out.raw.u, u_lo, p.u_max, out.saturated_u);
+  out.command.omega = clampTo(out.raw.omega, -p.omega_max, p.omega_max, out.saturated_omega);
+
+  if (!out.command.isFinite() || !std::isfinite(out.psi_ez)) {  // cannot happen for finite input
+    return ControllerOutput{};
+  }
+  out.valid = true;
+  psi_ez_ = out.psi_ez;
+  has_psi_ez_ = true;
+  return out;
+}
+
+ControllerOutput LinearAlgebraController::step(const State& x, const Trajectory& traj, double t) {
+  return step(x, ReferencePair{traj.position(t), traj.position(t + params_.period)});
+}
+
+}  // namespace pioneer_tracking

@@ -1,0 +1,90 @@
+// Whole closed loops of the core: the paper's circle and eight, the nominal and mismatched
+// plants. These are independent checks of the loop, not exact tests.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "pioneer_tracking/core/closed_loop.hpp"
+
+using namespace pioneer_tracking;
+
+namespace {
+TrackingSummary run(const Trajectory& tr, const ControllerParams& cp, const Theta& plant,
+                    const State& x0) {
+  LinearAlgebraController c(cp);
+  ClosedLoopConfig cfg;
+  cfg.plant.theta = plant;
+  cfg.initial = x0;
+  return runClosedLoop(tr, c, cfg).summary;
+}
+}  // namespace
+
+// Paper Fig. 3: circle r = 0.6 m, 0.4 m/s, x0 = 0 (the controlled point at the origin, 0.6 m
+// from the circle). The paper measured 20 mm on the real robot; the ideal loop stays below
+// 15 mm.
+TEST(ClosedLoop, PaperCircleNominalPlant) {
+  CircleSpec cs;
+  cs.duration = 30.0;
+  const TrackingSummary s =
+      run(*makeCircle(cs), ControllerParams::paperPreset(), Theta::nominal(), State{});
+  ASSERT_TRUE(s.reached);
+  EXPECT_LT(s.reach_time, 2.0 * M_PI / cs.angular_rate);  // within the first lap
+  EXPECT_LT(s.max_error, 0.015);
+  RecordProperty("max_error_mm", std::to_string(s.max_error * 1000.0));
+}
+
+// Paper Fig. 4: eight r = 0.8 m, x0 = (0.5 m, 0, 0); the paper measured 60 mm (experiment).
+// The robot starts ahead of and beside the reference and first meets it driving backwards; its
+// turnaround (t ≈ 6–8 s) dominates the maximum over the whole run (≈ 54–63 mm ideal), so the
+// paper's 60 mm is checked on the tracking that follows (t ≥ 10 s), and the whole-run maximum is
+// recorded.
+TEST(ClosedLoop, PaperEightAllPlants) {
+  const TrajectoryPtr e = makeEight(EightSpec{});
+  for (const auto& name : Theta::names()) {
+    LinearAlgebraController c(ControllerParams::paperPreset());
+    ClosedLoopConfig cfg;
+    cfg.plant.theta = Theta::named(name);
+    cfg.initial = State{0.5, 0.0, 0.0, 0.0, 0.0};
+    const ClosedLoopResult r = runClosedLoop(*e, c, cfg);
+    ASSERT_TRUE(r.summary.reached) << name;
+    EXPECT_LT(r.summary.reach_time, 10.0) << name;
+    double steady = 0.0;
+    for (const auto& smp : r.log) {
+      if (smp.t >= 10.0) steady = std::max(steady, smp.error);
+    }
+    EXPECT_LT(steady, 0.06) << name;
+    RecordProperty("max_error_mm_" + name, std::to_string(r.summary.max_error * 1000.0));
+    RecordProperty("max_error_after_10s_mm_" + name, std::to_string(steady * 1000.0));
+  }
+}
+
+// The log is complete and consistent: one sample per period, commands within limits.
+TEST(ClosedLoop, LogIsConsistent) {
+  const TrajectoryPtr c = makeCircle(CircleSpec{});
+  LinearAlgebraController ctrl(ControllerParams::defaults());  // no reversing
+  ClosedLoopConfig cfg;
+  const ClosedLoopResult r = runClosedLoop(*c, ctrl, cfg);
+  ASSERT_EQ(r.log.size(), static_cast<size_t>(std::lround(c->duration() / 0.1)) + 1);
+  for (size_t k = 0; k < r.log.size(); ++k) {
+    EXPECT_NEAR(r.log[k].t, 0.1 * k, 1e-12);
+    EXPECT_TRUE(r.log[k].output.valid);
+    EXPECT_LE(r.log[k].output.command.u, 0.6);
+    EXPECT_GE(r.log[k].output.command.u, 0.0);
+    EXPECT_LE(std::abs(r.log[k].output.command.omega), 60.0 * M_PI / 180.0 + 1e-12);
+  }
+  EXPECT_EQ(r.summary.samples, r.log.size());
+}
+
+// Euler plant vs RK4 plant: the same loop, close but not identical (the plant really changes).
+TEST(ClosedLoop, EulerAndRk4PlantsDifferSlightly) {
+  const TrajectoryPtr c = makeCircle(CircleSpec{});
+  LinearAlgebraController a(ControllerParams::paperPreset()), b(ControllerParams::paperPreset());
+  ClosedLoopConfig cfg;
+  const auto ra = runClosedLoop(*c, a, cfg);
+  cfg.euler_plant = true;
+  const auto rb = runClosedLoop(*c, b, cfg);
+  const double d = (ra.log.back().state.position() - rb.log.back().state.position()).norm();
+  EXPECT_GT(d, 1e-6);
+  EXPECT_LT(d, 0.05);
+}
