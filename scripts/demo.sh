@@ -12,7 +12,7 @@ out=$(realpath -m "${1:-$PT_ROOT/results/demo}")
 
 bash "$here/install-deps.sh"
 bash "$here/build.sh"
-source "$PT_WS/devel/setup.bash"
+pt_source "$PT_WS/devel/setup.bash"
 bin="$PT_WS/devel/lib/pioneer_tracking/pioneer_tracking_example"
 
 mkdir -p "$out"

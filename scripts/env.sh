@@ -10,3 +10,15 @@ unset PYTHONHOME PYTHONPATH
 export ROS_HOSTNAME=localhost
 unset ROS_IP
 export ROS_MASTER_URI=${ROS_MASTER_URI:-http://localhost:11311}
+
+# Source a catkin setup file from a script that runs with `set -u` (ROS's profile scripts read
+# unset variables).
+pt_source() {
+  local had_u=0
+  case $- in *u*) had_u=1 ;; esac
+  set +u
+  # shellcheck disable=SC1090
+  source "$1"
+  [ $had_u -eq 1 ] && set -u
+  return 0
+}

@@ -24,6 +24,9 @@ rm -rf "$results"
 cd "$PT_WS"
 # run_tests keeps going past failing tests; the verdict comes from the result files.
 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 run_tests -j1 || true
+# Checks that need the finished build (not run inside make): another package links the core.
+/usr/bin/python3 "$here/junit_check.py" "$results/check-downstream.xml" checks downstream_links_core \
+  -- bash "$here/check_downstream.sh"
 echo
 echo "== results: $results"
 /usr/bin/python3 "$here/count_results.py" "$results" --expect-file "$PT_ROOT/test/expected_tests.txt"

@@ -1,0 +1,8 @@
+cmake_minimum_required(VERSION 3.16)
+project(pt_downstream)
+set(CMAKE_CXX_STANDARD 17)
+find_package(catkin REQUIRED COMPONENTS pioneer_tracking)
+catkin_package()
+include_directories(${catkin_INCLUDE_DIRS})
+add_executable(${PROJECT_NAME}_step src/step.cpp)
+target_link_libraries(${PROJECT_NAME}_step ${catkin_LIBRARIES})
