@@ -12,11 +12,12 @@ endif()
 
 find_package(catkin REQUIRED)
 find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
-  DEPENDS EIGEN3
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_io
+  DEPENDS EIGEN3 YAML_CPP
 )
 
 # Warnings are errors on the project's own code only (not on Eigen, gtest or ROS headers, which
@@ -35,6 +36,8 @@ add_library(${PROJECT_NAME}_core
   src/core/dynamic_model.cpp
   src/core/metrics.cpp
   src/core/parameters.cpp
+  src/core/profile.cpp
+  src/core/scenario.cpp
   src/core/trajectory.cpp
   src/core/types.cpp
 )
@@ -42,6 +45,20 @@ target_include_directories(${PROJECT_NAME}_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(${PROJECT_NAME}_core PUBLIC Eigen3::Eigen)
 strict_warnings(${PROJECT_NAME}_core)
+
+# The scenario format (yaml-cpp) and the run outputs: ROS-free too, but not the core (which is
+# Eigen + std only).
+add_library(${PROJECT_NAME}_io
+  src/io/run_output.cpp
+  src/io/scenario_loader.cpp
+)
+target_link_libraries(${PROJECT_NAME}_io PUBLIC ${PROJECT_NAME}_core yaml-cpp)
+strict_warnings(${PROJECT_NAME}_io)
+
+# The headless runner: a scenario file in, log.csv and summary.json out.
+add_executable(${PROJECT_NAME}_run src/tools/run.cpp)
+target_link_libraries(${PROJECT_NAME}_run ${PROJECT_NAME}_io)
+strict_warnings(${PROJECT_NAME}_run)
 
 # A small example of the core: one closed loop (circle or eight) written to CSV + JSON.
 add_executable(${PROJECT_NAME}_example src/tools/example.cpp)
@@ -51,12 +68,12 @@ strict_warnings(${PROJECT_NAME}_example)
 ###########################################################################
 # Install: the core library and headers are exported so that another package can link the
 # controller (find_package(catkin REQUIRED COMPONENTS pioneer_tracking)).
-install(TARGETS ${PROJECT_NAME}_core
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_io
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS ${PROJECT_NAME}_example
+install(TARGETS ${PROJECT_NAME}_example ${PROJECT_NAME}_run
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
@@ -74,6 +91,16 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
     strict_warnings(test_${name})
   endforeach()
+
+  foreach(name scenario_loader runner)
+    catkin_add_gtest(test_${name} test/io/test_${name}.cpp)
+    target_link_libraries(test_${name} ${PROJECT_NAME}_io GTest::gtest_main)
+    target_compile_definitions(test_${name} PRIVATE
+      PT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      PT_RUN_BINARY="$<TARGET_FILE:${PROJECT_NAME}_run>")
+    strict_warnings(test_${name})
+  endforeach()
+  add_dependencies(test_runner ${PROJECT_NAME}_run)
 
   set(_check "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/junit_check.py")
   set(_results ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME})

@@ -15,6 +15,8 @@
 
   <!-- The ROS-free core: Eigen only. -->
   <depend>eigen</depend>
+  <!-- The scenario files (pioneer_tracking_io, outside the core). -->
+  <depend>yaml-cpp</depend>
 
   <!-- Tests and checks run by `make run_tests` (see scripts/test.sh). -->
   <test_depend>rosunit</test_depend>

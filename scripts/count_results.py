@@ -10,6 +10,9 @@ counts as one failure, named. With --expect-file, every name listed there (one `
 line) must appear among the test cases, or it counts as a failure too: a test that silently
 stopped running is a failure, not a smaller total.
 
+--write-expected LIST rewrites LIST with every test case found (after adding tests, run the
+test command once, check the new names, then regenerate the list with this).
+
 Exit status: 0 when nothing failed and at least one test passed; 1 otherwise.
 """
 import argparse
@@ -38,9 +41,10 @@ def main():
     ap = argparse.ArgumentParser(description="count JUnit test results")
     ap.add_argument("results_dir")
     ap.add_argument("--expect-file")
+    ap.add_argument("--write-expected")
     args = ap.parse_args()
     counts = {"passed": 0, "failed": 0, "skipped": 0}
-    seen = set()
+    seen = set()  # names of the test cases found
     files = sorted(glob.glob(os.path.join(args.results_dir, "**", "*.xml"), recursive=True))
     for f in files:
         try:
@@ -52,6 +56,13 @@ def main():
         except (ET.ParseError, OSError) as exc:
             counts["failed"] += 1
             print("FAILED: unreadable result file %s: %s" % (f, exc))
+    if args.write_expected:
+        with open(args.write_expected, "w") as fh:
+            fh.write("# Every test that must appear in the result files (scripts/count_results.py"
+                     " --expect-file).\n# A listed test that does not run counts as a failure."
+                     " Regenerate with --write-expected.\n")
+            for name in sorted(seen):
+                fh.write(name + "\n")
     if args.expect_file:
         with open(args.expect_file) as fh:
             expected = [l.strip() for l in fh if l.strip() and not l.startswith("#")]

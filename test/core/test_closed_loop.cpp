@@ -65,7 +65,8 @@ TEST(ClosedLoop, LogIsConsistent) {
   LinearAlgebraController ctrl(ControllerParams::defaults());  // no reversing
   ClosedLoopConfig cfg;
   const ClosedLoopResult r = runClosedLoop(*c, ctrl, cfg);
-  ASSERT_EQ(r.log.size(), static_cast<size_t>(std::lround(c->duration() / 0.1)) + 1);
+  ASSERT_EQ(r.log.size(), static_cast<size_t>(std::floor(c->duration() / 0.1)) + 1);
+  EXPECT_LE(r.log.back().t, c->duration());
   for (size_t k = 0; k < r.log.size(); ++k) {
     EXPECT_NEAR(r.log[k].t, 0.1 * k, 1e-12);
     EXPECT_TRUE(r.log[k].output.valid);

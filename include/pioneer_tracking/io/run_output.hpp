@@ -1,0 +1,28 @@
+// Writing a run's results: the per-sample CSV log and the JSON summary. Text only, fixed
+// formatting, so the same run gives byte-identical files.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "pioneer_tracking/core/closed_loop.hpp"
+#include "pioneer_tracking/core/scenario.hpp"
+
+namespace pioneer_tracking {
+
+/// The CSV header (column names, SI units documented in the README).
+std::string runCsvHeader();
+
+/// One row per sample: time, true state, measured state, reference, desired point, computed and
+/// applied commands, desired velocities, error, and the flags valid, saturated_u,
+/// saturated_omega, counted (after reaching and outside excluded intervals), excluded.
+void writeRunCsv(std::ostream& os, const ClosedLoopResult& result);
+
+/// The summary as JSON: the scenario's identity and settings, and the metrics of Remarks 5/6.
+void writeRunSummaryJson(std::ostream& os, const Scenario& scenario,
+                         const ClosedLoopResult& result);
+
+/// A one-line human summary for the terminal.
+std::string runSummaryLine(const Scenario& scenario, const ClosedLoopResult& result);
+
+}  // namespace pioneer_tracking

@@ -1,0 +1,23 @@
+#include "pioneer_tracking/core/scenario.hpp"
+
+namespace pioneer_tracking {
+
+void Scenario::resolvePlant() {
+  if (plant_theta_explicit) return;
+  plant_theta = Theta::named(plant_name == "auto" ? profile.default_plant : plant_name);
+}
+
+ClosedLoopConfig Scenario::closedLoopConfig() const {
+  ClosedLoopConfig c;
+  c.plant.theta = plant_theta;
+  c.plant.a = controller.model.a;  // one geometry: the controlled point is the same point
+  c.substeps = substeps;
+  c.initial = initial;
+  c.duration = duration;
+  c.metrics = metrics;
+  c.profile = profile;
+  c.seed = seed;
+  return c;
+}
+
+}  // namespace pioneer_tracking

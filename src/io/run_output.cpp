@@ -1,0 +1,150 @@
+#include "pioneer_tracking/io/run_output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace pioneer_tracking {
+
+namespace {
+
+// Fixed, locale-independent number formatting: 10 significant digits.
+std::string f(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.10g", v);
+  return buf;
+}
+
+std::string jsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+          out += buf;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+// JSON has no NaN/Inf: write null for them.
+std::string jnum(double v) { return std::isfinite(v) ? f(v) : "null"; }
+
+}  // namespace
+
+std::string runCsvHeader() {
+  return "t,x,y,psi,u,omega,x_meas,y_meas,psi_meas,u_meas,omega_meas,x_ref,y_ref,x_d,y_d,"
+         "u_c,omega_c,u_applied,omega_applied,u_d,omega_d,error,valid,saturated_u,"
+         "saturated_omega,counted,excluded";
+}
+
+void writeRunCsv(std::ostream& os, const ClosedLoopResult& r) {
+  os << runCsvHeader() << '\n';
+  const TrackingSummary& m = r.summary;
+  for (const auto& s : r.log) {
+    const bool counted = m.reached && s.t >= m.reach_time;
+    const ControllerOutput& o = s.output;
+    os << f(s.t) << ',' << f(s.state.x) << ',' << f(s.state.y) << ',' << f(s.state.psi) << ','
+       << f(s.state.u) << ',' << f(s.state.omega) << ',' << f(s.measured.x) << ','
+       << f(s.measured.y) << ',' << f(s.measured.psi) << ',' << f(s.measured.u) << ','
+       << f(s.measured.omega) << ',' << f(s.reference.x()) << ',' << f(s.reference.y()) << ','
+       << f(o.desired.x()) << ',' << f(o.desired.y()) << ',' << f(o.command.u) << ','
+       << f(o.command.omega) << ',' << f(s.applied.u) << ',' << f(s.applied.omega) << ','
+       << f(o.u_d) << ',' << f(o.omega_d) << ',' << f(s.error) << ',' << o.valid << ','
+       << o.saturated_u << ',' << o.saturated_omega << ',' << counted << ',' << 0 << '\n';
+  }
+}
+
+void writeRunSummaryJson(std::ostream& os, const Scenario& sc, const ClosedLoopResult& r) {
+  const TrackingSummary& m = r.summary;
+  os << "{\n";
+  os << "  \"scenario\": " << jsonString(sc.name) << ",\n";
+  os << "  \"source\": " << jsonString(sc.source) << ",\n";
+  os << "  \"description\": " << jsonString(sc.description) << ",\n";
+  os << "  \"trajectory\": " << jsonString(sc.trajectory ? sc.trajectory->describe() : "") << ",\n";
+  os << "  \"profile\": " << jsonString(sc.profile_name) << ",\n";
+  os << "  \"plant\": "
+     << jsonString(sc.plant_name == "auto" ? sc.profile.default_plant : sc.plant_name) << ",\n";
+  os << "  \"preset\": " << jsonString(sc.preset) << ",\n";
+  os << "  \"controller_theta\": " << jsonString(sc.controller_theta_name) << ",\n";
+  os << "  \"seed\": " << sc.seed << ",\n";
+  os << "  \"controller_params\": {";
+  bool first = true;
+  for (const auto& p : ControllerParams::params()) {
+    os << (first ? "" : ",") << "\n    " << jsonString(p.name) << ": ";
+    if (p.type == ParamType::kBool) {
+      os << (p.get(sc.controller) != 0.0 ? "true" : "false");
+    } else {
+      os << jnum(p.get(sc.controller));
+    }
+    first = false;
+  }
+  os << "\n  },\n";
+  os << "  \"profile_params\": {";
+  first = true;
+  for (const auto& p : ProfileParams::params()) {
+    os << (first ? "" : ",") << "\n    " << jsonString(p.name) << ": " << jnum(p.get(sc.profile));
+    first = false;
+  }
+  os << "\n  },\n";
+  os << "  \"reached\": " << (m.reached ? "true" : "false") << ",\n";
+  os << "  \"reach_time_s\": " << (m.reached ? jnum(m.reach_time) : "null") << ",\n";
+  os << "  \"max_error_m\": " << (m.reached ? jnum(m.max_error) : "null") << ",\n";
+  os << "  \"max_error_time_s\": " << (m.reached ? jnum(m.max_error_time) : "null") << ",\n";
+  os << "  \"rms_error_m\": " << (m.reached ? jnum(m.rms_error) : "null") << ",\n";
+  os << "  \"integral_error_m_s\": " << (m.reached ? jnum(m.integral_error) : "null") << ",\n";
+  os << "  \"final_error_m\": " << jnum(m.final_error) << ",\n";
+  os << "  \"excluded_time_s\": " << jnum(m.excluded_time) << ",\n";
+  os << "  \"excluded_intervals\": [";
+  for (size_t i = 0; i < m.excluded.size(); ++i) {
+    os << (i ? ", " : "") << "[" << jnum(m.excluded[i].begin) << ", " << jnum(m.excluded[i].end)
+       << "]";
+  }
+  os << "],\n";
+  os << "  \"path_length_m\": " << jnum(m.path_length) << ",\n";
+  os << "  \"duration_s\": " << jnum(m.duration) << ",\n";
+  os << "  \"samples\": " << m.samples << ",\n";
+  os << "  \"counted_samples\": " << m.counted << "\n";
+  os << "}\n";
+}
+
+std::string runSummaryLine(const Scenario& sc, const ClosedLoopResult& r) {
+  const TrackingSummary& m = r.summary;
+  std::ostringstream os;
+  char buf[256];
+  os << sc.name << " [profile " << sc.profile_name << ", plant "
+     << (sc.plant_name == "auto" ? sc.profile.default_plant : sc.plant_name) << ", preset "
+     << sc.preset << ", seed " << sc.seed << "]: ";
+  if (m.reached) {
+    std::snprintf(buf, sizeof(buf),
+                  "reached at %.1f s; after it max %.1f mm (at %.1f s), RMS %.1f mm; path %.2f m "
+                  "in %.1f s",
+                  m.reach_time, 1000.0 * m.max_error, m.max_error_time, 1000.0 * m.rms_error,
+                  m.path_length, m.duration);
+  } else {
+    std::snprintf(buf, sizeof(buf),
+                  "never reached the path (final error %.1f mm); path %.2f m in %.1f s",
+                  1000.0 * m.final_error, m.path_length, m.duration);
+  }
+  os << buf;
+  return os.str();
+}
+
+}  // namespace pioneer_tracking

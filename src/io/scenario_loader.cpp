@@ -1,0 +1,597 @@
+#include "pioneer_tracking/io/scenario_loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace pioneer_tracking {
+
+ScenarioError::ScenarioError(const std::string& file, int line, const std::string& key,
+                             const std::string& problem)
+    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
+                         (key.empty() ? std::string() : key + ": ") + problem),
+      file_(file),
+      key_(key),
+      problem_(problem),
+      line_(line) {}
+
+namespace {
+
+const char* kDeg = " deg/s";
+
+std::string num(double v) { return formatValue(v); }
+
+// Controller keys that the scenario takes from elsewhere (robot section) or never exposes.
+bool controllerKeyHidden(const std::string& name) {
+  return name == "u_max" || name == "omega_max" || name.rfind("model/", 0) == 0;
+}
+
+template <class T>
+void addTableKeys(std::vector<ScenarioKey>& keys, const std::string& section,
+                  const ParamTable<T>& table, const T& defaults, bool (*hidden)(const std::string&),
+                  const std::string& def_note = "") {
+  for (const auto& s : table) {
+    if (hidden && hidden(s.name)) continue;
+    std::string def;
+    if (s.type == ParamType::kBool) {
+      def = s.get(defaults) != 0.0 ? "true" : "false";
+    } else {
+      def = num(s.get(defaults));
+    }
+    keys.push_back({section + "." + s.name, toString(s.type), def + def_note,
+                    s.type == ParamType::kBool ? "true, false" : s.range.str(), s.unit, s.doc});
+  }
+}
+
+std::vector<ScenarioKey> buildKeys() {
+  std::vector<ScenarioKey> k;
+  const CircleSpec c;
+  const EightSpec e;
+  const LineSpec l;
+  const PolylineSpec pl;
+  k.push_back(
+      {"name", "string", "the file name without .yaml", "any", "", "short name, used in output"});
+  k.push_back({"description", "string", "\"\"", "any", "", "one line for reports"});
+  k.push_back(
+      {"duration", "double", "the trajectory's duration", "(0, +inf)", "s", "simulated time"});
+  k.push_back(
+      {"seed", "int", "0", "[0, 2^63)", "", "seed of the profile's noise (--seed overrides)"});
+  k.push_back(
+      {"substeps", "int", "10", "[1, 1000]", "", "RK4 sub-steps of the plant per sample period"});
+
+  k.push_back({"trajectory", "map", "required", "", "", "the reference of the controlled point"});
+  k.push_back({"trajectory.type", "string", "required", "circle, eight, line, polyline, csv", "",
+               "kind of trajectory; decides which other trajectory keys apply"});
+  k.push_back({"trajectory.center", "[x, y]", "[0, 0]", "finite", "m", "circle, eight: centre"});
+  k.push_back({"trajectory.radius", "double",
+               "circle " + num(c.radius) + ", eight " + num(e.radius), "(0, +inf)", "m",
+               "circle: radius r; eight: r of x = r sin(w t), y = r cos(w t / 2)"});
+  k.push_back({"trajectory.angular_rate", "double",
+               "circle " + num(c.angular_rate) + " (38.2" + kDeg + "), eight " +
+                   num(e.angular_rate) + " (21.49" + kDeg + ")",
+               "finite, non-zero", "rad/s", "circle, eight: w_r (negative: clockwise)"});
+  k.push_back({"trajectory.phase", "double", "0", "finite", "rad", "circle: angle at t = 0"});
+  k.push_back({"trajectory.duration", "double", "circle: one lap, eight: one eight", "(0, +inf)",
+               "s", "circle, eight: how long the reference runs"});
+  k.push_back({"trajectory.start", "[x, y]", "[" + num(l.start.x()) + ", " + num(l.start.y()) + "]",
+               "finite", "m", "line: first point"});
+  k.push_back({"trajectory.end", "[x, y]", "[" + num(l.end.x()) + ", " + num(l.end.y()) + "]",
+               "finite, != start", "m", "line: last point"});
+  k.push_back({"trajectory.speed", "double",
+               num(l.speed) + " (line), " + num(pl.speed) + " (polyline)", "(0, +inf)", "m/s",
+               "line, polyline: constant speed along the path"});
+  k.push_back({"trajectory.waypoints", "list of [x, y]", "required", ">= 2 points, no repeats", "m",
+               "polyline: the corners, in order"});
+  k.push_back({"trajectory.file", "string", "required", "a CSV file t, x, y", "",
+               "csv: timed points, relative to the scenario file; natural cubic spline"});
+
+  const ControllerParams cd = ControllerParams::defaults();
+  const auto& ct = ControllerParams::params();
+  auto robotKey = [&](const std::string& key, const std::string& table_name) {
+    const ParamSpec<ControllerParams>* s = findParam(ct, table_name);
+    k.push_back({"robot." + key, "double", num(s->get(cd)), s->range.str(), s->unit, s->doc});
+  };
+  k.push_back({"robot", "map", "{}", "", "", "the simulated robot (the plant) and its limits"});
+  k.push_back({"robot.theta", "string or map", "auto",
+               "auto, nominal, laser, loaded, or "
+               "{theta1..theta6}",
+               "", "theta of the plant; auto: the profile's (ideal: nominal, lab: laser)"});
+  robotKey("a", "model/a");
+  robotKey("u_max", "u_max");
+  robotKey("omega_max", "omega_max");
+  k.push_back({"robot.initial", "map", "{x: 0, y: 0, psi: 0, u: 0, omega: 0}",
+               "keys x, y, psi, u, omega; finite", "m, m, rad, m/s, rad/s",
+               "initial state of the controlled point (eq. 1), as the paper gives x0"});
+
+  k.push_back({"profile", "map", "{name: ideal}", "", "", "realism: noise and latency"});
+  k.push_back({"profile.name", "string", "ideal", "ideal, lab", "",
+               "the base profile; the keys below override its values (--profile replaces all)"});
+  addTableKeys(k, "profile", ProfileParams::params(), ProfileParams::ideal(), nullptr,
+               " (lab: see README)");
+
+  k.push_back({"controller", "map", "{preset: default}", "", "", "the linear-algebra controller"});
+  k.push_back({"controller.preset", "string", "default", "paper, default", "",
+               "base values; paper allows reversing as (A2) prints it, default does not"});
+  k.push_back({"controller.theta", "string or map", "nominal",
+               "nominal, laser, loaded, or {theta1..theta6}", "",
+               "the controller's model of the robot (eq. 7)"});
+  addTableKeys(k, "controller", ControllerParams::params(), cd, controllerKeyHidden);
+
+  k.push_back({"metrics", "map", "{}", "", "", "tracking metrics (Remarks 5, 6)"});
+  addTableKeys(k, "metrics", MetricsParams::params(), MetricsParams{}, nullptr);
+
+  k.push_back({"world", "map", "{}", "empty (reserved)", "",
+               "obstacles: reserved for the simulator issue; must be empty for now"});
+  k.push_back({"avoidance", "map", "{}", "empty (reserved)", "",
+               "force-field parameters: reserved for the avoidance issues; must be empty for now"});
+  return k;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Parsing helpers. Every error names the file, the line of the offending node and its key.
+
+class Parser {
+ public:
+  Parser(std::string source, std::string base_dir)
+      : source_(std::move(source)), base_dir_(std::move(base_dir)) {}
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key,
+                         const std::string& problem) const {
+    const int line = n.IsDefined() && n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
+    throw ScenarioError(source_, line, key, problem);
+  }
+
+  void requireMap(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsMap()) fail(n, key, "must be a map");
+  }
+
+  /// Rejects keys of map `n` (named `path`) outside `allowed`.
+  void onlyKeys(const YAML::Node& n, const std::string& path, const std::set<std::string>& allowed,
+                const std::string& why = "") const {
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      if (!allowed.count(k)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(kv.first, path.empty() ? k : path + "." + k,
+             "unknown key" + why + " (known: " + list + ")");
+      }
+    }
+  }
+
+  double getDouble(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "must be a number");
+    double v;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, key, "'" + n.Scalar() + "' is not a number");
+    }
+    if (!std::isfinite(v)) fail(n, key, "'" + n.Scalar() + "' is not finite");
+    return v;
+  }
+
+  long long getInt(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "must be an integer");
+    try {
+      return n.as<long long>();
+    } catch (const YAML::Exception&) {
+      fail(n, key, "'" + n.Scalar() + "' is not an integer");
+    }
+  }
+
+  bool getBool(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "must be true or false");
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(n, key, "'" + n.Scalar() + "' is not true or false");
+    }
+  }
+
+  std::string getString(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "must be a string");
+    return n.Scalar();
+  }
+
+  std::string getChoice(const YAML::Node& n, const std::string& key,
+                        const std::vector<std::string>& choices) const {
+    const std::string v = getString(n, key);
+    std::string list;
+    for (const auto& c : choices) {
+      if (c == v) return v;
+      list += (list.empty() ? "" : ", ") + c;
+    }
+    fail(n, key, "'" + v + "' is not one of " + list);
+  }
+
+  Vec2 getVec2(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsSequence() || n.size() != 2) fail(n, key, "must be a list [x, y]");
+    return Vec2(getDouble(n[0], key + "[0]"), getDouble(n[1], key + "[1]"));
+  }
+
+  double getInRange(const YAML::Node& n, const std::string& key, const Range& r) const {
+    const double v = getDouble(n, key);
+    if (!r.contains(v)) fail(n, key, num(v) + " is out of range: allowed " + r.str());
+    return v;
+  }
+
+  /// Applies the keys of section `n` that are in `table` to `obj`; other keys are left for the
+  /// caller (which rejects what it does not know).
+  template <class T>
+  void applyTable(const YAML::Node& n, const std::string& section, const ParamTable<T>& table,
+                  T& obj, bool (*hidden)(const std::string&) = nullptr) const {
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      const ParamSpec<T>* s = findParam(table, k);
+      if (!s || (hidden && hidden(k))) continue;
+      const std::string key = section + "." + k;
+      double v = 0.0;
+      switch (s->type) {
+        case ParamType::kBool:
+          v = getBool(kv.second, key) ? 1.0 : 0.0;
+          break;
+        case ParamType::kInt:
+          v = static_cast<double>(getInt(kv.second, key));
+          break;
+        case ParamType::kDouble:
+          v = getDouble(kv.second, key);
+          break;
+      }
+      if (!valueFits(s->type, s->range, v)) {
+        fail(kv.second, key, num(v) + " is out of range: allowed " + s->range.str());
+      }
+      s->set(obj, v);
+    }
+  }
+
+  Theta getTheta(const YAML::Node& n, const std::string& key, std::string& name) const {
+    if (n.IsScalar()) {
+      name = getChoice(n, key, Theta::names());
+      return Theta::named(name);
+    }
+    if (!n.IsMap()) fail(n, key, "must be a θ set name or a map theta1..theta6");
+    std::set<std::string> allowed;
+    for (const auto& s : Theta::params()) allowed.insert(s.name);
+    onlyKeys(n, key, allowed);
+    Theta t;
+    for (const auto& s : Theta::params()) {
+      if (!n[s.name]) fail(n, key + "." + s.name, "missing (give all six of theta1..theta6)");
+    }
+    applyTable(n, key, Theta::params(), t);
+    name = "custom";
+    return t;
+  }
+
+  std::string resolvePath(const std::string& p) const {
+    if (!p.empty() && p[0] == '/') return p;
+    return base_dir_ + "/" + p;
+  }
+
+  const std::string& source() const { return source_; }
+
+ private:
+  std::string source_;
+  std::string base_dir_;
+};
+
+std::set<std::string> keysOf(std::initializer_list<const char*> l) {
+  std::set<std::string> s;
+  for (const char* k : l) s.insert(k);
+  return s;
+}
+
+template <class T>
+std::set<std::string> tableKeys(const ParamTable<T>& t, bool (*hidden)(const std::string&)) {
+  std::set<std::string> s;
+  for (const auto& p : t) {
+    if (!hidden || !hidden(p.name)) s.insert(p.name);
+  }
+  return s;
+}
+
+void parseTrajectory(const Parser& P, const YAML::Node& n, Scenario& sc) {
+  P.requireMap(n, "trajectory");
+  if (!n["type"]) P.fail(n, "trajectory.type", "missing (circle, eight, line, polyline, csv)");
+  const std::string type =
+      P.getChoice(n["type"], "trajectory.type", {"circle", "eight", "line", "polyline", "csv"});
+  sc.trajectory_type = type;
+  auto has = [&](const char* k) { return static_cast<bool>(n[k]); };
+  try {
+    if (type == "circle") {
+      P.onlyKeys(n, "trajectory",
+                 keysOf({"type", "center", "radius", "angular_rate", "phase", "duration"}),
+                 " for a circle");
+      CircleSpec c;
+      if (has("center")) c.center = P.getVec2(n["center"], "trajectory.center");
+      if (has("radius"))
+        c.radius = P.getInRange(n["radius"], "trajectory.radius", Range::positive());
+      if (has("angular_rate")) {
+        c.angular_rate = P.getDouble(n["angular_rate"], "trajectory.angular_rate");
+        if (c.angular_rate == 0.0)
+          P.fail(n["angular_rate"], "trajectory.angular_rate", "must not be 0");
+      }
+      if (has("phase")) c.phase = P.getDouble(n["phase"], "trajectory.phase");
+      c.duration = 2.0 * M_PI / std::abs(c.angular_rate);
+      if (has("duration")) {
+        c.duration = P.getInRange(n["duration"], "trajectory.duration", Range::positive());
+      }
+      sc.trajectory = makeCircle(c);
+    } else if (type == "eight") {
+      P.onlyKeys(n, "trajectory", keysOf({"type", "center", "radius", "angular_rate", "duration"}),
+                 " for an eight");
+      EightSpec e;
+      if (has("center")) e.center = P.getVec2(n["center"], "trajectory.center");
+      if (has("radius"))
+        e.radius = P.getInRange(n["radius"], "trajectory.radius", Range::positive());
+      if (has("angular_rate")) {
+        e.angular_rate = P.getDouble(n["angular_rate"], "trajectory.angular_rate");
+        if (e.angular_rate == 0.0)
+          P.fail(n["angular_rate"], "trajectory.angular_rate", "must not be 0");
+      }
+      e.duration = 4.0 * M_PI / std::abs(e.angular_rate);
+      if (has("duration")) {
+        e.duration = P.getInRange(n["duration"], "trajectory.duration", Range::positive());
+      }
+      sc.trajectory = makeEight(e);
+    } else if (type == "line") {
+      P.onlyKeys(n, "trajectory", keysOf({"type", "start", "end", "speed"}), " for a line");
+      LineSpec l;
+      if (has("start")) l.start = P.getVec2(n["start"], "trajectory.start");
+      if (has("end")) l.end = P.getVec2(n["end"], "trajectory.end");
+      if (has("speed")) l.speed = P.getInRange(n["speed"], "trajectory.speed", Range::positive());
+      if ((l.end - l.start).norm() <= 1e-9) {
+        P.fail(has("end") ? n["end"] : n, "trajectory.end", "must differ from trajectory.start");
+      }
+      sc.trajectory = makeLine(l);
+    } else if (type == "polyline") {
+      P.onlyKeys(n, "trajectory", keysOf({"type", "waypoints", "speed"}), " for a polyline");
+      PolylineSpec pl;
+      if (!has("waypoints")) P.fail(n, "trajectory.waypoints", "missing (a list of [x, y])");
+      const YAML::Node w = n["waypoints"];
+      if (!w.IsSequence() || w.size() < 2) {
+        P.fail(w, "trajectory.waypoints", "must be a list of at least 2 points [x, y]");
+      }
+      for (size_t i = 0; i < w.size(); ++i) {
+        const std::string key = "trajectory.waypoints[" + std::to_string(i) + "]";
+        pl.waypoints.push_back(P.getVec2(w[i], key));
+        if (i > 0 && (pl.waypoints[i] - pl.waypoints[i - 1]).norm() <= 1e-9) {
+          P.fail(w[i], key, "repeats the previous point");
+        }
+      }
+      if (has("speed")) pl.speed = P.getInRange(n["speed"], "trajectory.speed", Range::positive());
+      sc.trajectory = makePolyline(pl);
+    } else {  // csv
+      P.onlyKeys(n, "trajectory", keysOf({"type", "file"}), " for a csv trajectory");
+      if (!has("file")) P.fail(n, "trajectory.file", "missing (a CSV file t, x, y)");
+      const std::string file = P.resolvePath(P.getString(n["file"], "trajectory.file"));
+      try {
+        sc.trajectory = loadCsvTrajectory(file);
+      } catch (const std::runtime_error& e) {
+        P.fail(n["file"], "trajectory.file", e.what());
+      }
+    }
+  } catch (const InvalidParameter& e) {  // a rule the factories check and the parser did not
+    P.fail(n, "trajectory", e.what());
+  }
+}
+
+void parseRobot(const Parser& P, const YAML::Node& n, Scenario& sc) {
+  P.requireMap(n, "robot");
+  P.onlyKeys(n, "robot", keysOf({"theta", "a", "u_max", "omega_max", "initial"}));
+  if (n["theta"]) {
+    if (n["theta"].IsScalar() && n["theta"].Scalar() == "auto") {
+      sc.plant_name = "auto";
+    } else {
+      std::string name;
+      sc.plant_theta = P.getTheta(n["theta"], "robot.theta", name);
+      sc.plant_name = name;
+      sc.plant_theta_explicit = (name == "custom");
+    }
+  }
+  const auto& ct = ControllerParams::params();
+  auto tableValue = [&](const char* key, const char* table_name) {
+    const ParamSpec<ControllerParams>* s = findParam(ct, table_name);
+    const double v = P.getDouble(n[key], std::string("robot.") + key);
+    if (!valueFits(s->type, s->range, v)) {
+      P.fail(n[key], std::string("robot.") + key,
+             num(v) + " is out of range: allowed " + s->range.str());
+    }
+    return v;
+  };
+  if (n["a"]) sc.controller.model.a = tableValue("a", "model/a");
+  if (n["u_max"]) sc.controller.u_max = tableValue("u_max", "u_max");
+  if (n["omega_max"]) sc.controller.omega_max = tableValue("omega_max", "omega_max");
+  if (n["initial"]) {
+    const YAML::Node i = n["initial"];
+    P.requireMap(i, "robot.initial");
+    P.onlyKeys(i, "robot.initial", keysOf({"x", "y", "psi", "u", "omega"}));
+    if (i["x"]) sc.initial.x = P.getDouble(i["x"], "robot.initial.x");
+    if (i["y"]) sc.initial.y = P.getDouble(i["y"], "robot.initial.y");
+    if (i["psi"]) sc.initial.psi = P.getDouble(i["psi"], "robot.initial.psi");
+    if (i["u"]) sc.initial.u = P.getDouble(i["u"], "robot.initial.u");
+    if (i["omega"]) sc.initial.omega = P.getDouble(i["omega"], "robot.initial.omega");
+  }
+}
+
+void parseProfile(const Parser& P, const YAML::Node& n, Scenario& sc) {
+  P.requireMap(n, "profile");
+  std::set<std::string> allowed = tableKeys(ProfileParams::params(), nullptr);
+  allowed.insert("name");
+  P.onlyKeys(n, "profile", allowed);
+  if (n["name"]) sc.profile_name = P.getChoice(n["name"], "profile.name", ProfileParams::names());
+  sc.profile = ProfileParams::named(sc.profile_name);
+  P.applyTable(n, "profile", ProfileParams::params(), sc.profile);
+}
+
+void parseController(const Parser& P, const YAML::Node& n, Scenario& sc,
+                     const std::string& preset_override) {
+  P.requireMap(n, "controller");
+  std::set<std::string> allowed = tableKeys(ControllerParams::params(), controllerKeyHidden);
+  allowed.insert("preset");
+  allowed.insert("theta");
+  P.onlyKeys(n, "controller", allowed);
+  if (n["preset"]) sc.preset = P.getChoice(n["preset"], "controller.preset", {"paper", "default"});
+  if (!preset_override.empty()) sc.preset = preset_override;
+  // The preset is the base; the robot's geometry and limits were set before and are kept.
+  const ControllerParams base =
+      sc.preset == "paper" ? ControllerParams::paperPreset() : ControllerParams::defaults();
+  const double a = sc.controller.model.a, umax = sc.controller.u_max,
+               wmax = sc.controller.omega_max;
+  sc.controller = base;
+  sc.controller.model.a = a;
+  sc.controller.u_max = umax;
+  sc.controller.omega_max = wmax;
+  if (n["theta"]) {
+    sc.controller.model.theta =
+        P.getTheta(n["theta"], "controller.theta", sc.controller_theta_name);
+  }
+  P.applyTable(n, "controller", ControllerParams::params(), sc.controller, controllerKeyHidden);
+}
+
+void requireEmptyReserved(const Parser& P, const YAML::Node& n, const std::string& key) {
+  if (n.IsNull()) return;
+  if (!n.IsMap()) P.fail(n, key, "must be a map");
+  if (n.size() != 0) {
+    P.fail(n.begin()->first, key + "." + n.begin()->first.as<std::string>(),
+           "the '" + key + "' section is reserved and not implemented yet: leave it empty");
+  }
+}
+
+Scenario parseRoot(const YAML::Node& root, const Parser& P, const std::string& default_name,
+                   const ScenarioOverrides& ov) {
+  if (!root.IsMap()) P.fail(root, "", "a scenario file must be a YAML map of sections");
+  P.onlyKeys(root, "",
+             keysOf({"name", "description", "duration", "seed", "substeps", "trajectory", "robot",
+                     "profile", "controller", "metrics", "world", "avoidance"}));
+  Scenario sc;
+  sc.source = P.source();
+  sc.name = root["name"] ? P.getString(root["name"], "name") : default_name;
+  if (root["description"]) sc.description = P.getString(root["description"], "description");
+  if (!root["trajectory"]) P.fail(root, "trajectory", "missing (every scenario needs one)");
+  parseTrajectory(P, root["trajectory"], sc);
+  // Order matters: robot (geometry, limits) before controller (preset + gains), which keeps them.
+  if (root["robot"]) parseRobot(P, root["robot"], sc);
+  if (root["profile"]) parseProfile(P, root["profile"], sc);  // checked even when replaced
+  if (!ov.profile.empty()) {
+    sc.profile_name = ov.profile;
+    sc.profile = ProfileParams::named(ov.profile);
+  }
+  if (root["controller"]) {
+    parseController(P, root["controller"], sc, ov.preset);
+  } else {
+    parseController(P, YAML::Node(YAML::NodeType::Map), sc, ov.preset);
+  }
+  if (root["metrics"]) {
+    P.requireMap(root["metrics"], "metrics");
+    P.onlyKeys(root["metrics"], "metrics", tableKeys(MetricsParams::params(), nullptr));
+    P.applyTable(root["metrics"], "metrics", MetricsParams::params(), sc.metrics);
+  }
+  if (root["duration"]) sc.duration = P.getInRange(root["duration"], "duration", Range::positive());
+  if (root["seed"]) {
+    const long long s = P.getInt(root["seed"], "seed");
+    if (s < 0) P.fail(root["seed"], "seed", num(static_cast<double>(s)) + " must be >= 0");
+    sc.seed = static_cast<std::uint64_t>(s);
+  }
+  if (ov.has_seed) sc.seed = ov.seed;
+  if (root["substeps"]) {
+    const long long s = P.getInt(root["substeps"], "substeps");
+    if (s < 1 || s > 1000)
+      P.fail(root["substeps"], "substeps",
+             std::to_string(s) + " is out of range: allowed [1, 1000]");
+    sc.substeps = static_cast<int>(s);
+  }
+  if (root["world"]) requireEmptyReserved(P, root["world"], "world");
+  if (root["avoidance"]) requireEmptyReserved(P, root["avoidance"], "avoidance");
+  if (!ov.plant.empty()) {
+    if (ov.plant != "auto") Theta::named(ov.plant);  // validates the name
+    sc.plant_name = ov.plant;
+    sc.plant_theta_explicit = false;
+  }
+  sc.resolvePlant();
+  // Cross-checks of the assembled parameters (every value was range-checked on its own).
+  const ParamErrors errors = sc.controller.validate();
+  if (!errors.empty()) P.fail(root, "controller", joinMessages(errors));
+  return sc;
+}
+
+std::string stem(const std::string& path) {
+  std::string base = path.substr(path.find_last_of('/') + 1);
+  const auto dot = base.rfind('.');
+  return dot == std::string::npos ? base : base.substr(0, dot);
+}
+
+std::string dirOf(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+
+}  // namespace
+
+const std::vector<ScenarioKey>& scenarioKeys() {
+  static const std::vector<ScenarioKey> keys = buildKeys();
+  return keys;
+}
+
+std::string scenarioFormatMarkdown() {
+  std::ostringstream os;
+  os << "# Scenario file format\n\n"
+     << "Generated by `pioneer_tracking_run --format` from the loader's own key table "
+        "(`src/io/scenario_loader.cpp`); a test checks that this file is up to date. SI units "
+        "throughout. Unknown keys, wrong types and values out of range are errors: the runner "
+        "prints one line `FILE:LINE: KEY: PROBLEM` and exits with status 2.\n\n"
+     << "| key | type | default | allowed | unit | meaning |\n|---|---|---|---|---|---|\n";
+  for (const auto& k : scenarioKeys()) {
+    os << "| `" << k.path << "` | " << k.type << " | " << k.def << " | " << k.allowed << " | "
+       << k.unit << " | " << k.doc << " |\n";
+  }
+  os << "\nThe lab profile's values: position_noise " << num(ProfileParams::lab().position_noise)
+     << " m, heading_noise " << num(ProfileParams::lab().heading_noise) << " rad, velocity_noise "
+     << num(ProfileParams::lab().velocity_noise) << " m/s, angular_velocity_noise "
+     << num(ProfileParams::lab().angular_velocity_noise) << " rad/s, latency_samples "
+     << ProfileParams::lab().latency_samples << ", default plant "
+     << ProfileParams::lab().default_plant << ".\n";
+  return os.str();
+}
+
+Scenario parseScenario(const std::string& yaml, const std::string& source,
+                       const std::string& base_dir, const ScenarioOverrides& overrides) {
+  const Parser P(source, base_dir);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
+                        "YAML syntax: " + e.msg);
+  }
+  try {
+    return parseRoot(root, P, stem(source), overrides);
+  } catch (const ScenarioError&) {
+    throw;
+  } catch (const InvalidParameter& e) {
+    throw ScenarioError(source, 0, "", e.what());
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg);
+  }
+}
+
+Scenario parseScenario(const std::string& yaml, const std::string& source,
+                       const std::string& base_dir) {
+  return parseScenario(yaml, source, base_dir, ScenarioOverrides{});
+}
+
+Scenario loadScenario(const std::string& path, const ScenarioOverrides& overrides) {
+  std::ifstream f(path);
+  if (!f) throw ScenarioError(path, 0, "", "cannot open the scenario file");
+  std::stringstream buf;
+  buf << f.rdbuf();
+  return parseScenario(buf.str(), path, dirOf(path), overrides);
+}
+
+Scenario loadScenario(const std::string& path) { return loadScenario(path, ScenarioOverrides{}); }
+
+}  // namespace pioneer_tracking

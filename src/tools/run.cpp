@@ -1,0 +1,145 @@
+// pioneer_tracking_run: run a scenario headless, at full speed, without ROS.
+//
+//   pioneer_tracking_run SCENARIO.yaml [--profile ideal|lab] [--plant nominal|laser|loaded]
+//                        [--preset paper|default] [--seed N] [--out DIR] [--quiet]
+//   pioneer_tracking_run --format      (prints the scenario format reference, Markdown)
+//
+// Writes DIR/log.csv (one row per sample) and DIR/summary.json, and prints a one-line summary.
+// The same scenario, options and seed give byte-identical files. Exit status: 0 done, 2 bad
+// arguments or a malformed scenario (one line on stderr: FILE:LINE: KEY: PROBLEM), 1 when the
+// output cannot be written.
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "pioneer_tracking/core/closed_loop.hpp"
+#include "pioneer_tracking/io/run_output.hpp"
+#include "pioneer_tracking/io/scenario_loader.hpp"
+
+using namespace pioneer_tracking;
+
+namespace {
+
+const char* kUsage =
+    "usage: pioneer_tracking_run SCENARIO.yaml [--profile ideal|lab] "
+    "[--plant nominal|laser|loaded] [--preset paper|default] [--seed N] [--out DIR] [--quiet]\n"
+    "       pioneer_tracking_run --format\n";
+
+int bad(const std::string& problem) {
+  std::cerr << "pioneer_tracking_run: " << problem << "\n" << kUsage;
+  return 2;
+}
+
+bool makeDirs(const std::string& path) {
+  std::string partial;
+  for (size_t i = 0; i <= path.size(); ++i) {
+    if (i == path.size() || path[i] == '/') {
+      if (!partial.empty() && mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST) return false;
+    }
+    if (i < path.size()) partial += path[i];
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string file, out;
+  ScenarioOverrides ov;
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](const char* what) -> const char* {
+      if (i + 1 >= argc) return nullptr;
+      (void)what;
+      return argv[++i];
+    };
+    if (arg == "--format") {
+      std::cout << scenarioFormatMarkdown();
+      return 0;
+    } else if (arg == "-h" || arg == "--help") {
+      std::cout << kUsage;
+      return 0;
+    } else if (arg == "--profile" || arg == "--plant" || arg == "--preset" || arg == "--seed" ||
+               arg == "--out") {
+      const char* v = value(arg.c_str());
+      if (!v) return bad(arg + " needs a value");
+      const std::string s = v;
+      if (arg == "--profile") {
+        if (s != "ideal" && s != "lab")
+          return bad("--profile must be ideal or lab, not '" + s + "'");
+        ov.profile = s;
+      } else if (arg == "--plant") {
+        if (s != "nominal" && s != "laser" && s != "loaded") {
+          return bad("--plant must be nominal, laser or loaded, not '" + s + "'");
+        }
+        ov.plant = s;
+      } else if (arg == "--preset") {
+        if (s != "paper" && s != "default")
+          return bad("--preset must be paper or default, not '" + s + "'");
+        ov.preset = s;
+      } else if (arg == "--seed") {
+        char* end = nullptr;
+        errno = 0;
+        const unsigned long long n = std::strtoull(s.c_str(), &end, 10);
+        if (s.empty() || *end != '\0' || errno != 0 || s[0] == '-') {
+          return bad("--seed must be a non-negative integer, not '" + s + "'");
+        }
+        ov.has_seed = true;
+        ov.seed = n;
+      } else {
+        out = s;
+      }
+    } else if (arg == "--quiet") {
+      quiet = true;
+    } else if (!arg.empty() && arg[0] == '-') {
+      return bad("unknown option '" + arg + "'");
+    } else if (file.empty()) {
+      file = arg;
+    } else {
+      return bad("only one scenario file, got '" + file + "' and '" + arg + "'");
+    }
+  }
+  if (file.empty()) return bad("no scenario file given");
+
+  Scenario sc;
+  try {
+    sc = loadScenario(file, ov);
+  } catch (const ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  if (out.empty()) out = "results/run/" + sc.name;
+
+  ClosedLoopResult result;
+  try {
+    LinearAlgebraController controller(sc.controller);
+    result = runClosedLoop(*sc.trajectory, controller, sc.closedLoopConfig());
+  } catch (const InvalidParameter& e) {  // validated by the loader; kept as a last line of defence
+    std::cerr << file << ": " << e.what() << "\n";
+    return 2;
+  }
+
+  if (!makeDirs(out)) {
+    std::cerr << "pioneer_tracking_run: cannot create " << out << ": " << std::strerror(errno)
+              << "\n";
+    return 1;
+  }
+  std::ofstream csv(out + "/log.csv");
+  writeRunCsv(csv, result);
+  std::ofstream js(out + "/summary.json");
+  writeRunSummaryJson(js, sc, result);
+  csv.close();
+  js.close();
+  if (!csv || !js) {
+    std::cerr << "pioneer_tracking_run: could not write " << out << "/log.csv or summary.json\n";
+    return 1;
+  }
+  if (!quiet) std::cout << runSummaryLine(sc, result) << " -> " << out << "/\n";
+  return 0;
+}

@@ -1,0 +1,352 @@
+// The scenario format: every key is read, every rejection names file, line and key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "pioneer_tracking/io/scenario_loader.hpp"
+
+using namespace pioneer_tracking;
+
+namespace {
+
+std::string sourceDir() { return PT_SOURCE_DIR; }
+
+// The error message of parsing `yaml`, or "accepted".
+std::string error(const std::string& yaml, const ScenarioOverrides& ov = {}) {
+  try {
+    parseScenario(yaml, "s.yaml", ".", ov);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+const char* kMinimal = "trajectory: {type: circle}\n";
+
+}  // namespace
+
+TEST(ScenarioLoader, MinimalFileGetsExplicitDefaults) {
+  const Scenario s = parseScenario(kMinimal, "dir/minimal.yaml", ".");
+  EXPECT_EQ(s.name, "minimal");
+  EXPECT_EQ(s.trajectory_type, "circle");
+  EXPECT_EQ(s.profile_name, "ideal");
+  EXPECT_EQ(s.preset, "default");
+  EXPECT_EQ(s.plant_name, "auto");
+  EXPECT_EQ(s.plant_theta.theta1, Theta::nominal().theta1);  // ideal -> nominal
+  EXPECT_FALSE(s.controller.allow_reverse);
+  EXPECT_EQ(s.controller.k_x, 0.9);
+  EXPECT_EQ(s.substeps, 10);
+  EXPECT_EQ(s.seed, 0u);
+  EXPECT_LT(s.duration, 0.0);
+  EXPECT_NEAR(s.trajectory->duration(), 2 * M_PI / (38.2 * M_PI / 180.0), 1e-9);  // one lap
+}
+
+TEST(ScenarioLoader, EveryKeyIsRead) {
+  const std::string yaml = R"(
+name: all
+description: every key
+duration: 12.5
+seed: 77
+substeps: 4
+trajectory: {type: circle, center: [1.0, -2.0], radius: 0.7, angular_rate: -0.5, phase: 0.3,
+             duration: 20.0}
+robot:
+  theta: {theta1: 0.3, theta2: 0.31, theta3: -0.01, theta4: 0.98, theta5: 0.02, theta6: 1.05}
+  a: 0.15
+  u_max: 0.5
+  omega_max: 0.9
+  initial: {x: 0.1, y: 0.2, psi: 0.3, u: 0.04, omega: 0.05}
+profile: {name: lab, position_noise: 0.003, heading_noise: 0.001, velocity_noise: 0.02,
+          angular_velocity_noise: 0.03, latency_samples: 2}
+controller: {preset: paper, theta: loaded, period: 0.05, k_x: 0.8, k_y: 0.7, k_psi: 0.2,
+             k_u: 0.95, k_omega: 0.9, allow_reverse: false, kinematic_only: true}
+metrics: {reach_threshold: 0.03, settle_step: 0.0002}
+world: {}
+avoidance: {}
+)";
+  const Scenario s = parseScenario(yaml, "all.yaml", ".");
+  EXPECT_EQ(s.name, "all");
+  EXPECT_EQ(s.description, "every key");
+  EXPECT_EQ(s.duration, 12.5);
+  EXPECT_EQ(s.seed, 77u);
+  EXPECT_EQ(s.substeps, 4);
+  EXPECT_NEAR(
+      (s.trajectory->position(0.0) - Vec2(1.0 + 0.7 * std::cos(0.3), -2.0 + 0.7 * std::sin(0.3)))
+          .norm(),
+      0.0, 1e-12);
+  EXPECT_EQ(s.trajectory->duration(), 20.0);
+  EXPECT_TRUE(s.plant_theta_explicit);
+  EXPECT_EQ(s.plant_theta.theta1, 0.3);
+  EXPECT_EQ(s.plant_theta.theta6, 1.05);
+  EXPECT_EQ(s.controller.model.a, 0.15);
+  EXPECT_EQ(s.controller.u_max, 0.5);
+  EXPECT_EQ(s.controller.omega_max, 0.9);
+  EXPECT_EQ(s.initial.x, 0.1);
+  EXPECT_EQ(s.initial.omega, 0.05);
+  EXPECT_EQ(s.profile_name, "lab");
+  EXPECT_EQ(s.profile.position_noise, 0.003);
+  EXPECT_EQ(s.profile.heading_noise, 0.001);
+  EXPECT_EQ(s.profile.velocity_noise, 0.02);
+  EXPECT_EQ(s.profile.angular_velocity_noise, 0.03);
+  EXPECT_EQ(s.profile.latency_samples, 2);
+  EXPECT_EQ(s.preset, "paper");
+  EXPECT_EQ(s.controller_theta_name, "loaded");
+  EXPECT_EQ(s.controller.model.theta.theta1, Theta::loaded().theta1);
+  EXPECT_EQ(s.controller.period, 0.05);
+  EXPECT_EQ(s.controller.k_x, 0.8);
+  EXPECT_EQ(s.controller.k_y, 0.7);
+  EXPECT_EQ(s.controller.k_psi, 0.2);
+  EXPECT_EQ(s.controller.k_u, 0.95);
+  EXPECT_EQ(s.controller.k_omega, 0.9);
+  EXPECT_FALSE(s.controller.allow_reverse);  // explicit key beats the paper preset's true
+  EXPECT_TRUE(s.controller.kinematic_only);
+  EXPECT_EQ(s.metrics.reach_threshold, 0.03);
+  EXPECT_EQ(s.metrics.settle_step, 0.0002);
+  // The closed-loop configuration carries all of it.
+  const ClosedLoopConfig c = s.closedLoopConfig();
+  EXPECT_EQ(c.plant.a, 0.15);
+  EXPECT_EQ(c.plant.theta.theta2, 0.31);
+  EXPECT_EQ(c.substeps, 4);
+  EXPECT_EQ(c.seed, 77u);
+  EXPECT_EQ(c.profile.latency_samples, 2);
+}
+
+TEST(ScenarioLoader, EveryTrajectoryType) {
+  EXPECT_EQ(parseScenario("trajectory: {type: eight, radius: 1.0}", "e.yaml", ".").trajectory_type,
+            "eight");
+  const Scenario l = parseScenario(
+      "trajectory: {type: line, start: [0, 0], end: [3, 4], speed: 0.5}", "l.yaml", ".");
+  EXPECT_NEAR(l.trajectory->duration(), 10.0, 1e-12);
+  const Scenario p = parseScenario(
+      "trajectory: {type: polyline, waypoints: [[0, 0], [1, 0], [1, 1]], speed: 0.25}", "p.yaml",
+      ".");
+  EXPECT_NEAR(p.trajectory->duration(), 8.0, 1e-12);
+  const std::string dir = ::testing::TempDir();
+  {
+    std::ofstream f(dir + "/points.csv");
+    f << "t,x,y\n0,0,0\n1,1,0\n2,1,1\n";
+  }
+  const Scenario c = parseScenario("trajectory: {type: csv, file: points.csv}", "c.yaml", dir);
+  EXPECT_NEAR(c.trajectory->duration(), 2.0, 1e-12);
+}
+
+TEST(ScenarioLoader, PaperScenarioFilesLoad) {
+  for (const char* name : {"circle", "eight"}) {
+    const Scenario s = loadScenario(sourceDir() + "/config/scenarios/" + name + ".yaml");
+    EXPECT_EQ(s.name, name);
+    EXPECT_EQ(s.preset, "paper");
+    EXPECT_TRUE(s.controller.allow_reverse);
+    EXPECT_EQ(s.controller.u_max, 0.6);
+    EXPECT_NEAR(s.controller.omega_max, M_PI / 3.0, 1e-15);
+  }
+  const Scenario c = loadScenario(sourceDir() + "/config/scenarios/circle.yaml");
+  EXPECT_NEAR(c.trajectory->sample(1.0).v.norm(), 0.4, 1e-3);  // u_ref = 0.4 m/s
+  EXPECT_EQ(c.initial.x, 0.0);
+  const Scenario e = loadScenario(sourceDir() + "/config/scenarios/eight.yaml");
+  EXPECT_EQ(e.initial.x, 0.5);
+}
+
+TEST(ScenarioLoader, RejectsUnknownKeysEverywhere) {
+  EXPECT_EQ(error("trajectory: {type: circle}\nspeed: 1\n"),
+            "s.yaml:2: speed: unknown key (known: avoidance, controller, description, duration, "
+            "metrics, name, profile, robot, seed, substeps, trajectory, world)");
+  EXPECT_NE(error("trajectory: {type: circle, speed: 1}")
+                .find("s.yaml:1: trajectory.speed: unknown key for a circle"),
+            std::string::npos);
+  EXPECT_NE(error("trajectory: {type: eight, phase: 1}")
+                .find("trajectory.phase: unknown key for an eight"),
+            std::string::npos);
+  EXPECT_NE(error("trajectory: {type: line, radius: 1}")
+                .find("trajectory.radius: unknown key for a line"),
+            std::string::npos);
+  EXPECT_NE(error("trajectory: {type: polyline, waypoints: [[0,0],[1,0]], end: [1, 1]}")
+                .find("trajectory.end: unknown key for a polyline"),
+            std::string::npos);
+  EXPECT_NE(error("trajectory: {type: csv, file: x.csv, speed: 1}")
+                .find("trajectory.speed: unknown key for a csv"),
+            std::string::npos);
+  EXPECT_NE(
+      error(std::string(kMinimal) + "robot: {mass: 20}").find("s.yaml:2: robot.mass: unknown key"),
+      std::string::npos);
+  EXPECT_NE(error(std::string(kMinimal) + "robot: {initial: {z: 1}}")
+                .find("robot.initial.z: unknown key"),
+            std::string::npos);
+  EXPECT_NE(error(std::string(kMinimal) + "profile: {noise: 1}").find("profile.noise: unknown key"),
+            std::string::npos);
+  EXPECT_NE(
+      error(std::string(kMinimal) + "controller: {k_z: 1}").find("controller.k_z: unknown key"),
+      std::string::npos);
+  // The controller's limits and geometry live in `robot`: one place for each value.
+  EXPECT_NE(
+      error(std::string(kMinimal) + "controller: {u_max: 1}").find("controller.u_max: unknown key"),
+      std::string::npos);
+  EXPECT_NE(error(std::string(kMinimal) + "metrics: {threshold: 1}")
+                .find("metrics.threshold: unknown key"),
+            std::string::npos);
+  EXPECT_NE(error(std::string(kMinimal) + "robot: {theta: {theta1: 1, theta2: 1, theta3: 0, "
+                                          "theta4: 1, theta5: 0, theta6: 1, theta7: 1}}")
+                .find("robot.theta.theta7: unknown key"),
+            std::string::npos);
+}
+
+TEST(ScenarioLoader, ReservedSectionsMustBeEmpty) {
+  EXPECT_NE(error(std::string(kMinimal) + "world:\n  obstacles: []\n")
+                .find("s.yaml:3: world.obstacles: the 'world' section is reserved"),
+            std::string::npos);
+  EXPECT_NE(error(std::string(kMinimal) + "avoidance: {c_f: 1}")
+                .find("avoidance.c_f: the 'avoidance' section is reserved"),
+            std::string::npos);
+  EXPECT_NE(error(std::string(kMinimal) + "world: [1]").find("world: must be a map"),
+            std::string::npos);
+  EXPECT_EQ(error(std::string(kMinimal) + "world:\navoidance: {}\n"), "accepted");
+}
+
+TEST(ScenarioLoader, RejectsWrongTypes) {
+  EXPECT_EQ(error(std::string(kMinimal) + "controller: {k_x: abc}"),
+            "s.yaml:2: controller.k_x: 'abc' is not a number");
+  EXPECT_EQ(error(std::string(kMinimal) + "controller: {k_x: [1]}"),
+            "s.yaml:2: controller.k_x: must be a number");
+  EXPECT_EQ(error(std::string(kMinimal) + "controller: {allow_reverse: 3}"),
+            "s.yaml:2: controller.allow_reverse: '3' is not true or false");
+  EXPECT_EQ(error(std::string(kMinimal) + "profile: {latency_samples: 1.5}"),
+            "s.yaml:2: profile.latency_samples: '1.5' is not an integer");
+  EXPECT_EQ(error(std::string(kMinimal) + "robot: {initial: {x: .nan}}"),
+            "s.yaml:2: robot.initial.x: '.nan' is not finite");
+  EXPECT_EQ(error(std::string(kMinimal) + "robot: {initial: 3}"),
+            "s.yaml:2: robot.initial: must be a map");
+  EXPECT_EQ(error("trajectory: {type: circle, center: [1]}"),
+            "s.yaml:1: trajectory.center: must be a list [x, y]");
+  EXPECT_EQ(error("trajectory: {type: circle, center: [1, x]}"),
+            "s.yaml:1: trajectory.center[1]: 'x' is not a number");
+  EXPECT_EQ(error(std::string(kMinimal) + "seed: -1"), "s.yaml:2: seed: -1 must be >= 0");
+  EXPECT_EQ(error(std::string(kMinimal) + "substeps: 0"),
+            "s.yaml:2: substeps: 0 is out of range: allowed [1, 1000]");
+  EXPECT_EQ(error("trajectory: 5"), "s.yaml:1: trajectory: must be a map");
+  EXPECT_EQ(error("- 1\n- 2\n"), "s.yaml:1: a scenario file must be a YAML map of sections");
+}
+
+TEST(ScenarioLoader, RejectsValuesOutOfRange) {
+  EXPECT_EQ(error(std::string(kMinimal) + "controller: {k_x: 1.5}"),
+            "s.yaml:2: controller.k_x: 1.5 is out of range: allowed (0, 1)");
+  EXPECT_EQ(error(std::string(kMinimal) + "controller: {period: 0}"),
+            "s.yaml:2: controller.period: 0 is out of range: allowed (0, 1]");
+  EXPECT_EQ(error(std::string(kMinimal) + "robot: {u_max: 3}"),
+            "s.yaml:2: robot.u_max: 3 is out of range: allowed (0, 2.2]");
+  EXPECT_EQ(error(std::string(kMinimal) + "robot: {a: -0.2}"),
+            "s.yaml:2: robot.a: -0.2 is out of range: allowed (0, 1]");
+  EXPECT_EQ(error(std::string(kMinimal) + "profile: {position_noise: -1}"),
+            "s.yaml:2: profile.position_noise: -1 is out of range: allowed [0, 1]");
+  EXPECT_EQ(error(std::string(kMinimal) + "metrics: {reach_threshold: 0}"),
+            "s.yaml:2: metrics.reach_threshold: 0 is out of range: allowed (0, 10]");
+  EXPECT_EQ(
+      error(std::string(kMinimal) +
+            "robot: {theta: {theta1: -1, theta2: 1, theta3: 0, theta4: 1, theta5: 0, theta6: 1}}"),
+      "s.yaml:2: robot.theta.theta1: -1 is out of range: allowed (0, +inf)");
+  EXPECT_EQ(error("trajectory: {type: circle, radius: 0}"),
+            "s.yaml:1: trajectory.radius: 0 is out of range: allowed (0, +inf)");
+  EXPECT_EQ(error("trajectory: {type: circle, angular_rate: 0}"),
+            "s.yaml:1: trajectory.angular_rate: must not be 0");
+  EXPECT_EQ(error("trajectory: {type: line, start: [1, 1], end: [1, 1]}"),
+            "s.yaml:1: trajectory.end: must differ from trajectory.start");
+  EXPECT_EQ(error("trajectory: {type: polyline, waypoints: [[0, 0], [0, 0]]}"),
+            "s.yaml:1: trajectory.waypoints[1]: repeats the previous point");
+  EXPECT_EQ(error(std::string(kMinimal) + "duration: -3"),
+            "s.yaml:2: duration: -3 is out of range: allowed (0, +inf)");
+}
+
+TEST(ScenarioLoader, RejectsUnknownChoicesAndMissingKeys) {
+  EXPECT_EQ(error("trajectory: {type: spiral}"),
+            "s.yaml:1: trajectory.type: 'spiral' is not one of circle, eight, line, polyline, csv");
+  EXPECT_EQ(error(std::string(kMinimal) + "profile: {name: field}"),
+            "s.yaml:2: profile.name: 'field' is not one of ideal, lab");
+  EXPECT_EQ(error(std::string(kMinimal) + "controller: {preset: fast}"),
+            "s.yaml:2: controller.preset: 'fast' is not one of paper, default");
+  EXPECT_EQ(error(std::string(kMinimal) + "robot: {theta: heavy}"),
+            "s.yaml:2: robot.theta: 'heavy' is not one of nominal, laser, loaded");
+  EXPECT_EQ(error(std::string(kMinimal) + "controller: {theta: heavy}"),
+            "s.yaml:2: controller.theta: 'heavy' is not one of nominal, laser, loaded");
+  EXPECT_EQ(error("name: x\n"), "s.yaml:1: trajectory: missing (every scenario needs one)");
+  EXPECT_EQ(error("trajectory: {radius: 1}"),
+            "s.yaml:1: trajectory.type: missing (circle, eight, line, polyline, csv)");
+  EXPECT_EQ(error("trajectory: {type: polyline}"),
+            "s.yaml:1: trajectory.waypoints: missing (a list of [x, y])");
+  EXPECT_EQ(error("trajectory: {type: csv}"),
+            "s.yaml:1: trajectory.file: missing (a CSV file t, x, y)");
+  EXPECT_EQ(error(std::string(kMinimal) + "robot: {theta: {theta1: 1}}"),
+            "s.yaml:2: robot.theta.theta2: missing (give all six of theta1..theta6)");
+  EXPECT_EQ(error("trajectory: {type: csv, file: /nonexistent/t.csv}"),
+            "s.yaml:1: trajectory.file: /nonexistent/t.csv: cannot open trajectory file");
+}
+
+TEST(ScenarioLoader, SyntaxErrorsAndMissingFiles) {
+  const std::string e = error("trajectory: {type: circle\nrobot: [");
+  EXPECT_EQ(e.rfind("s.yaml:", 0), 0u) << e;
+  EXPECT_NE(e.find("YAML syntax"), std::string::npos) << e;
+  try {
+    loadScenario("/nonexistent/s.yaml");
+    FAIL();
+  } catch (const ScenarioError& ex) {
+    EXPECT_EQ(std::string(ex.what()), "/nonexistent/s.yaml: cannot open the scenario file");
+  }
+}
+
+TEST(ScenarioLoader, OverridesApplyAtTheirStage) {
+  const std::string yaml =
+      std::string(kMinimal) +
+      "profile: {name: lab, latency_samples: 3}\n"
+      "controller: {preset: default, k_x: 0.8}\nrobot: {theta: loaded}\nseed: 5\n";
+  ScenarioOverrides ov;
+  ov.profile = "ideal";
+  ov.preset = "paper";
+  ov.plant = "laser";
+  ov.has_seed = true;
+  ov.seed = 9;
+  const Scenario s = parseScenario(yaml, "o.yaml", ".", ov);
+  EXPECT_EQ(s.profile_name, "ideal");
+  EXPECT_TRUE(s.profile.isIdeal());  // the file's latency override is dropped with its profile
+  EXPECT_EQ(s.preset, "paper");
+  EXPECT_TRUE(s.controller.allow_reverse);  // from the paper preset
+  EXPECT_EQ(s.controller.k_x, 0.8);         // the file's explicit key still applies
+  EXPECT_EQ(s.plant_name, "laser");
+  EXPECT_EQ(s.plant_theta.theta1, Theta::laser().theta1);
+  EXPECT_EQ(s.seed, 9u);
+  // Without overrides the file's values hold; lab's default plant is laser.
+  const Scenario f = parseScenario(std::string(kMinimal) + "profile: {name: lab}", "f.yaml", ".");
+  EXPECT_EQ(f.plant_theta.theta1, Theta::laser().theta1);
+  EXPECT_EQ(f.profile.latency_samples, 1);
+  // A file's bad profile is still reported when --profile replaces it.
+  ov = ScenarioOverrides{};
+  ov.profile = "lab";
+  EXPECT_NE(error(std::string(kMinimal) + "profile: {name: foo}", ov).find("profile.name"),
+            std::string::npos);
+}
+
+TEST(ScenarioFormat, EveryKeyDocumentedAndDocUpToDate) {
+  std::set<std::string> paths;
+  for (const auto& k : scenarioKeys()) {
+    EXPECT_TRUE(paths.insert(k.path).second) << "duplicate " << k.path;
+    EXPECT_FALSE(k.doc.empty()) << k.path;
+    EXPECT_FALSE(k.def.empty()) << k.path;
+  }
+  // Every parameter of the core tables that the format exposes is documented.
+  for (const auto& p : ControllerParams::params()) {
+    if (p.name == "u_max" || p.name == "omega_max") {
+      EXPECT_TRUE(paths.count("robot." + p.name)) << p.name;
+    } else if (p.name == "model/a") {
+      EXPECT_TRUE(paths.count("robot.a"));
+    } else if (p.name.rfind("model/", 0) != 0) {
+      EXPECT_TRUE(paths.count("controller." + p.name)) << p.name;
+    }
+  }
+  for (const auto& p : ProfileParams::params()) EXPECT_TRUE(paths.count("profile." + p.name));
+  for (const auto& p : MetricsParams::params()) EXPECT_TRUE(paths.count("metrics." + p.name));
+  // docs/scenario_format.md is generated from this table (pioneer_tracking_run --format).
+  std::ifstream f(sourceDir() + "/docs/scenario_format.md");
+  ASSERT_TRUE(f) << "docs/scenario_format.md is missing";
+  std::stringstream buf;
+  buf << f.rdbuf();
+  EXPECT_EQ(buf.str(), scenarioFormatMarkdown())
+      << "regenerate: pioneer_tracking_run --format > docs/scenario_format.md";
+}
