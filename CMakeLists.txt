@@ -60,10 +60,16 @@ add_executable(${PROJECT_NAME}_run src/tools/run.cpp)
 target_link_libraries(${PROJECT_NAME}_run ${PROJECT_NAME}_io)
 strict_warnings(${PROJECT_NAME}_run)
 
-# A small example of the core: one closed loop (circle or eight) written to CSV + JSON.
-add_executable(${PROJECT_NAME}_example src/tools/example.cpp)
-target_link_libraries(${PROJECT_NAME}_example ${PROJECT_NAME}_core)
-strict_warnings(${PROJECT_NAME}_example)
+
+# Benchmarks (Google Benchmark, Debian's libbenchmark-dev): speed figures, not tests. Built when
+# the library is present; run with scripts/bench.sh.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(${PROJECT_NAME}_bench bench/bench_core.cpp)
+  target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core benchmark::benchmark)
+  strict_warnings(${PROJECT_NAME}_bench)
+  install(TARGETS ${PROJECT_NAME}_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
 
 ###########################################################################
 # Install: the core library and headers are exported so that another package can link the
@@ -73,7 +79,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_io
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS ${PROJECT_NAME}_example ${PROJECT_NAME}_run
+install(TARGETS ${PROJECT_NAME}_run
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
@@ -108,6 +114,12 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "${_check} ${_results}/check-core_ros_free.xml checks core_is_ros_free -- ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_core_ros_free.py --self-test --cxx ${CMAKE_CXX_COMPILER} --eigen ${EIGEN3_INCLUDE_DIR} --root ${PROJECT_SOURCE_DIR}")
   catkin_run_tests_target(check catkin_lint check-catkin_lint.xml
     COMMAND "${_check} ${_results}/check-catkin_lint.xml checks catkin_lint_clean -- catkin_lint -W2 --strict ${CMAKE_SOURCE_DIR}/${PROJECT_NAME}")
+  if(TARGET ${PROJECT_NAME}_bench)
+    # Smoke run of the benchmarks: the harness works (speed is reported by scripts/bench.sh).
+    catkin_run_tests_target(check bench_smoke check-bench_smoke.xml
+      COMMAND "${_check} ${_results}/check-bench_smoke.xml checks bench_smoke -- $<TARGET_FILE:${PROJECT_NAME}_bench> --benchmark_min_time=0.001"
+      DEPENDENCIES ${PROJECT_NAME}_bench)
+  endif()
   catkin_run_tests_target(check clang_format check-clang_format.xml
     COMMAND "${_check} ${_results}/check-clang_format.xml checks clang_format_clean -- bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check")
 endif()

@@ -2,9 +2,9 @@
 # The demo command: install what is missing, build, run the main job headless, and leave its
 # results in a folder it names (default results/demo; override with the first argument).
 #
-# Until the scenario runner exists, the main job is the core's example program: the paper's
-# eight (Fig. 4) and circle (Fig. 3) with the paper preset against the loaded and nominal plants,
-# and the kinematic-only baseline beside them.
+# The main job: the paper's eight (Fig. 4) through the headless scenario runner, under the lab
+# realism profile with the laser-identified plant — with the paper preset and with the project's
+# default — and the circle (Fig. 3) beside it. Each run leaves log.csv and summary.json.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source "$here/env.sh"
@@ -12,16 +12,16 @@ out=$(realpath -m "${1:-$PT_ROOT/results/demo}")
 
 bash "$here/install-deps.sh"
 bash "$here/build.sh"
-pt_source "$PT_WS/devel/setup.bash"
-bin="$PT_WS/devel/lib/pioneer_tracking/pioneer_tracking_example"
+run="$PT_WS/devel/lib/pioneer_tracking/pioneer_tracking_run"
+scenarios="$PT_ROOT/config/scenarios"
 
 mkdir -p "$out"
-echo "== running the paper's trajectories headless -> $out"
-for tr in eight circle; do
-  for plant in nominal loaded; do
-    "$bin" --trajectory "$tr" --plant "$plant" --out "$out/$tr-$plant"
-    "$bin" --trajectory "$tr" --plant "$plant" --kinematic --out "$out/$tr-$plant-kinematic"
-  done
+echo "== pioneer_tracking demo: headless runs -> $out"
+for preset in paper default; do
+  "$run" "$scenarios/eight.yaml" --profile lab --plant laser --preset "$preset" --seed 1 \
+    --out "$out/eight-lab-laser-$preset"
 done
+"$run" "$scenarios/circle.yaml" --profile lab --plant laser --seed 1 --out "$out/circle-lab-laser-paper"
 echo
-echo "Results: $out (one folder per run: log.csv, summary.json)"
+echo "Results: $out"
+echo "  main job: $out/eight-lab-laser-paper/{log.csv,summary.json}"

@@ -10,6 +10,8 @@ const ParamTable<MetricsParams>& MetricsParams::params() {
                 "m", "error below which the robot can count as having reached the path (Remark 5)"),
       makeParam("settle_step", &MetricsParams::settle_step, Range::closed(0.0, 1.0), "m",
                 "the approach is over when the error drops by less than this per sample"),
+      makeParam("reach_hold", &MetricsParams::reach_hold, Range::closed(0.0, 60.0), "s",
+                "the error must stay below reach_threshold this long to count as reached"),
   };
   return table;
 }
@@ -38,6 +40,7 @@ void TrackingMetrics::add(double t, const Vec2& reference, const Vec2& actual, b
   s_.duration = t - first_t_;
 
   if (excluded) {
+    candidate_.clear();  // the force field acts: no judgement of the tracking
     s_.excluded_time += dt;
     if (!in_excluded_) {
       s_.excluded.push_back({t, t});
@@ -48,14 +51,24 @@ void TrackingMetrics::add(double t, const Vec2& reference, const Vec2& actual, b
     in_excluded_ = false;
     if (s_.reached) {
       count(t, e, dt);
-    } else if (have_prev_ && !prev_excluded_ && prev_e_ < params_.reach_threshold &&
-               e >= prev_e_ - params_.settle_step) {
-      // The previous sample was below the threshold and the error has stopped decreasing: the
-      // approach ended there. Count it and this one.
-      s_.reached = true;
-      s_.reach_time = prev_t_;
-      count(prev_t_, prev_e_, prev_dt_);
-      count(t, e, dt);
+    } else if (e >= params_.reach_threshold) {
+      candidate_.clear();  // left the threshold: the candidate did not hold
+    } else {
+      if (candidate_.empty() && have_prev_ && !prev_excluded_ &&
+          prev_e_ < params_.reach_threshold && e >= prev_e_ - params_.settle_step) {
+        // The previous sample was below the threshold and the error stopped decreasing there.
+        candidate_.push_back({prev_t_, prev_e_, prev_dt_});
+      }
+      if (!candidate_.empty()) {
+        candidate_.push_back({t, e, dt});
+        if (t - candidate_.front().t >= params_.reach_hold - 1e-9) {
+          s_.reached = true;
+          s_.reach_time = candidate_.front().t;
+          for (const Pending& p : candidate_) count(p.t, p.e, p.dt);
+          candidate_.clear();
+          candidate_.shrink_to_fit();
+        }
+      }
     }
   }
   prev_e_ = e;

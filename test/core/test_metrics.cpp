@@ -38,11 +38,46 @@ TEST(TrackingMetrics, ApproachExcludedOvershootCounted) {
   EXPECT_TRUE(approach.summary().reached);
   EXPECT_LT(approach.summary().max_error, 0.0115);
 
+  // Reached (held below the threshold for 1 s), then an overshoot to 0.2 m: counted.
   TrackingMetrics overshoot;
-  const double err[] = {0.3, 0.1, 0.01, 0.05, 0.2, 0.1, 0.02};
-  for (int k = 0; k < 7; ++k) overshoot.add(k, Vec2(0.0, err[k]), Vec2(0.0, 0.0));
-  EXPECT_DOUBLE_EQ(overshoot.summary().reach_time, 2.0);
+  for (int k = 0; k < 60; ++k) {
+    const double t = 0.1 * k;
+    const double e = t < 1.0 ? 0.3 - 0.25 * t : (t < 2.5 ? 0.01 : (t < 3.0 ? 0.2 : 0.01));
+    overshoot.add(t, Vec2(0.0, e), Vec2(0.0, 0.0));
+  }
+  EXPECT_TRUE(overshoot.summary().reached);
+  EXPECT_NEAR(overshoot.summary().reach_time, 1.0, 1e-9);
   EXPECT_DOUBLE_EQ(overshoot.summary().max_error, 0.2);
+}
+
+// Sweeping through the reference (below the threshold for less than reach_hold) is not reaching
+// it: the reach instant comes when the robot really settles.
+TEST(TrackingMetrics, SweepThroughIsNotReaching) {
+  MetricsParams p;
+  p.reach_hold = 1.0;
+  TrackingMetrics m(p);
+  for (int k = 0; k < 100; ++k) {
+    const double t = 0.1 * k;
+    double e;
+    if (t < 2.0) {
+      e = 0.3 - 0.14 * t;  // approaching: 0.3 -> 0.02
+    } else if (t < 2.5) {
+      e = 0.02;  // 0.5 s under the threshold ...
+    } else if (t < 4.0) {
+      e = 0.07;  // ... then out again (0.07 m)
+    } else {
+      e = 0.012;  // settled
+    }
+    m.add(t, Vec2(0.0, e), Vec2(0.0, 0.0));
+  }
+  const TrackingSummary s = m.summary();
+  ASSERT_TRUE(s.reached);
+  EXPECT_NEAR(s.reach_time, 4.0, 1e-9);
+  EXPECT_DOUBLE_EQ(s.max_error, 0.012);
+  // Never held long enough: never reached.
+  TrackingMetrics brief(p);
+  for (int k = 0; k < 8; ++k) brief.add(0.1 * k, Vec2(0.0, 0.01), Vec2(0.0, 0.0));
+  EXPECT_FALSE(brief.summary().reached);
 }
 
 TEST(TrackingMetrics, NeverReached) {
@@ -86,4 +121,5 @@ TEST(TrackingMetrics, RejectsNonFiniteAndBackwardTime) {
   EXPECT_EQ(m.summary().samples, 2u);
   EXPECT_THROW(TrackingMetrics(MetricsParams{0.0, 1e-4}), InvalidParameter);
   EXPECT_THROW(TrackingMetrics(MetricsParams{0.05, -1.0}), InvalidParameter);
+  EXPECT_THROW(TrackingMetrics(MetricsParams{0.05, 1e-4, -1.0}), InvalidParameter);
 }

@@ -5,14 +5,19 @@
 // pre-defined path" (Remark 5), and only while the force field is not acting (Remark 6): samples
 // flagged `excluded` are left out, and the excluded intervals are recorded.
 //
-// "Reached" is the project's reading of Remark 5: the error has come below `reach_threshold`
-// AND the approach is over, i.e. the error has stopped decreasing (the next sample is not lower by
-// more than `settle_step`). The reach instant is that sample. Why not simply "first below the
-// threshold": a robot converging from afar crosses the threshold while still approaching, so the
-// maximum after that instant is the threshold itself (≈ 47 mm for the paper's circle with a
-// 50 mm threshold) and says nothing about tracking; the paper's figures of merit (20 mm circle,
-// 60 mm eight) are clearly taken after the approach. A robot that reaches the path and then
-// leaves it again (an overshoot) is counted: its later error is part of the maximum.
+// "Reached" is the project's reading of Remark 5, which the paper does not define. The path is
+// reached at the first sample k such that
+//   (a) the approach is over: the error has stopped decreasing at k (e(k+1) > e(k) − settle_step),
+//   (b) it is on the path: the error stays below `reach_threshold` from k for `reach_hold` s.
+// Why not simply "first below the threshold": a robot converging from afar crosses the threshold
+// while still approaching, so the maximum after that instant is the threshold itself (≈ 47 mm on
+// the paper's circle with 50 mm) and says nothing about tracking; and a robot sweeping through
+// the reference at its turn-rate limit (the loaded plant on the circle: 19 mm, then 70 mm)
+// has not reached it. A robot that did reach the path (held it for reach_hold) and leaves it
+// again is counted: its later error is part of the maximum.
+//
+// Online with bounded memory: only the samples of the current reach candidate (at most
+// reach_hold / period of them) are buffered until the hold is confirmed or broken.
 #pragma once
 
 #include <cstddef>
@@ -27,6 +32,7 @@ struct MetricsParams {
   double reach_threshold = 0.05;  ///< [m] the error must be below this to count as reached
   double settle_step = 1e-4;      ///< [m] approach over when the error drops less than this
                                   ///< from one sample to the next
+  double reach_hold = 1.0;        ///< [s] the error must stay below reach_threshold this long
 
   static const ParamTable<MetricsParams>& params();
   ParamErrors validate() const;
@@ -41,8 +47,8 @@ struct Interval {
 struct TrackingSummary {
   std::size_t samples = 0;         ///< samples added
   std::size_t counted = 0;         ///< samples in max/RMS/integral (after reach, not excluded)
-  bool reached = false;            ///< the error ever fell below reach_threshold
-  double reach_time = 0.0;         ///< [s] first such sample (meaningful when reached)
+  bool reached = false;            ///< the robot reached the path (see the file comment)
+  double reach_time = 0.0;         ///< [s] when it did (meaningful when reached)
   double max_error = 0.0;          ///< [m] after reaching, outside excluded samples
   double max_error_time = 0.0;     ///< [s] when max_error occurred
   double rms_error = 0.0;          ///< [m] root mean square over the counted samples
@@ -54,7 +60,8 @@ struct TrackingSummary {
   double duration = 0.0;           ///< [s] time of the last sample minus the first
 };
 
-/// Accumulates the metrics sample by sample (O(1) per sample except the interval list).
+/// Accumulates the metrics sample by sample (O(1) per sample except the interval list and the
+/// bounded reach candidate).
 class TrackingMetrics {
  public:
   /// Throws InvalidParameter when `params` does not validate.
@@ -72,6 +79,11 @@ class TrackingMetrics {
   TrackingSummary s_;
   double sum_sq_ = 0.0;
   void count(double t, double e, double dt);
+
+  struct Pending {
+    double t, e, dt;
+  };
+  std::vector<Pending> candidate_;  ///< samples since the reach candidate (empty: none)
 
   bool have_prev_ = false;
   double prev_t_ = 0.0;

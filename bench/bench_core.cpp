@@ -1,0 +1,89 @@
+// Google Benchmark of the core's hot paths: one controller step (the number the README reports),
+// one plant step, and a whole headless run of the paper's circle.
+//
+//   bash scripts/bench.sh          (builds, runs with repetitions, prints the medians)
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "pioneer_tracking/core/closed_loop.hpp"
+
+using namespace pioneer_tracking;
+
+namespace {
+
+// A ring of realistic inputs, so the step is not computed on one constant state.
+struct Inputs {
+  std::vector<State> states;
+  std::vector<ReferencePair> refs;
+  Inputs() {
+    const TrajectoryPtr eight = makeEight(EightSpec{});
+    for (int k = 0; k < 256; ++k) {
+      const double t = 0.1 * k;
+      const Vec2 p = eight->position(t);
+      states.push_back(State{p.x() + 0.01 * ((k % 7) - 3), p.y() - 0.01 * ((k % 5) - 2), 0.02 * k,
+                             0.3, 0.1 * ((k % 9) - 4)});
+      refs.push_back(ReferencePair{eight->position(t), eight->position(t + 0.1)});
+    }
+  }
+};
+
+void BM_ControllerStep(benchmark::State& st) {
+  const Inputs in;
+  ControllerParams p = ControllerParams::paperPreset();
+  p.kinematic_only = st.range(0) != 0;
+  LinearAlgebraController c(p);
+  size_t i = 0;
+  for (auto _ : st) {
+    const ControllerOutput out = c.step(in.states[i], in.refs[i]);
+    benchmark::DoNotOptimize(out);
+    i = (i + 1) & 255;
+  }
+}
+BENCHMARK(BM_ControllerStep)->Arg(0)->Arg(1)->ArgName("kinematic_only");
+
+// The controller step including the two trajectory evaluations (x_ref(k), x_ref(k+1)).
+void BM_ControllerStepWithTrajectory(benchmark::State& st) {
+  const Inputs in;
+  const TrajectoryPtr eight = makeEight(EightSpec{});
+  LinearAlgebraController c(ControllerParams::paperPreset());
+  size_t i = 0;
+  for (auto _ : st) {
+    const ControllerOutput out = c.step(in.states[i], *eight, 0.1 * static_cast<double>(i));
+    benchmark::DoNotOptimize(out);
+    i = (i + 1) & 255;
+  }
+}
+BENCHMARK(BM_ControllerStepWithTrajectory);
+
+void BM_PlantRk4Step(benchmark::State& st) {
+  const DynamicModel m(ModelParams{Theta::loaded(), 0.2});
+  State x{0.0, 0.0, 0.1, 0.3, 0.2};
+  for (auto _ : st) {
+    x = m.rk4Step(x, Command{0.3, 0.2}, 0.1, static_cast<int>(st.range(0)));
+    benchmark::DoNotOptimize(x);
+  }
+}
+BENCHMARK(BM_PlantRk4Step)->Arg(10)->ArgName("substeps");
+
+// A whole run of the paper's circle (3 laps, 283 samples, RK4 plant, lab profile).
+void BM_HeadlessRunCircle(benchmark::State& st) {
+  CircleSpec cs;
+  cs.duration *= 3.0;
+  const TrajectoryPtr circle = makeCircle(cs);
+  ClosedLoopConfig cfg;
+  cfg.plant.theta = Theta::laser();
+  cfg.profile = ProfileParams::lab();
+  for (auto _ : st) {
+    LinearAlgebraController c(ControllerParams::paperPreset());
+    const ClosedLoopResult r = runClosedLoop(*circle, c, cfg);
+    benchmark::DoNotOptimize(r.summary.max_error);
+  }
+  st.counters["sim_seconds_per_second"] = benchmark::Counter(
+      cs.duration * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_HeadlessRunCircle)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
