@@ -10,14 +10,33 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(catkin REQUIRED)
+# ROS is used by the nodes only (src/ros); the core and the io library never see these.
+find_package(catkin REQUIRED COMPONENTS
+  geometry_msgs
+  message_generation
+  nav_msgs
+  roscpp
+  rosgraph_msgs
+  sensor_msgs
+  std_msgs
+  std_srvs
+  tf2_ros
+  visualization_msgs
+)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)
+
+add_message_files(FILES CollisionEvent.msg)
+add_service_files(FILES SetPose.srv)
+generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_io
-  DEPENDS EIGEN3 YAML_CPP
+  CATKIN_DEPENDS geometry_msgs message_runtime nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
+                 std_srvs tf2_ros visualization_msgs
+  DEPENDS EIGEN3 YAML_CPP urdfdom
 )
 
 # Warnings are errors on the project's own code only (not on Eigen, gtest or ROS headers, which
@@ -34,12 +53,17 @@ add_library(${PROJECT_NAME}_core
   src/core/closed_loop.cpp
   src/core/controller.cpp
   src/core/dynamic_model.cpp
+  src/core/geometry.cpp
+  src/core/laser.cpp
   src/core/metrics.cpp
   src/core/parameters.cpp
   src/core/profile.cpp
   src/core/scenario.cpp
+  src/core/sim_robot.cpp
+  src/core/simulator.cpp
   src/core/trajectory.cpp
   src/core/types.cpp
+  src/core/world.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -49,10 +73,12 @@ strict_warnings(${PROJECT_NAME}_core)
 # The scenario format (yaml-cpp) and the run outputs: ROS-free too, but not the core (which is
 # Eigen + std only).
 add_library(${PROJECT_NAME}_io
+  src/io/robot_description.cpp
   src/io/run_output.cpp
   src/io/scenario_loader.cpp
 )
-target_link_libraries(${PROJECT_NAME}_io PUBLIC ${PROJECT_NAME}_core yaml-cpp)
+target_include_directories(${PROJECT_NAME}_io SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_io PUBLIC ${PROJECT_NAME}_core yaml-cpp ${urdfdom_LIBRARIES})
 strict_warnings(${PROJECT_NAME}_io)
 
 # The headless runner: a scenario file in, log.csv and summary.json out.
@@ -61,6 +87,20 @@ target_link_libraries(${PROJECT_NAME}_run ${PROJECT_NAME}_io)
 strict_warnings(${PROJECT_NAME}_run)
 
 
+###########################################################################
+# The ROS nodes: thin shells around the core (message conversions in src/ros/conversions.cpp).
+add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp)
+target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_io ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp)
+strict_warnings(${PROJECT_NAME}_ros)
+
+add_executable(simulator_node src/ros/simulator_node.cpp)
+target_include_directories(simulator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(simulator_node ${PROJECT_NAME}_ros)
+add_dependencies(simulator_node ${PROJECT_NAME}_generate_messages_cpp)
+strict_warnings(simulator_node)
+
 # Benchmarks (Google Benchmark, Debian's libbenchmark-dev): speed figures, not tests. Built when
 # the library is present; run with scripts/bench.sh.
 find_package(benchmark QUIET)
@@ -68,18 +108,22 @@ if(benchmark_FOUND)
   add_executable(${PROJECT_NAME}_bench bench/bench_core.cpp)
   target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core benchmark::benchmark)
   strict_warnings(${PROJECT_NAME}_bench)
-  install(TARGETS ${PROJECT_NAME}_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_executable(${PROJECT_NAME}_bench_world bench/bench_world.cpp)
+  target_link_libraries(${PROJECT_NAME}_bench_world ${PROJECT_NAME}_core benchmark::benchmark)
+  strict_warnings(${PROJECT_NAME}_bench_world)
+  install(TARGETS ${PROJECT_NAME}_bench ${PROJECT_NAME}_bench_world
+    RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 ###########################################################################
 # Install: the core library and headers are exported so that another package can link the
 # controller (find_package(catkin REQUIRED COMPONENTS pioneer_tracking)).
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_io
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_io ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS ${PROJECT_NAME}_run
+install(TARGETS ${PROJECT_NAME}_run simulator_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
@@ -92,7 +136,8 @@ install(DIRECTORY include/${PROJECT_NAME}/
 # results (scripts/junit_check.py): the core is ROS-free, catkin_lint is clean, the code is
 # clang-formatted. scripts/test.sh runs them all and counts the result files.
 if(CATKIN_ENABLE_TESTING)
-  foreach(name parameters dynamic_model trajectory controller metrics closed_loop)
+  foreach(name parameters dynamic_model trajectory controller metrics closed_loop geometry laser
+               world sim_robot)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
     strict_warnings(test_${name})
@@ -107,6 +152,20 @@ if(CATKIN_ENABLE_TESTING)
     strict_warnings(test_${name})
   endforeach()
   add_dependencies(test_runner ${PROJECT_NAME}_run)
+
+  # Every launch file resolves (packages, args, files): roslaunch's own check.
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch/simulator.launch)
+
+  # rostests: the ROS nodes on sim time (lockstep), with a gtest client.
+  find_package(rostest REQUIRED)
+  add_executable(test_simulator_node EXCLUDE_FROM_ALL test/ros/test_simulator_node.cpp)
+  target_include_directories(test_simulator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_simulator_node ${PROJECT_NAME}_ros GTest::gtest)
+  strict_warnings(test_simulator_node)
+  add_dependencies(tests test_simulator_node)
+  add_rostest(test/ros/simulator_ideal.test DEPENDENCIES test_simulator_node simulator_node)
+  add_rostest(test/ros/simulator_lockstep.test DEPENDENCIES test_simulator_node simulator_node)
 
   set(_check "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/junit_check.py")
   set(_results ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME})

@@ -15,11 +15,28 @@
 
   <!-- The ROS-free core: Eigen only. -->
   <depend>eigen</depend>
-  <!-- The scenario files (pioneer_tracking_io, outside the core). -->
+  <!-- The scenario files and URDF geometry (pioneer_tracking_io, outside the core). -->
   <depend>yaml-cpp</depend>
+  <depend>urdfdom</depend>
+
+  <!-- The ROS nodes. -->
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
+  <exec_depend>robot_state_publisher</exec_depend>
 
   <!-- Tests and checks run by `make run_tests` (see scripts/test.sh). -->
   <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>python3-catkin-lint</test_depend>
   <test_depend>clang-format</test_depend>
 

@@ -3,7 +3,7 @@
 #   bash scripts/bench.sh [OUT_DIR]      (default results/bench; writes bench.json, bench.md)
 # Benchmarks report speed; they are not tests and never fail on a slow machine.
 set -euo pipefail
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+here=$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")" && pwd -P)
 source "$here/env.sh"
 out=$(realpath -m "${1:-$PT_ROOT/results/bench}")
 bash "$here/install-deps.sh"

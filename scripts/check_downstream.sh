@@ -3,7 +3,7 @@
 # package (test/downstream/pt_downstream) that finds it with find_package(catkin COMPONENTS
 # pioneer_tracking) and links the core controller: the exported library and headers work.
 set -euo pipefail
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+here=$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")" && pwd -P)
 source "$here/env.sh"
 cd "$PT_WS"
 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 install > "$PT_WS/install.log" 2>&1 ||

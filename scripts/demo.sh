@@ -6,7 +6,7 @@
 # realism profile with the laser-identified plant — with the paper preset and with the project's
 # default — and the circle (Fig. 3) beside it. Each run leaves log.csv and summary.json.
 set -euo pipefail
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+here=$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")" && pwd -P)
 source "$here/env.sh"
 out=$(realpath -m "${1:-$PT_ROOT/results/demo}")
 

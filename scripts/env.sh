@@ -1,7 +1,7 @@
 # Sourced by the project's scripts: the environment ROS 1 tools need on this kind of machine.
 # - Debian's /usr/bin/python3 first: `python3` may be a pyenv shim without the ROS modules.
 # - the workspace lives in .ws/ inside the checkout (src/pioneer_tracking -> the repository).
-PT_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+PT_ROOT=$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")/.." && pwd -P)
 PT_WS=${PT_WS:-$PT_ROOT/.ws}
 export PATH=/usr/bin:/bin:$PATH
 export PYTHONNOUSERSITE=1

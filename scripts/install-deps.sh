@@ -3,7 +3,7 @@
 # Idempotent and quick when everything is present (only dpkg-query runs then).
 # Usage: scripts/install-deps.sh            (as root, or with sudo available)
 set -euo pipefail
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+here=$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")" && pwd -P)
 list="$here/debian-packages.txt"
 
 mapfile -t wanted < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' "$list" | grep -v '^$')

@@ -5,7 +5,7 @@
 # no test ran.
 #   bash scripts/test.sh
 set -uo pipefail
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+here=$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")" && pwd -P)
 source "$here/env.sh"
 
 if ! bash "$here/install-deps.sh"; then

@@ -11,7 +11,12 @@ ClosedLoopConfig Scenario::closedLoopConfig() const {
   ClosedLoopConfig c;
   c.plant.theta = plant_theta;
   c.plant.a = controller.model.a;  // one geometry: the controlled point is the same point
-  c.substeps = substeps;
+  c.robot = sim;
+  c.robot.substeps = substeps;
+  c.geometry = geometry;
+  c.world = world;
+  c.laser = laser_enabled;
+  c.laser_params = laser;
   c.initial = initial;
   c.duration = duration;
   c.metrics = metrics;

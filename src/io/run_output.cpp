@@ -1,5 +1,6 @@
 #include "pioneer_tracking/io/run_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -52,7 +53,7 @@ std::string jnum(double v) { return std::isfinite(v) ? f(v) : "null"; }
 std::string runCsvHeader() {
   return "t,x,y,psi,u,omega,x_meas,y_meas,psi_meas,u_meas,omega_meas,x_ref,y_ref,x_d,y_d,"
          "u_c,omega_c,u_applied,omega_applied,u_d,omega_d,error,valid,saturated_u,"
-         "saturated_omega,counted,excluded";
+         "saturated_omega,counted,excluded,min_range";
 }
 
 void writeRunCsv(std::ostream& os, const ClosedLoopResult& r) {
@@ -68,7 +69,8 @@ void writeRunCsv(std::ostream& os, const ClosedLoopResult& r) {
        << f(o.desired.x()) << ',' << f(o.desired.y()) << ',' << f(o.command.u) << ','
        << f(o.command.omega) << ',' << f(s.applied.u) << ',' << f(s.applied.omega) << ','
        << f(o.u_d) << ',' << f(o.omega_d) << ',' << f(s.error) << ',' << o.valid << ','
-       << o.saturated_u << ',' << o.saturated_omega << ',' << counted << ',' << 0 << '\n';
+       << o.saturated_u << ',' << o.saturated_omega << ',' << counted << ',' << 0 << ','
+       << f(s.min_range) << '\n';
   }
 }
 
@@ -118,6 +120,24 @@ void writeRunSummaryJson(std::ostream& os, const Scenario& sc, const ClosedLoopR
        << "]";
   }
   os << "],\n";
+  double min_range = kInf;
+  for (const auto& smp : r.log) min_range = std::min(min_range, smp.min_range);
+  os << "  \"world\": " << jsonString(sc.world.name) << ",\n";
+  os << "  \"obstacles\": " << sc.world.obstacles.size() << ",\n";
+  os << "  \"min_laser_range_m\": " << jnum(min_range) << ",\n";
+  size_t at_fault = 0;
+  for (const auto& c : r.collisions) at_fault += c.robot_at_fault;
+  os << "  \"collisions\": " << r.collisions.size() << ",\n";
+  os << "  \"collisions_robot_at_fault\": " << at_fault << ",\n";
+  os << "  \"collision_list\": [";
+  for (size_t i = 0; i < r.collisions.size(); ++i) {
+    const Collision& c = r.collisions[i];
+    os << (i ? ", " : "") << "{\"t\": " << jnum(c.time)
+       << ", \"obstacle\": " << jsonString(c.obstacle) << ", \"x\": " << jnum(c.position.x())
+       << ", \"y\": " << jnum(c.position.y()) << ", \"closing_speed\": " << jnum(c.closing_speed)
+       << ", \"robot_at_fault\": " << (c.robot_at_fault ? "true" : "false") << "}";
+  }
+  os << "],\n";
   os << "  \"path_length_m\": " << jnum(m.path_length) << ",\n";
   os << "  \"duration_s\": " << jnum(m.duration) << ",\n";
   os << "  \"samples\": " << m.samples << ",\n";
@@ -144,6 +164,11 @@ std::string runSummaryLine(const Scenario& sc, const ClosedLoopResult& r) {
                   1000.0 * m.final_error, m.path_length, m.duration);
   }
   os << buf;
+  if (!r.collisions.empty()) {
+    size_t at_fault = 0;
+    for (const auto& c : r.collisions) at_fault += c.robot_at_fault;
+    os << "; " << r.collisions.size() << " collision(s), " << at_fault << " at fault";
+  }
   return os.str();
 }
 

@@ -1,5 +1,7 @@
 #include "pioneer_tracking/io/scenario_loader.hpp"
 
+#include "pioneer_tracking/io/robot_description.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -24,6 +26,9 @@ namespace {
 const char* kDeg = " deg/s";
 
 std::string num(double v) { return formatValue(v); }
+
+// robot.sim keys the scenario takes from elsewhere (substeps is a top-level key).
+bool simKeyHidden(const std::string& name) { return name == "substeps"; }
 
 // Controller keys that the scenario takes from elsewhere (robot section) or never exposes.
 bool controllerKeyHidden(const std::string& name) {
@@ -103,6 +108,14 @@ std::vector<ScenarioKey> buildKeys() {
   robotKey("a", "model/a");
   robotKey("u_max", "u_max");
   robotKey("omega_max", "omega_max");
+  k.push_back({"robot.urdf", "string", "\"\" (built-in = urdf/pioneer3dx.urdf)", "a URDF file", "",
+               "robot geometry (footprint, laser mount), relative to the scenario file"});
+  k.push_back({"robot.laser", "map", "{}", "", "", "the simulated SICK LMS200"});
+  k.push_back({"robot.laser.enabled", "bool", "true", "true, false", "",
+               "simulate the laser (the runner scans every sample)"});
+  addTableKeys(k, "robot.laser", LaserParams::params(), LaserParams{}, nullptr);
+  k.push_back({"robot.sim", "map", "{}", "", "", "how the simulated robot behaves behind RosAria"});
+  addTableKeys(k, "robot.sim", SimRobotParams::params(), SimRobotParams{}, simKeyHidden);
   k.push_back({"robot.initial", "map", "{x: 0, y: 0, psi: 0, u: 0, omega: 0}",
                "keys x, y, psi, u, omega; finite", "m, m, rad, m/s, rad/s",
                "initial state of the controlled point (eq. 1), as the paper gives x0"});
@@ -124,8 +137,42 @@ std::vector<ScenarioKey> buildKeys() {
   k.push_back({"metrics", "map", "{}", "", "", "tracking metrics (Remarks 5, 6)"});
   addTableKeys(k, "metrics", MetricsParams::params(), MetricsParams{}, nullptr);
 
-  k.push_back({"world", "map", "{}", "empty (reserved)", "",
-               "obstacles: reserved for the simulator issue; must be empty for now"});
+  k.push_back(
+      {"world", "map", "{}", "", "", "the obstacles (also the format of config/worlds/*.yaml)"});
+  k.push_back({"world.file", "string", "\"\"", "a world file", "",
+               "load obstacles from this file (relative to the scenario file) first"});
+  k.push_back({"world.name", "string", "the file's name", "any", "", "name of the world"});
+  k.push_back({"world.description", "string", "\"\"", "any", "", "one line"});
+  k.push_back(
+      {"world.obstacles", "list of maps", "[]", "", "", "obstacles, appended to the file's"});
+  k.push_back({"world.obstacles[].name", "string", "obstacle_N", "unique", "",
+               "name (collisions and markers use it)"});
+  k.push_back({"world.obstacles[].type", "string", "required", "segment, box, polygon, circle", "",
+               "shape"});
+  k.push_back({"world.obstacles[].points", "list of [x, y]", "required for segment/polygon",
+               "segment: 2, polygon: >= 3", "m", "segment ends or polygon corners"});
+  k.push_back({"world.obstacles[].center", "[x, y]", "[0, 0]", "finite", "m",
+               "box, circle: centre (moving: in the obstacle's own frame)"});
+  k.push_back({"world.obstacles[].size", "[x, y]", "required for box", "(0, +inf)", "m",
+               "box: full length and width"});
+  k.push_back(
+      {"world.obstacles[].yaw", "double", "0", "finite", "rad", "box: rotation about its centre"});
+  k.push_back({"world.obstacles[].radius", "double", "required for circle", "(0, +inf)", "m",
+               "circle: radius"});
+  k.push_back({"world.obstacles[].path", "map", "none (static)", "", "",
+               "makes the obstacle move; its shape is then in its own frame, heading = motion"});
+  k.push_back({"world.obstacles[].path.type", "string", "required", "pingpong, circle, loop", "",
+               "pingpong: smooth back and forth; circle; loop: closed waypoint polygon"});
+  k.push_back({"world.obstacles[].path.points", "list of [x, y]", "required for pingpong/loop",
+               "pingpong: 2, loop: >= 2", "m", "end points or waypoints"});
+  k.push_back({"world.obstacles[].path.center", "[x, y]", "required for circle", "finite", "m",
+               "circle path: centre"});
+  k.push_back({"world.obstacles[].path.radius", "double", "required for circle", "(0, +inf)", "m",
+               "circle path: radius"});
+  k.push_back({"world.obstacles[].path.speed", "double", "required", "(0, +inf)", "m/s",
+               "peak (pingpong) or constant speed; > 80 % of u_max warns (assumption A3)"});
+  k.push_back({"world.obstacles[].path.phase", "double", "0", "finite", "m",
+               "arc length already travelled at t = 0"});
   k.push_back({"avoidance", "map", "{}", "empty (reserved)", "",
                "force-field parameters: reserved for the avoidance issues; must be empty for now"});
   return k;
@@ -382,7 +429,32 @@ void parseTrajectory(const Parser& P, const YAML::Node& n, Scenario& sc) {
 
 void parseRobot(const Parser& P, const YAML::Node& n, Scenario& sc) {
   P.requireMap(n, "robot");
-  P.onlyKeys(n, "robot", keysOf({"theta", "a", "u_max", "omega_max", "initial"}));
+  P.onlyKeys(n, "robot",
+             keysOf({"theta", "a", "u_max", "omega_max", "initial", "urdf", "laser", "sim"}));
+  if (n["urdf"]) {
+    sc.urdf = P.resolvePath(P.getString(n["urdf"], "robot.urdf"));
+    try {
+      sc.geometry = loadRobotGeometry(sc.urdf);
+    } catch (const RobotDescriptionError& e) {
+      P.fail(n["urdf"], "robot.urdf", e.what());
+    }
+  }
+  if (n["laser"]) {
+    const YAML::Node l = n["laser"];
+    P.requireMap(l, "robot.laser");
+    std::set<std::string> allowed = tableKeys(LaserParams::params(), nullptr);
+    allowed.insert("enabled");
+    P.onlyKeys(l, "robot.laser", allowed);
+    if (l["enabled"]) sc.laser_enabled = P.getBool(l["enabled"], "robot.laser.enabled");
+    P.applyTable(l, "robot.laser", LaserParams::params(), sc.laser);
+    const ParamErrors e = sc.laser.validate();
+    if (!e.empty()) P.fail(l, "robot.laser", joinMessages(e));
+  }
+  if (n["sim"]) {
+    P.requireMap(n["sim"], "robot.sim");
+    P.onlyKeys(n["sim"], "robot.sim", tableKeys(SimRobotParams::params(), simKeyHidden));
+    P.applyTable(n["sim"], "robot.sim", SimRobotParams::params(), sc.sim, simKeyHidden);
+  }
   if (n["theta"]) {
     if (n["theta"].IsScalar() && n["theta"].Scalar() == "auto") {
       sc.plant_name = "auto";
@@ -453,6 +525,123 @@ void parseController(const Parser& P, const YAML::Node& n, Scenario& sc,
   P.applyTable(n, "controller", ControllerParams::params(), sc.controller, controllerKeyHidden);
 }
 
+Shape parseShape(const Parser& P, const YAML::Node& o, const std::string& key) {
+  const std::string type =
+      P.getChoice(o["type"], key + ".type", {"segment", "box", "polygon", "circle"});
+  auto vec2 = [&](const char* k, const Vec2& def) {
+    return o[k] ? P.getVec2(o[k], key + "." + k) : def;
+  };
+  std::set<std::string> allowed = keysOf({"name", "type", "path"});
+  if (type == "segment" || type == "polygon") {
+    allowed.insert("points");
+  } else if (type == "box") {
+    for (const char* k : {"center", "size", "yaw"}) allowed.insert(k);
+  } else {
+    for (const char* k : {"center", "radius"}) allowed.insert(k);
+  }
+  P.onlyKeys(o, key, allowed, " for a " + type);
+  if (type == "segment" || type == "polygon") {
+    if (!o["points"] || !o["points"].IsSequence()) {
+      P.fail(o, key + ".points", "missing (a list of [x, y])");
+    }
+    std::vector<Vec2> pts;
+    for (size_t i = 0; i < o["points"].size(); ++i) {
+      pts.push_back(P.getVec2(o["points"][i], key + ".points[" + std::to_string(i) + "]"));
+    }
+    if (type == "segment") {
+      if (pts.size() != 2) P.fail(o["points"], key + ".points", "a segment needs exactly 2 points");
+      if ((pts[1] - pts[0]).norm() < 1e-9)
+        P.fail(o["points"], key + ".points", "the 2 points must differ");
+      return Shape::segment(pts[0], pts[1]);
+    }
+    if (pts.size() < 3) P.fail(o["points"], key + ".points", "a polygon needs at least 3 points");
+    return Shape::polygon(pts);
+  }
+  if (type == "box") {
+    if (!o["size"]) P.fail(o, key + ".size", "missing ([length, width])");
+    const Vec2 size = P.getVec2(o["size"], key + ".size");
+    if (!(size.x() > 0.0 && size.y() > 0.0)) P.fail(o["size"], key + ".size", "must be positive");
+    const double yaw = o["yaw"] ? P.getDouble(o["yaw"], key + ".yaw") : 0.0;
+    return Shape::box(vec2("center", Vec2::Zero()), size.x(), size.y(), yaw);
+  }
+  if (!o["radius"]) P.fail(o, key + ".radius", "missing");
+  const double r = P.getInRange(o["radius"], key + ".radius", Range::positive());
+  return Shape::circle(vec2("center", Vec2::Zero()), r);
+}
+
+MotionPath parsePath(const Parser& P, const YAML::Node& n, const std::string& key) {
+  P.requireMap(n, key);
+  MotionPath m;
+  if (!n["type"]) P.fail(n, key + ".type", "missing (pingpong, circle, loop)");
+  const std::string type = P.getChoice(n["type"], key + ".type", {"pingpong", "circle", "loop"});
+  if (type == "circle") {
+    P.onlyKeys(n, key, keysOf({"type", "center", "radius", "speed", "phase"}),
+               " for a circle path");
+    m.kind = MotionPath::Kind::kCircle;
+    if (!n["center"]) P.fail(n, key + ".center", "missing");
+    if (!n["radius"]) P.fail(n, key + ".radius", "missing");
+    m.center = P.getVec2(n["center"], key + ".center");
+    m.radius = P.getInRange(n["radius"], key + ".radius", Range::positive());
+  } else {
+    P.onlyKeys(n, key, keysOf({"type", "points", "speed", "phase"}), " for a " + type + " path");
+    m.kind = type == "pingpong" ? MotionPath::Kind::kPingPong : MotionPath::Kind::kLoop;
+    if (!n["points"] || !n["points"].IsSequence())
+      P.fail(n, key + ".points", "missing (a list of [x, y])");
+    for (size_t i = 0; i < n["points"].size(); ++i) {
+      m.points.push_back(P.getVec2(n["points"][i], key + ".points[" + std::to_string(i) + "]"));
+    }
+  }
+  if (!n["speed"]) P.fail(n, key + ".speed", "missing");
+  m.speed = P.getInRange(n["speed"], key + ".speed", Range::positive());
+  if (n["phase"]) m.phase = P.getDouble(n["phase"], key + ".phase");
+  const std::string problem = m.problem();
+  if (!problem.empty()) P.fail(n, key, problem);
+  return m;
+}
+
+void parseObstacles(const Parser& P, const YAML::Node& list, const std::string& key, World& w) {
+  if (!list.IsSequence()) P.fail(list, key, "must be a list of obstacles");
+  for (size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node o = list[i];
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    P.requireMap(o, k);
+    if (!o["type"]) P.fail(o, k + ".type", "missing (segment, box, polygon, circle)");
+    Obstacle ob;
+    ob.name = o["name"] ? P.getString(o["name"], k + ".name")
+                        : "obstacle_" + std::to_string(w.obstacles.size());
+    for (const auto& other : w.obstacles) {
+      if (other.name == ob.name)
+        P.fail(o["name"] ? o["name"] : o, k + ".name", "'" + ob.name + "' is used twice");
+    }
+    ob.moving = static_cast<bool>(o["path"]);
+    ob.shape = parseShape(P, o, k);
+    if (ob.moving) ob.path = parsePath(P, o["path"], k + ".path");
+    w.obstacles.push_back(ob);
+  }
+}
+
+World parseWorldMap(const Parser& P, const YAML::Node& n, const std::string& key,
+                    const std::string& default_name) {
+  auto sub = [&](const char* k) { return key.empty() ? std::string(k) : key + "." + k; };
+  World w;
+  w.name = default_name;
+  if (n.IsNull()) return w;
+  P.requireMap(n, key.empty() ? "world" : key);
+  P.onlyKeys(n, key, keysOf({"file", "name", "description", "obstacles"}));
+  if (n["file"]) {
+    const std::string path = P.resolvePath(P.getString(n["file"], sub("file")));
+    try {
+      w = loadWorld(path);
+    } catch (const ScenarioError& e) {
+      P.fail(n["file"], sub("file"), e.what());
+    }
+  }
+  if (n["name"]) w.name = P.getString(n["name"], sub("name"));
+  if (n["description"]) w.description = P.getString(n["description"], sub("description"));
+  if (n["obstacles"]) parseObstacles(P, n["obstacles"], sub("obstacles"), w);
+  return w;
+}
+
 void requireEmptyReserved(const Parser& P, const YAML::Node& n, const std::string& key) {
   if (n.IsNull()) return;
   if (!n.IsMap()) P.fail(n, key, "must be a map");
@@ -505,7 +694,8 @@ Scenario parseRoot(const YAML::Node& root, const Parser& P, const std::string& d
              std::to_string(s) + " is out of range: allowed [1, 1000]");
     sc.substeps = static_cast<int>(s);
   }
-  if (root["world"]) requireEmptyReserved(P, root["world"], "world");
+  if (root["world"]) sc.world = parseWorldMap(P, root["world"], "world", sc.name);
+  sc.warnings = sc.world.checkAssumptionA3(sc.controller.u_max);
   if (root["avoidance"]) requireEmptyReserved(P, root["avoidance"], "avoidance");
   if (!ov.plant.empty()) {
     if (ov.plant != "auto") Theta::named(ov.plant);  // validates the name
@@ -556,6 +746,28 @@ std::string scenarioFormatMarkdown() {
      << ProfileParams::lab().latency_samples << ", default plant "
      << ProfileParams::lab().default_plant << ".\n";
   return os.str();
+}
+
+World loadWorld(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw ScenarioError(path, 0, "", "cannot open the world file");
+  std::stringstream buf;
+  buf << f.rdbuf();
+  const Parser P(path, dirOf(path));
+  YAML::Node root;
+  try {
+    root = YAML::Load(buf.str());
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML syntax: " + e.msg);
+  }
+  if (!root.IsMap())
+    P.fail(root, "", "a world file must be a YAML map (name, description, obstacles)");
+  if (root["file"]) P.fail(root["file"], "file", "a world file cannot include another");
+  try {
+    return parseWorldMap(P, root, "", stem(path));
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg);
+  }
 }
 
 Scenario parseScenario(const std::string& yaml, const std::string& source,

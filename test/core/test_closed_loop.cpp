@@ -77,15 +77,16 @@ TEST(ClosedLoop, LogIsConsistent) {
   EXPECT_EQ(r.summary.samples, r.log.size());
 }
 
-// Euler plant vs RK4 plant: the same loop, close but not identical (the plant really changes).
-TEST(ClosedLoop, EulerAndRk4PlantsDifferSlightly) {
+// One RK4 step per period vs ten: the same loop, close but not identical (the plant's
+// integration really changes with the sub-steps).
+TEST(ClosedLoop, PlantSubstepsChangeLittle) {
   const TrajectoryPtr c = makeCircle(CircleSpec{});
   LinearAlgebraController a(ControllerParams::paperPreset()), b(ControllerParams::paperPreset());
   ClosedLoopConfig cfg;
   const auto ra = runClosedLoop(*c, a, cfg);
-  cfg.euler_plant = true;
+  cfg.robot.substeps = 1;
   const auto rb = runClosedLoop(*c, b, cfg);
   const double d = (ra.log.back().state.position() - rb.log.back().state.position()).norm();
-  EXPECT_GT(d, 1e-6);
-  EXPECT_LT(d, 0.05);
+  EXPECT_GT(d, 1e-9);
+  EXPECT_LT(d, 1e-3);
 }

@@ -175,3 +175,27 @@ TEST(Runner, IdealProfileIsExact) {
   }
   EXPECT_EQ(cols.at("u_c"), cols.at("u_applied"));
 }
+
+// The runner with a world: a line straight into a wall is a collision at fault, recorded in the
+// summary, and the laser's nearest return (logged per sample) shrinks to the wall's distance.
+TEST(Runner, WorldAndLaserInTheHeadlessRun) {
+  const Scenario sc = parseScenario(R"(
+trajectory: {type: line, start: [0.2, 0.0], end: [4.0, 0.0], speed: 0.3}
+world:
+  obstacles:
+    - {name: wall, type: segment, points: [[2.0, -1.0], [2.0, 1.0]]}
+)",
+                                    "wall.yaml", ".");
+  LinearAlgebraController c(sc.controller);
+  const ClosedLoopResult r = runClosedLoop(*sc.trajectory, c, sc.closedLoopConfig());
+  ASSERT_FALSE(r.collisions.empty());
+  EXPECT_EQ(r.collisions[0].obstacle, "wall");
+  EXPECT_TRUE(r.collisions[0].robot_at_fault);
+  // The controlled point starts at the origin, so the axle is at -0.2 m and the laser at -0.18 m
+  // (laser noise sigma 5 mm).
+  EXPECT_NEAR(r.log.front().min_range, 2.0 - (-0.2 + 0.02), 0.03);
+  EXPECT_LT(r.log.back().min_range, 0.3);
+  std::ostringstream js;
+  writeRunSummaryJson(js, sc, r);
+  EXPECT_NE(js.str().find("\"collisions_robot_at_fault\": 1"), std::string::npos) << js.str();
+}

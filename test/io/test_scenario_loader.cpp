@@ -108,7 +108,7 @@ avoidance: {}
   const ClosedLoopConfig c = s.closedLoopConfig();
   EXPECT_EQ(c.plant.a, 0.15);
   EXPECT_EQ(c.plant.theta.theta2, 0.31);
-  EXPECT_EQ(c.substeps, 4);
+  EXPECT_EQ(c.robot.substeps, 4);
   EXPECT_EQ(c.seed, 77u);
   EXPECT_EQ(c.profile.latency_samples, 2);
 }
@@ -191,16 +191,133 @@ TEST(ScenarioLoader, RejectsUnknownKeysEverywhere) {
             std::string::npos);
 }
 
-TEST(ScenarioLoader, ReservedSectionsMustBeEmpty) {
-  EXPECT_NE(error(std::string(kMinimal) + "world:\n  obstacles: []\n")
-                .find("s.yaml:3: world.obstacles: the 'world' section is reserved"),
-            std::string::npos);
+TEST(ScenarioLoader, ReservedSectionMustBeEmpty) {
   EXPECT_NE(error(std::string(kMinimal) + "avoidance: {c_f: 1}")
                 .find("avoidance.c_f: the 'avoidance' section is reserved"),
             std::string::npos);
   EXPECT_NE(error(std::string(kMinimal) + "world: [1]").find("world: must be a map"),
             std::string::npos);
   EXPECT_EQ(error(std::string(kMinimal) + "world:\navoidance: {}\n"), "accepted");
+}
+
+TEST(ScenarioLoader, WorldObstaclesOfEveryKind) {
+  const std::string yaml = std::string(kMinimal) + R"(
+world:
+  name: w
+  obstacles:
+    - {name: wall, type: segment, points: [[0, 0], [4, 0]]}
+    - {name: crate, type: box, center: [1, 2], size: [0.6, 0.4], yaw: 0.5}
+    - {name: table, type: polygon, points: [[0, 3], [1, 3], [1, 4]]}
+    - {name: pillar, type: circle, center: [3, 3], radius: 0.2}
+    - name: person
+      type: circle
+      radius: 0.25
+      path: {type: pingpong, points: [[0, -2], [4, -2]], speed: 0.3, phase: 0.5}
+    - name: robot2
+      type: box
+      size: [0.511, 0.425]
+      path: {type: circle, center: [0, 0], radius: 2.0, speed: 0.2}
+    - {type: circle, radius: 0.3, path: {type: loop, points: [[5, 5], [6, 5], [6, 6]], speed: 0.4}}
+robot:
+  laser: {enabled: false, beams: 361, noise_sigma: 0.01}
+  sim: {watchdog_timeout: 0.7, accel_limits: true, odom_scale_error: 0.01}
+)";
+  const Scenario s = parseScenario(yaml, "w.yaml", ".");
+  ASSERT_EQ(s.world.obstacles.size(), 7u);
+  EXPECT_EQ(s.world.name, "w");
+  EXPECT_EQ(s.world.obstacles[0].shape.kind, Shape::Kind::kSegment);
+  EXPECT_EQ(s.world.obstacles[1].shape.kind, Shape::Kind::kPolygon);  // a box is a polygon
+  EXPECT_EQ(s.world.obstacles[2].shape.points.size(), 3u);
+  EXPECT_EQ(s.world.obstacles[3].shape.radius, 0.2);
+  EXPECT_TRUE(s.world.obstacles[4].moving);
+  EXPECT_EQ(s.world.obstacles[4].path.kind, MotionPath::Kind::kPingPong);
+  EXPECT_EQ(s.world.obstacles[4].path.phase, 0.5);
+  EXPECT_EQ(s.world.obstacles[5].path.kind, MotionPath::Kind::kCircle);
+  EXPECT_EQ(s.world.obstacles[6].path.kind, MotionPath::Kind::kLoop);
+  EXPECT_EQ(s.world.obstacles[6].name, "obstacle_6");
+  EXPECT_FALSE(s.laser_enabled);
+  EXPECT_EQ(s.laser.beams, 361);
+  EXPECT_EQ(s.laser.noise_sigma, 0.01);
+  EXPECT_EQ(s.sim.watchdog_timeout, 0.7);
+  EXPECT_TRUE(s.sim.accel_limits);
+  EXPECT_EQ(s.sim.odom_scale_error, 0.01);
+  EXPECT_TRUE(s.warnings.empty());
+  const ClosedLoopConfig c = s.closedLoopConfig();
+  EXPECT_EQ(c.world.obstacles.size(), 7u);
+  EXPECT_FALSE(c.laser);
+  EXPECT_TRUE(c.robot.accel_limits);
+}
+
+TEST(ScenarioLoader, WorldRejections) {
+  const std::string w = std::string(kMinimal) + "world:\n  obstacles:\n    - ";
+  EXPECT_EQ(
+      error(w + "{type: blob}"),
+      "s.yaml:4: world.obstacles[0].type: 'blob' is not one of segment, box, polygon, circle");
+  EXPECT_EQ(error(w + "{type: circle}"), "s.yaml:4: world.obstacles[0].radius: missing");
+  EXPECT_EQ(error(w + "{type: circle, radius: 1, size: [1, 1]}"),
+            "s.yaml:4: world.obstacles[0].size: unknown key for a circle (known: center, name, "
+            "path, radius, type)");
+  EXPECT_EQ(error(w + "{type: segment, points: [[0, 0]]}"),
+            "s.yaml:4: world.obstacles[0].points: a segment needs exactly 2 points");
+  EXPECT_EQ(error(w + "{type: polygon, points: [[0, 0], [1, 0]]}"),
+            "s.yaml:4: world.obstacles[0].points: a polygon needs at least 3 points");
+  EXPECT_EQ(error(w + "{type: box, size: [0, 1]}"),
+            "s.yaml:4: world.obstacles[0].size: must be positive");
+  EXPECT_EQ(
+      error(w + "{type: circle, radius: 1, path: {type: pingpong, points: [[0, 0], [1, 0]]}}"),
+      "s.yaml:4: world.obstacles[0].path.speed: missing");
+  EXPECT_EQ(
+      error(w + "{type: circle, radius: 1, path: {type: pingpong, points: [[0, 0]], speed: 1}}"),
+      "s.yaml:4: world.obstacles[0].path: a pingpong path needs exactly 2 points");
+  EXPECT_EQ(
+      error(w + "{type: circle, radius: 1, path: {type: zigzag, speed: 1}}"),
+      "s.yaml:4: world.obstacles[0].path.type: 'zigzag' is not one of pingpong, circle, loop");
+  EXPECT_EQ(
+      error(w + "{name: a, type: circle, radius: 1}\n    - {name: a, type: circle, radius: 1}"),
+      "s.yaml:5: world.obstacles[1].name: 'a' is used twice");
+  EXPECT_EQ(error(std::string(kMinimal) + "world: {file: /nonexistent/w.yaml}"),
+            "s.yaml:2: world.file: /nonexistent/w.yaml: cannot open the world file");
+  EXPECT_EQ(error(std::string(kMinimal) + "robot: {laser: {beams: 1}}"),
+            "s.yaml:2: robot.laser.beams: 1 is out of range: allowed [2, 10000]");
+  EXPECT_EQ(error(std::string(kMinimal) + "robot: {sim: {substeps: 3}}"),
+            "s.yaml:2: robot.sim.substeps: unknown key (known: accel_limits, fault_speed, "
+            "odom_heading_drift, odom_scale_error, rot_accel, rot_decel, trans_accel, "
+            "trans_decel, watchdog_timeout)");
+  EXPECT_NE(error(std::string(kMinimal) + "robot: {urdf: /nonexistent.urdf}")
+                .find("robot.urdf: /nonexistent.urdf: cannot open the URDF file"),
+            std::string::npos);
+}
+
+// Assumption A3: a moving obstacle faster than 80 % of u_max is allowed but warned about.
+TEST(ScenarioLoader, WarnsWhenAssumptionA3IsBroken) {
+  const Scenario s = parseScenario(std::string(kMinimal) + R"(
+robot: {u_max: 0.5}
+world:
+  obstacles:
+    - {name: runner, type: circle, radius: 0.2, path: {type: circle, center: [0, 0], radius: 3, speed: 0.45}}
+    - {name: walker, type: circle, radius: 0.2, path: {type: circle, center: [0, 0], radius: 3, speed: 0.3}}
+)",
+                                   "a3.yaml", ".");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("'runner'"), std::string::npos);
+  EXPECT_NE(s.warnings[0].find("A3"), std::string::npos);
+}
+
+TEST(ScenarioLoader, WorldFilesAndTheirUseFromAScenario) {
+  for (const char* name : {"room", "corridor", "empty"}) {
+    const World w = loadWorld(sourceDir() + "/config/worlds/" + name + ".yaml");
+    EXPECT_EQ(w.name, name);
+    EXPECT_FALSE(w.description.empty()) << name;
+  }
+  const std::string dir = sourceDir() + "/config/scenarios";
+  const Scenario s =
+      parseScenario(std::string(kMinimal) +
+                        "world: {file: ../worlds/room.yaml, obstacles: [{name: extra, "
+                        "type: circle, center: [1, 1], radius: 0.1}]}",
+                    dir + "/x.yaml", dir);
+  EXPECT_EQ(s.world.name, "room");
+  EXPECT_EQ(s.world.obstacles.back().name, "extra");
+  EXPECT_GT(s.world.obstacles.size(), 5u);
 }
 
 TEST(ScenarioLoader, RejectsWrongTypes) {

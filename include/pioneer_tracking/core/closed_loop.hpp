@@ -1,12 +1,11 @@
-// A headless closed loop: trajectory → controller → plant (eq. 1 integrated with RK4, or the
-// Euler map of eq. 2) → metrics, one controller step per sample period To, with the realism
-// profile between them (measurement noise on what the controller sees, actuation latency on what
-// the plant receives). This is the loop the exact tests, the runner and the benchmarks share.
+// A headless closed loop: trajectory → controller → the simulator core (plant of eq. 1 with RK4,
+// realism profile, world, laser) → metrics, one controller step per sample period To. The same
+// Simulator class runs behind the ROS node, so the runner and the node move the robot alike.
 //
-// Sample k at t = k·To: the plant's true state x_k is measured (plus noise), the controller
-// computes a command from the measurement, the command enters the latency queue, and the command
-// leaving the queue drives the plant over [t, t + To] (zero-order hold). Metrics use the true
-// state.
+// Sample k at t = k·To: the robot's odometry is read (true state plus the profile's noise), the
+// controller computes a command from it, the command enters the simulator (acting after the
+// profile's latency), and the simulator advances one period (zero-order hold). Metrics use the
+// true state.
 #pragma once
 
 #include <cstdint>
@@ -14,21 +13,27 @@
 
 #include "pioneer_tracking/core/controller.hpp"
 #include "pioneer_tracking/core/dynamic_model.hpp"
+#include "pioneer_tracking/core/laser.hpp"
 #include "pioneer_tracking/core/metrics.hpp"
 #include "pioneer_tracking/core/profile.hpp"
+#include "pioneer_tracking/core/sim_robot.hpp"
 #include "pioneer_tracking/core/trajectory.hpp"
+#include "pioneer_tracking/core/world.hpp"
 
 namespace pioneer_tracking {
 
 struct ClosedLoopConfig {
-  ModelParams plant;         ///< the simulated robot (may differ from the controller's model)
-  bool euler_plant = false;  ///< plant = one Euler step (eq. 2) instead of RK4
-  int substeps = 10;         ///< RK4 sub-steps per sample period (zero-order-hold inputs)
-  State initial;             ///< initial state (the controlled point's position, eq. 1)
-  double duration = -1.0;    ///< [s] simulated time; < 0: the trajectory's duration
-  MetricsParams metrics;     ///< reach threshold
-  ProfileParams profile;     ///< noise and latency (ideal by default)
-  std::uint64_t seed = 0;    ///< seed of the profile's noise
+  ModelParams plant;       ///< the simulated robot (may differ from the controller's model)
+  SimRobotParams robot;    ///< watchdog, acceleration limits, drift, RK4 sub-steps
+  RobotGeometry geometry;  ///< footprint, laser mount (from the URDF)
+  State initial;           ///< initial state (the controlled point's position, eq. 1)
+  double duration = -1.0;  ///< [s] simulated time; < 0: the trajectory's duration
+  MetricsParams metrics;   ///< reach threshold
+  ProfileParams profile;   ///< noise and latency (ideal by default)
+  std::uint64_t seed = 0;  ///< seed of the profile's noise
+  World world;             ///< obstacles (empty: free space)
+  bool laser = false;      ///< scan every sample (the nearest return is logged)
+  LaserParams laser_params;
 };
 
 struct ClosedLoopSample {
@@ -37,13 +42,15 @@ struct ClosedLoopSample {
   State measured;                 ///< what the controller was given (state + profile noise)
   Vec2 reference = Vec2::Zero();  ///< x_ref(t)
   ControllerOutput output;        ///< what the controller computed from the measurement
-  Command applied;                ///< the command driving the plant over [t, t + To] (latency)
+  Command applied;                ///< the set-point driving the plant over [t, t + To]
   double error = 0.0;             ///< |x_ref(t) − (x, y)| [m]
+  double min_range = kInf;        ///< nearest laser return at t [m] (+inf: none, or no laser)
 };
 
 struct ClosedLoopResult {
   std::vector<ClosedLoopSample> log;
   TrackingSummary summary;
+  std::vector<Collision> collisions;
 };
 
 /// Runs the loop for the configured duration: samples at t = k·To for every k with t ≤ duration.

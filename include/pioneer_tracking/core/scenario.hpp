@@ -10,9 +10,12 @@
 #include "pioneer_tracking/core/closed_loop.hpp"
 #include "pioneer_tracking/core/controller.hpp"
 #include "pioneer_tracking/core/dynamic_model.hpp"
+#include "pioneer_tracking/core/laser.hpp"
 #include "pioneer_tracking/core/metrics.hpp"
 #include "pioneer_tracking/core/profile.hpp"
+#include "pioneer_tracking/core/sim_robot.hpp"
 #include "pioneer_tracking/core/trajectory.hpp"
+#include "pioneer_tracking/core/world.hpp"
 
 namespace pioneer_tracking {
 
@@ -38,6 +41,15 @@ struct Scenario {
   ControllerParams controller = ControllerParams::defaults();  ///< includes a, u_max, ω_max
 
   MetricsParams metrics;
+
+  World world;                ///< obstacles (empty: free space)
+  bool laser_enabled = true;  ///< simulate the LMS200 (scans every sample)
+  LaserParams laser;
+  SimRobotParams sim;                 ///< watchdog, acceleration limits, drift (substeps above)
+  RobotGeometry geometry;             ///< from robot.urdf, or the defaults (= urdf/pioneer3dx.urdf)
+  std::string urdf;                   ///< the URDF the geometry came from ("" for the defaults)
+  std::vector<std::string> warnings;  ///< e.g. assumption A3 broken by a moving obstacle
+
   double duration = -1.0;  ///< [s]; < 0: the trajectory's duration
   std::uint64_t seed = 0;
 

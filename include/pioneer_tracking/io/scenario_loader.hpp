@@ -58,6 +58,10 @@ Scenario loadScenario(const std::string& path);
 Scenario parseScenario(const std::string& yaml, const std::string& source,
                        const std::string& base_dir = ".");
 
+/// Loads a world file (config/worlds/*.yaml: `name`, `description`, `obstacles`, the same format
+/// as a scenario's `world` section without `file`). Throws ScenarioError.
+World loadWorld(const std::string& path);
+
 /// Command-line overrides of the runner, applied at the stage where they belong:
 ///  * profile — replaces the file's whole `profile` section (its keys are dropped), so
 ///    `--profile ideal` always means ideal;

@@ -1,0 +1,41 @@
+<!--
+  The simulator alone: simulator_node + robot_state_publisher, headless.
+    roslaunch pioneer_tracking simulator.launch world:=corridor
+  Topics (relative to `ns`): RosAria/cmd_vel in; RosAria/pose, scan, base_pose_ground_truth,
+  obstacles, collisions, /clock out. See the README, "simulator_node".
+-->
+<launch>
+  <!-- a world in config/worlds (room, corridor, empty), or world_file:=/path/to/world.yaml -->
+  <arg name="world" default="room"/>
+  <arg name="world_file" default="$(find pioneer_tracking)/config/worlds/$(arg world).yaml"/>
+  <!-- optional scenario file: plant, profile, laser, seed, initial state (and its own world) -->
+  <arg name="scenario" default=""/>
+  <!-- realtime | factor (rate_factor x real time) | fast | lockstep (waits for each command) -->
+  <arg name="pace" default="realtime"/>
+  <arg name="rate_factor" default="10.0"/>
+  <!-- sim seconds to run, then stop (0: until killed) -->
+  <arg name="duration" default="0"/>
+  <arg name="profile" default=""/>
+  <arg name="plant" default=""/>
+  <arg name="seed" default="-1"/>
+  <arg name="ns" default="/"/>
+
+  <!-- The simulator is the clock: everything in this launch runs on sim time. -->
+  <param name="/use_sim_time" value="true"/>
+
+  <group ns="$(arg ns)">
+    <param name="robot_description" textfile="$(find pioneer_tracking)/urdf/pioneer3dx.urdf"/>
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+    <node pkg="pioneer_tracking" type="simulator_node" name="simulator" output="screen"
+          required="true">
+      <param name="world" value="$(arg world_file)"/>
+      <param name="scenario" value="$(arg scenario)"/>
+      <param name="pace" value="$(arg pace)"/>
+      <param name="rate_factor" value="$(arg rate_factor)"/>
+      <param name="duration" value="$(arg duration)"/>
+      <param name="profile" value="$(arg profile)"/>
+      <param name="plant" value="$(arg plant)"/>
+      <param name="seed" value="$(arg seed)"/>
+    </node>
+  </group>
+</launch>
