@@ -143,7 +143,7 @@ if(CATKIN_ENABLE_TESTING)
     strict_warnings(test_${name})
   endforeach()
 
-  foreach(name scenario_loader runner)
+  foreach(name scenario_loader runner robot_description)
     catkin_add_gtest(test_${name} test/io/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_io GTest::gtest_main)
     target_compile_definitions(test_${name} PRIVATE
