@@ -12,14 +12,18 @@ endif()
 
 # ROS is used by the nodes only (src/ros); the core and the io library never see these.
 find_package(catkin REQUIRED COMPONENTS
+  diagnostic_updater
   geometry_msgs
   message_generation
   nav_msgs
+  nodelet
+  pluginlib
   roscpp
   rosgraph_msgs
   sensor_msgs
   std_msgs
   std_srvs
+  tf2
   tf2_ros
   visualization_msgs
 )
@@ -27,15 +31,15 @@ find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 
-add_message_files(FILES CollisionEvent.msg)
+add_message_files(FILES CollisionEvent.msg TrackerStatus.msg)
 add_service_files(FILES SetPose.srv)
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_io
-  CATKIN_DEPENDS geometry_msgs message_runtime nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
-                 std_srvs tf2_ros visualization_msgs
+  CATKIN_DEPENDS diagnostic_updater geometry_msgs message_runtime nav_msgs nodelet pluginlib roscpp
+                 rosgraph_msgs sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS EIGEN3 YAML_CPP urdfdom
 )
 
@@ -61,8 +65,10 @@ add_library(${PROJECT_NAME}_core
   src/core/scenario.cpp
   src/core/sim_robot.cpp
   src/core/simulator.cpp
+  src/core/tracker.cpp
   src/core/trajectory.cpp
   src/core/types.cpp
+  src/core/validators.cpp
   src/core/world.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC
@@ -89,7 +95,7 @@ strict_warnings(${PROJECT_NAME}_run)
 
 ###########################################################################
 # The ROS nodes: thin shells around the core (message conversions in src/ros/conversions.cpp).
-add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp)
+add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/tracker.cpp)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_io ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -100,6 +106,16 @@ target_include_directories(simulator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(simulator_node ${PROJECT_NAME}_ros)
 add_dependencies(simulator_node ${PROJECT_NAME}_generate_messages_cpp)
 strict_warnings(simulator_node)
+
+add_executable(tracker_node src/ros/tracker_node.cpp)
+target_include_directories(tracker_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(tracker_node ${PROJECT_NAME}_ros)
+strict_warnings(tracker_node)
+
+add_library(${PROJECT_NAME}_nodelets src/ros/tracker_nodelet.cpp)
+target_include_directories(${PROJECT_NAME}_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros)
+strict_warnings(${PROJECT_NAME}_nodelets)
 
 # Benchmarks (Google Benchmark, Debian's libbenchmark-dev): speed figures, not tests. Built when
 # the library is present; run with scripts/bench.sh.
@@ -118,14 +134,16 @@ endif()
 ###########################################################################
 # Install: the core library and headers are exported so that another package can link the
 # controller (find_package(catkin REQUIRED COMPONENTS pioneer_tracking)).
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_io ${PROJECT_NAME}_ros
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_io ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS ${PROJECT_NAME}_run simulator_node
+install(TARGETS ${PROJECT_NAME}_run simulator_node tracker_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
   FILES_MATCHING PATTERN "*.hpp"

@@ -8,13 +8,16 @@
   <!-- a world in config/worlds (room, corridor, empty), or world_file:=/path/to/world.yaml -->
   <arg name="world" default="room"/>
   <arg name="world_file" default="$(find pioneer_tracking)/config/worlds/$(arg world).yaml"/>
+  <!-- (world_file:="" keeps the scenario's own world) -->
   <!-- optional scenario file: plant, profile, laser, seed, initial state (and its own world) -->
   <arg name="scenario" default=""/>
   <!-- realtime | factor (rate_factor x real time) | fast | lockstep (waits for each command) -->
   <arg name="pace" default="realtime"/>
   <arg name="rate_factor" default="10.0"/>
-  <!-- sim seconds to run, then stop (0: until killed) -->
+  <!-- sim seconds to run, then stop (0: until killed; -1: the scenario's duration) -->
   <arg name="duration" default="0"/>
+  <!-- when set: write truth.csv and summary.json (tracking metrics) there at the end -->
+  <arg name="results_dir" default=""/>
   <arg name="profile" default=""/>
   <arg name="plant" default=""/>
   <arg name="seed" default="-1"/>
@@ -36,6 +39,7 @@
       <param name="profile" value="$(arg profile)"/>
       <param name="plant" value="$(arg plant)"/>
       <param name="seed" value="$(arg seed)"/>
+      <param name="results_dir" value="$(arg results_dir)"/>
     </node>
   </group>
 </launch>

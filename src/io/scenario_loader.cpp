@@ -748,6 +748,25 @@ std::string scenarioFormatMarkdown() {
   return os.str();
 }
 
+TrajectoryPtr parseTrajectory(const std::string& yaml_map, const std::string& source,
+                              const std::string& base_dir) {
+  const Parser P(source, base_dir);
+  YAML::Node n;
+  try {
+    n = YAML::Load(yaml_map);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "trajectory",
+                        "YAML syntax: " + e.msg);
+  }
+  Scenario sc;
+  try {
+    parseTrajectory(P, n, sc);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source, 0, "trajectory", e.msg);
+  }
+  return sc.trajectory;
+}
+
 World loadWorld(const std::string& path) {
   std::ifstream f(path);
   if (!f) throw ScenarioError(path, 0, "", "cannot open the world file");

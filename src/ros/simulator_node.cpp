@@ -19,6 +19,9 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -27,6 +30,7 @@
 #include "pioneer_tracking/SetPose.h"
 #include "pioneer_tracking/core/simulator.hpp"
 #include "pioneer_tracking/io/robot_description.hpp"
+#include "pioneer_tracking/io/run_output.hpp"
 #include "pioneer_tracking/io/scenario_loader.hpp"
 #include "pioneer_tracking/ros/conversions.hpp"
 #include "pioneer_tracking/ros/param_reader.hpp"
@@ -62,6 +66,7 @@ class SimulatorNode {
     r.get("base_frame", base_frame_);
     r.get("laser_frame", laser_frame_);
     r.get("robot_description_param", description_param_);
+    r.get("results_dir", results_dir_);
     if (pnh_.hasParam("initial_pose") && !pnh_.getParam("initial_pose", initial_pose)) {
       r.addError("parameter '" + r.resolved("initial_pose") + "' must be a list [x, y, yaw]");
     }
@@ -85,7 +90,10 @@ class SimulatorNode {
     if (!(lockstep_timeout_ > 0.0)) {
       r.addError("parameter '" + r.resolved("lockstep_timeout") + "' must be > 0 (wall seconds)");
     }
-    if (!(duration_ >= 0.0)) r.addError("parameter '" + r.resolved("duration") + "' must be >= 0");
+    if (!(duration_ >= 0.0) && duration_ != -1.0) {
+      r.addError("parameter '" + r.resolved("duration") +
+                 "' must be >= 0 (or -1: the scenario's duration)");
+    }
     if (profile != "" && profile != "ideal" && profile != "lab") {
       r.addError("parameter '" + r.resolved("profile") + "' must be ideal or lab");
     }
@@ -160,6 +168,16 @@ class SimulatorNode {
       return false;
     }
     laser_ = sc.laser;
+    scenario_ = sc;
+    if (duration_ == -1.0) {
+      duration_ =
+          sc.trajectory ? (sc.duration > 0.0 ? sc.duration : sc.trajectory->duration()) : 0.0;
+    }
+    if (!results_dir_.empty() && !sc.trajectory) {
+      ROS_WARN("simulator_node: results_dir needs a scenario with a trajectory; no results");
+      results_dir_.clear();
+    }
+    if (!results_dir_.empty()) metrics_ = std::make_unique<TrackingMetrics>(sc.metrics);
 
     ROS_INFO(
         "simulator_node: world '%s' (%zu obstacles), plant %s, profile %s, seed %llu, pace %s, "
@@ -202,6 +220,7 @@ class SimulatorNode {
           ROS_INFO("simulator_node: reset to t = 0");
         }
         publishObservation();
+        record();
         seen = commands_received_;
         if (resetting) {
           reset_requested_ = false;
@@ -233,6 +252,7 @@ class SimulatorNode {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
       ROS_INFO("simulator_node: ran %.1f s of sim time in %.3f s wall (%.0fx real time)",
                sim_->time(), wall, wall > 0.0 ? sim_->time() / wall : 0.0);
+      writeResults();
     }
     spinner.stop();
   }
@@ -263,8 +283,19 @@ class SimulatorNode {
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::duration<double>(startup_timeout_);
     ros::WallRate poll(200.0);
+    bool connected = false;
+    auto grace_end = deadline;
     while (ros::ok() && std::chrono::steady_clock::now() < deadline) {
-      if (cmd_sub_.getNumPublishers() > 0 && pose_pub_.getNumSubscribers() > 0) return;
+      if (!connected && cmd_sub_.getNumPublishers() > 0 && pose_pub_.getNumSubscribers() > 0) {
+        // The controller is there; give its other subscriptions (scan) up to 2 s to connect too,
+        // so that the t = 0 scan reaches it.
+        connected = true;
+        grace_end = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+      }
+      if (connected &&
+          (scan_pub_.getNumSubscribers() > 0 || std::chrono::steady_clock::now() > grace_end)) {
+        return;
+      }
       // Sim time stays at 0 until the controller is connected, so every run starts alike.
       std::lock_guard<std::mutex> lock(mutex_);
       publishClock();
@@ -278,6 +309,39 @@ class SimulatorNode {
     }
   }
 
+  /// Ground truth against the scenario's trajectory (started at t = 0, as the tracker does at its
+  /// first odometry in lockstep), for results_dir.
+  void record() {
+    if (!metrics_) return;
+    const double t = sim_->time();
+    const SimRobot& r = sim_->robot(0);
+    const State& x = r.trueState();
+    const Vec2 ref = scenario_.trajectory->position(t);
+    if (t <= scenario_.trajectory->duration() + 1e-9) metrics_->add(t, ref, x.position());
+    char line[512];
+    std::snprintf(
+        line, sizeof(line), "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", t, x.x,
+        x.y, x.psi, x.u, x.omega, ref.x(), ref.y(), (ref - x.position()).norm(), r.setpoint().u);
+    rows_ += line;
+  }
+
+  void writeResults() {
+    if (!metrics_) return;
+    if (std::system(("mkdir -p '" + results_dir_ + "'").c_str()) != 0) {
+      ROS_ERROR("simulator_node: cannot create %s", results_dir_.c_str());
+      return;
+    }
+    std::ofstream csv(results_dir_ + "/truth.csv");
+    csv << "t,x,y,psi,u,omega,x_ref,y_ref,error,u_setpoint\n" << rows_;
+    ClosedLoopResult res;
+    res.summary = metrics_->summary();
+    res.collisions = sim_->collisions();
+    std::ofstream js(results_dir_ + "/summary.json");
+    writeRunSummaryJson(js, scenario_, res);
+    ROS_INFO("simulator_node: %s -> %s/{truth.csv,summary.json}",
+             runSummaryLine(scenario_, res).c_str(), results_dir_.c_str());
+  }
+
   void publishClock() {
     rosgraph_msgs::Clock c;
     c.clock = toRosTime(sim_->time());
@@ -288,6 +352,13 @@ class SimulatorNode {
     publishClock();
     const double t = sim_->time();
     const ros::Time stamp = toRosTime(t);
+    // The scan first, then the odometry: a controller stepping on odometry then has the scan of
+    // the same instant. Like the real driver, the laser publishes whether or not anybody listens
+    // (and the noise stream stays the same either way).
+    sim_->scan(0, ranges_);
+    sensor_msgs::LaserScan scan;
+    fillScan(laser_, ranges_, laser_frame_, t, scan);
+    scan_pub_.publish(scan);
     const Measurement m = sim_->measure(0);
 
     nav_msgs::Odometry odom;
@@ -320,12 +391,6 @@ class SimulatorNode {
     tf_map.transform = toTransformMsg(m.true_base.compose(inverse(m.odom_base)));
     tf_.sendTransform({tf_map, tf_odom});
 
-    // Like the real driver, the laser publishes whether or not anybody listens (and the noise
-    // stream stays the same either way).
-    sim_->scan(0, ranges_);
-    sensor_msgs::LaserScan scan;
-    fillScan(laser_, ranges_, laser_frame_, t, scan);
-    scan_pub_.publish(scan);
     if (markers_pub_.getNumSubscribers() > 0) publishMarkers(t);
   }
 
@@ -432,6 +497,10 @@ class SimulatorNode {
   size_t collisions_published_ = 0;
   bool reset_requested_ = false;
   std::vector<double> ranges_;
+  std::string results_dir_;
+  Scenario scenario_;
+  std::unique_ptr<TrackingMetrics> metrics_;
+  std::string rows_;
 };
 
 }  // namespace

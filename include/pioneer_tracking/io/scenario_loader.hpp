@@ -58,6 +58,11 @@ Scenario loadScenario(const std::string& path);
 Scenario parseScenario(const std::string& yaml, const std::string& source,
                        const std::string& base_dir = ".");
 
+/// Parses a `trajectory` section on its own (YAML text of the map, e.g. from ROS parameters).
+/// Throws ScenarioError.
+TrajectoryPtr parseTrajectory(const std::string& yaml_map, const std::string& source,
+                              const std::string& base_dir = ".");
+
 /// Loads a world file (config/worlds/*.yaml: `name`, `description`, `obstacles`, the same format
 /// as a scenario's `world` section without `file`). Throws ScenarioError.
 World loadWorld(const std::string& path);

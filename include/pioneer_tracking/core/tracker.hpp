@@ -1,0 +1,122 @@
+// The tracker's logic, ROS-free: the linear-algebra controller (controller.hpp) wrapped in what
+// a controller on a real robot needs (faults.md) — validated inputs, start/stop, the trajectory
+// clock, staleness, a stop zone ahead from the laser, deceleration to zero on every fault, and an
+// output that is always finite and inside the limits. The ROS node (tracker_node and its nodelet)
+// only converts messages and calls these methods; nothing here throws after construction.
+//
+// Triggering: one control step per accepted odometry message (the robot's own ~10 Hz cycle): the
+// sample time is the message's stamp, and the trajectory time is stamp − start. A rejected message
+// still answers with one (safe) command, so a lockstep simulator is never left waiting. A timer
+// (onTimer) catches odometry that stopped arriving.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pioneer_tracking/core/controller.hpp"
+#include "pioneer_tracking/core/parameters.hpp"
+#include "pioneer_tracking/core/sim_robot.hpp"
+#include "pioneer_tracking/core/trajectory.hpp"
+#include "pioneer_tracking/core/validators.hpp"
+
+namespace pioneer_tracking {
+
+struct TrackerParams {
+  double odom_timeout = 0.3;    ///< [s] odometry older than this (3 periods) is stale: stop
+  double scan_timeout = 0.5;    ///< [s] a scan older than this is stale: blind, so stop
+  bool require_scan = true;     ///< without scans the robot is blind: stop (never "blind = free")
+  double stop_distance = 0.3;   ///< [m] a return this close ahead of the footprint's front: u ≤ 0
+  double stop_margin = 0.05;    ///< [m] the stop zone's extra width on each side of the footprint
+  double max_jump_speed = 2.2;  ///< [m/s] odometry implying a faster jump is rejected
+  double decel_linear = 2.0;    ///< [m/s²] ramp of the command to zero on a fault (the robot's
+                                ///< own deceleration acts on top; 0.4 m/s stops in 0.2 s)
+  double decel_angular = 4.0;   ///< [rad/s²]
+  bool start_on_odometry = true;  ///< start the trajectory at the first valid odometry (with a
+                                  ///< scan seen, when require_scan)
+  bool anchor_at_robot = false;   ///< shift the trajectory so it starts at the controlled point
+
+  static const ParamTable<TrackerParams>& params();
+  ParamErrors validate() const;
+};
+
+enum class TrackerMode {
+  kWaiting,   ///< no valid odometry yet, or waiting for ~start: zero
+  kTracking,  ///< following the trajectory
+  kStopping,  ///< a fault (stale input): decelerating to zero
+  kStopped,   ///< ~stop called: zero until ~start
+  kFinished   ///< the trajectory ended: zero
+};
+const char* toString(TrackerMode m);
+
+/// What one call produced: the command to publish and everything the status message reports.
+struct TrackerStep {
+  bool publish = false;  ///< a command is to be sent now
+  Command command;       ///< finite, limited
+  TrackerMode mode = TrackerMode::kWaiting;
+  std::string fault;  ///< "" or why the robot is stopping (stale_odometry, stale_scan, …)
+  bool obstacle_ahead = false;      ///< a return in the stop zone capped the forward speed
+  double stamp = 0.0;               ///< [s] time of the input that produced this step
+  double t_trajectory = 0.0;        ///< [s] stamp − start
+  Vec2 reference = Vec2::Zero();    ///< x_ref(t)
+  Vec2 point = Vec2::Zero();        ///< the controlled point (measured)
+  double error = 0.0;               ///< |x_ref − point| [m]
+  ControllerOutput output;          ///< the law's intermediates (when tracking)
+  Reject rejected = Reject::kNone;  ///< why the input was rejected, if it was
+};
+
+class TrackerCore {
+ public:
+  /// Throws InvalidParameter (start-up only).
+  TrackerCore(const ControllerParams& controller, const TrackerParams& params,
+              TrajectoryPtr trajectory, const RobotGeometry& geometry = {});
+
+  /// One odometry message (base_link in the trajectory's frame): always returns a command.
+  TrackerStep onOdometry(const OdometryInput& odom);
+  /// One scan, with the laser's pose in base_link (a static transform from the URDF/tf).
+  /// Returns kNone when accepted.
+  Reject onScan(const ScanInput& scan, const Pose2& laser_in_base);
+  /// The watchdog timer at time `now`: publishes a decelerating (then zero) command while
+  /// odometry is stale; nothing otherwise.
+  TrackerStep onTimer(double now);
+  /// Starts (or restarts) the trajectory at the next valid odometry.
+  void start();
+  /// Stops: zero from now on, until start().
+  void stop();
+
+  TrackerMode mode() const { return mode_; }
+  const RejectCounters& rejectedOdometry() const { return odom_rejects_; }
+  const RejectCounters& rejectedScans() const { return scan_rejects_; }
+  double lastOdometryStamp() const { return last_odom_stamp_; }
+  double lastScanStamp() const { return last_scan_stamp_; }
+  bool haveOdometry() const { return have_odom_; }
+  bool haveScan() const { return have_scan_; }
+  const ControllerParams& controllerParams() const { return controller_.params(); }
+  const TrackerParams& params() const { return params_; }
+  const Trajectory& trajectory() const { return *trajectory_; }
+  /// The trajectory's offset when anchored at the robot (zero otherwise).
+  const Vec2& anchorOffset() const { return anchor_; }
+
+ private:
+  Command decelerate(double dt) const;
+  Command limited(const Command& c) const;
+
+  LinearAlgebraController controller_;
+  TrackerParams params_;
+  TrajectoryPtr trajectory_;
+  RobotGeometry geometry_;
+  OdometryValidator odom_check_;
+  TrackerMode mode_ = TrackerMode::kWaiting;
+  bool start_requested_ = false;
+  double start_stamp_ = 0.0;
+  Vec2 anchor_ = Vec2::Zero();
+  bool have_odom_ = false, have_scan_ = false;
+  double last_odom_stamp_ = 0.0, last_scan_stamp_ = 0.0;
+  double last_cmd_stamp_ = 0.0;
+  Command last_cmd_;
+  bool obstacle_ahead_ = false;
+  RejectCounters odom_rejects_, scan_rejects_;
+  std::vector<Vec2> scratch_;
+};
+
+}  // namespace pioneer_tracking

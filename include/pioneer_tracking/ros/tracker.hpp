@@ -1,0 +1,74 @@
+// The tracker's ROS shell, shared by tracker_node and the nodelet pioneer_tracking/TrackerNodelet:
+// parameters (strict types, the core's ranges, every effective value logged), subscriptions,
+// publications, services, diagnostics. All logic is in pioneer_tracking::TrackerCore.
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "pioneer_tracking/core/tracker.hpp"
+
+namespace pioneer_tracking {
+
+/// One documented ROS parameter of the tracker that is not in a core table.
+struct NodeParamDoc {
+  std::string name, type, def, doc;
+};
+/// The node's own parameters (frames, trajectory source, timer), for config/tracker.yaml.
+const std::vector<NodeParamDoc>& trackerNodeParams();
+/// config/tracker.yaml as generated from the core tables and trackerNodeParams().
+std::string trackerParamsYaml();
+
+class Tracker {
+ public:
+  /// Reads parameters and connects. Returns false (after one ROS_FATAL line per problem) when a
+  /// parameter is invalid: the caller must not go on (the node exits; the nodelet stays inert).
+  bool init(ros::NodeHandle nh, ros::NodeHandle pnh);
+  /// Publishes one zero command (shutdown, ~stop).
+  void publishZero();
+  ~Tracker();
+
+ private:
+  void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
+  void handleOdometry(const nav_msgs::Odometry::ConstPtr& msg);  ///< with mutex_ held
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void onTimer(const ros::TimerEvent& e);
+  bool onStart(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  bool onStop(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  void publish(const TrackerStep& s);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+
+  ros::NodeHandle nh_, pnh_;
+  std::unique_ptr<TrackerCore> core_;
+  std::string frame_ = "odom", base_frame_ = "base_link";
+  double timer_rate_ = 20.0;
+  ros::Subscriber odom_sub_, scan_sub_;
+  ros::Publisher cmd_pub_, status_pub_;
+  ros::ServiceServer start_srv_, stop_srv_;
+  ros::Timer timer_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<diagnostic_updater::Updater> diag_;
+  std::mutex mutex_;
+  bool ok_ = false;
+  // statistics for diagnostics
+  std::uint64_t odom_count_ = 0, scan_count_ = 0, cmd_count_ = 0;
+  double last_odom_stamp_ = -1.0, max_jitter_ = 0.0, last_jitter_ = 0.0;
+  std::string last_fault_;
+  nav_msgs::Odometry::ConstPtr held_odom_;  ///< the first odometry, waiting for a scan
+  bool have_urdf_ = false;
+  std::string urdf_laser_frame_ = "laser";
+  Pose2 urdf_laser_mount_;
+};
+
+}  // namespace pioneer_tracking

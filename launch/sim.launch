@@ -1,0 +1,36 @@
+<!--
+  Simulator + tracker + robot_state_publisher, headless, on sim time:
+    roslaunch pioneer_tracking sim.launch scenario:=circle
+  `scenario` names config/scenarios/NAME.yaml (world, trajectory, profile, controller); the run
+  ends when the trajectory does (duration:=-1) and, with results_dir set, the simulator writes the
+  ground truth (truth.csv) and the tracking summary (summary.json) there.
+-->
+<launch>
+  <arg name="scenario" default="circle"/>
+  <arg name="scenario_file" default="$(find pioneer_tracking)/config/scenarios/$(arg scenario).yaml"/>
+  <arg name="pace" default="lockstep"/>
+  <arg name="profile" default=""/>
+  <arg name="plant" default=""/>
+  <arg name="seed" default="-1"/>
+  <!-- sim seconds; -1: the scenario's duration; 0: until killed -->
+  <arg name="duration" default="-1"/>
+  <arg name="results_dir" default=""/>
+  <arg name="nodelet" default="false"/>
+  <arg name="overlay" default=""/>
+
+  <include file="$(find pioneer_tracking)/launch/simulator.launch">
+    <arg name="world_file" value=""/>
+    <arg name="scenario" value="$(arg scenario_file)"/>
+    <arg name="pace" value="$(arg pace)"/>
+    <arg name="profile" value="$(arg profile)"/>
+    <arg name="plant" value="$(arg plant)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="duration" value="$(arg duration)"/>
+    <arg name="results_dir" value="$(arg results_dir)"/>
+  </include>
+  <include file="$(find pioneer_tracking)/launch/tracker.launch">
+    <arg name="scenario_file" value="$(arg scenario_file)"/>
+    <arg name="nodelet" value="$(arg nodelet)"/>
+    <arg name="overlay" value="$(arg overlay)"/>
+  </include>
+</launch>

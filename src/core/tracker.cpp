@@ -1,0 +1,213 @@
+#include "pioneer_tracking/core/tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pioneer_tracking {
+
+const ParamTable<TrackerParams>& TrackerParams::params() {
+  using P = TrackerParams;
+  static const ParamTable<P> table = {
+      makeParam("odom_timeout", &P::odom_timeout, Range::openClosed(0.0, 10.0), "s",
+                "odometry older than this is stale: decelerate to zero"),
+      makeParam("scan_timeout", &P::scan_timeout, Range::openClosed(0.0, 10.0), "s",
+                "a laser scan older than this is stale: blind, so decelerate to zero"),
+      makeParam("require_scan", &P::require_scan, Range{}, "",
+                "without a fresh scan the robot does not move (never 'blind = free')"),
+      makeParam("stop_distance", &P::stop_distance, Range::closed(0.0, 5.0), "m",
+                "a laser return this close ahead of the footprint's front caps u at 0"),
+      makeParam("stop_margin", &P::stop_margin, Range::closed(0.0, 1.0), "m",
+                "extra width of the stop zone on each side of the footprint"),
+      makeParam("max_jump_speed", &P::max_jump_speed, Range::openClosed(0.0, 100.0), "m/s",
+                "odometry implying a faster jump between two messages is rejected"),
+      makeParam("decel_linear", &P::decel_linear, Range::openClosed(0.0, 10.0), "m/s^2",
+                "ramp of the linear command to zero on a fault"),
+      makeParam("decel_angular", &P::decel_angular, Range::openClosed(0.0, 50.0), "rad/s^2",
+                "ramp of the angular command to zero on a fault"),
+      makeParam("start_on_odometry", &P::start_on_odometry, Range{}, "",
+                "start the trajectory at the first valid odometry (else wait for ~start)"),
+      makeParam("anchor_at_robot", &P::anchor_at_robot, Range{}, "",
+                "shift the trajectory so that it starts at the robot's controlled point"),
+  };
+  return table;
+}
+
+ParamErrors TrackerParams::validate() const { return validateTable(*this, params()); }
+
+const char* toString(TrackerMode m) {
+  switch (m) {
+    case TrackerMode::kWaiting:
+      return "waiting";
+    case TrackerMode::kTracking:
+      return "tracking";
+    case TrackerMode::kStopping:
+      return "stopping";
+    case TrackerMode::kStopped:
+      return "stopped";
+    case TrackerMode::kFinished:
+      return "finished";
+  }
+  return "?";
+}
+
+TrackerCore::TrackerCore(const ControllerParams& controller, const TrackerParams& params,
+                         TrajectoryPtr trajectory, const RobotGeometry& geometry)
+    : controller_(controller),
+      params_(params),
+      trajectory_(std::move(trajectory)),
+      geometry_(geometry),
+      odom_check_(params.max_jump_speed) {
+  throwIfInvalid(params_.validate());
+  if (!trajectory_) throw InvalidParameter({{"trajectory", "none", "a trajectory", "missing"}});
+  start_requested_ = params_.start_on_odometry;
+}
+
+void TrackerCore::start() {
+  start_requested_ = true;
+  if (mode_ != TrackerMode::kTracking) mode_ = TrackerMode::kWaiting;
+}
+
+void TrackerCore::stop() {
+  start_requested_ = false;
+  mode_ = TrackerMode::kStopped;
+  last_cmd_ = Command{};
+}
+
+Command TrackerCore::limited(const Command& c) const {
+  const ControllerParams& p = controller_.params();
+  if (!c.isFinite()) return Command{};
+  return Command{std::clamp(c.u, controller_.uMin(), p.u_max),
+                 std::clamp(c.omega, -p.omega_max, p.omega_max)};
+}
+
+Command TrackerCore::decelerate(double dt) const {
+  const double du = params_.decel_linear * dt, dw = params_.decel_angular * dt;
+  Command c;
+  c.u = last_cmd_.u > 0.0 ? std::max(0.0, last_cmd_.u - du) : std::min(0.0, last_cmd_.u + du);
+  c.omega = last_cmd_.omega > 0.0 ? std::max(0.0, last_cmd_.omega - dw)
+                                  : std::min(0.0, last_cmd_.omega + dw);
+  return limited(c);
+}
+
+TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
+  TrackerStep s;
+  s.publish = true;
+  s.stamp = in.stamp;
+  const double period = controller_.params().period;
+  double yaw = 0.0;
+  const Reject r = odom_check_.check(in, yaw);
+  if (r != Reject::kNone) {
+    odom_rejects_.add(r);
+    s.rejected = r;
+    s.fault = std::string("rejected_odometry_") + toString(r);
+    s.command = have_odom_ ? decelerate(period) : Command{};
+    last_cmd_ = s.command;
+    s.mode = mode_;
+    return s;
+  }
+  have_odom_ = true;
+  last_odom_stamp_ = in.stamp;
+  last_cmd_stamp_ = in.stamp;
+  const double a = controller_.params().model.a;
+  const Vec2 cp = controlledPointFromAxle(Vec2(in.x, in.y), yaw, a);
+  const State x{cp.x(), cp.y(), yaw, in.u, in.omega};
+  s.point = cp;
+
+  // The trajectory's clock starts at the first valid odometry from which the robot can move: with
+  // require_scan, once a scan has been seen (a blind robot does not start).
+  const bool can_move = !params_.require_scan || have_scan_;
+  if (start_requested_ && can_move && mode_ != TrackerMode::kTracking) {
+    start_requested_ = false;
+    start_stamp_ = in.stamp;
+    controller_.reset();
+    anchor_ = params_.anchor_at_robot ? Vec2(cp - trajectory_->position(0.0)) : Vec2::Zero();
+    mode_ = TrackerMode::kTracking;
+  }
+  if (mode_ == TrackerMode::kWaiting || mode_ == TrackerMode::kStopped ||
+      mode_ == TrackerMode::kFinished) {
+    s.mode = mode_;
+    last_cmd_ = s.command = Command{};
+    return s;
+  }
+  const double t = in.stamp - start_stamp_;
+  s.t_trajectory = t;
+  s.reference = trajectory_->position(t) + anchor_;
+  s.error = (s.reference - cp).norm();
+  if (t >= trajectory_->duration() - 1e-9) {
+    mode_ = TrackerMode::kFinished;
+    s.mode = mode_;
+    last_cmd_ = s.command = Command{};
+    return s;
+  }
+  // Blind without a fresh scan: decelerate to zero (the trajectory clock keeps running).
+  const double scan_age = in.stamp - last_scan_stamp_;
+  if (params_.require_scan &&
+      (!have_scan_ || scan_age > params_.scan_timeout || scan_age < -params_.scan_timeout)) {
+    mode_ = TrackerMode::kStopping;
+    s.mode = mode_;
+    s.fault = have_scan_ ? "stale_scan" : "no_scan";
+    last_cmd_ = s.command = have_scan_ ? decelerate(period) : Command{};
+    return s;
+  }
+  mode_ = TrackerMode::kTracking;
+  const ReferencePair ref{s.reference, trajectory_->position(t + period) + anchor_};
+  s.output = controller_.step(x, ref);
+  Command c = s.output.command;
+  if (obstacle_ahead_ && c.u > 0.0) {
+    c.u = 0.0;
+    s.obstacle_ahead = true;
+  }
+  s.mode = mode_;
+  last_cmd_ = s.command = limited(c);
+  return s;
+}
+
+Reject TrackerCore::onScan(const ScanInput& scan, const Pose2& laser_in_base) {
+  const Reject r = checkScan(scan, scratch_);
+  if (r != Reject::kNone) {
+    scan_rejects_.add(r);
+    return r;
+  }
+  if (have_scan_ && !(scan.stamp > last_scan_stamp_ - 1e-9)) {
+    scan_rejects_.add(Reject::kStampNotIncreasing);
+    return Reject::kStampNotIncreasing;
+  }
+  have_scan_ = true;
+  last_scan_stamp_ = scan.stamp;
+  // The stop zone: ahead of the footprint's front edge, as wide as the footprint plus margins.
+  double front = -1e9, half_width = 0.0;
+  for (const auto& p : geometry_.footprint.points) {
+    front = std::max(front, p.x());
+    half_width = std::max(half_width, std::abs(p.y()));
+  }
+  obstacle_ahead_ = false;
+  for (const auto& pl : scratch_) {
+    const Vec2 p = laser_in_base.apply(pl);
+    if (p.x() >= front - 1e-9 && p.x() <= front + params_.stop_distance &&
+        std::abs(p.y()) <= half_width + params_.stop_margin) {
+      obstacle_ahead_ = true;
+      break;
+    }
+  }
+  return Reject::kNone;
+}
+
+TrackerStep TrackerCore::onTimer(double now) {
+  TrackerStep s;
+  s.stamp = now;
+  s.mode = mode_;
+  if (!have_odom_) return s;  // nothing is sent before the first odometry
+  const double age = now - last_odom_stamp_;
+  const bool stale = age > params_.odom_timeout || age < -params_.odom_timeout;
+  if (!stale) return s;
+  if (mode_ == TrackerMode::kTracking) mode_ = TrackerMode::kStopping;
+  s.mode = mode_;
+  s.fault = "stale_odometry";
+  s.publish = true;
+  const double dt = std::clamp(now - last_cmd_stamp_, 0.0, 0.5);
+  last_cmd_stamp_ = now;
+  last_cmd_ = s.command = decelerate(dt);
+  return s;
+}
+
+}  // namespace pioneer_tracking

@@ -1,0 +1,111 @@
+#include "pioneer_tracking/core/validators.hpp"
+
+#include <cmath>
+
+namespace pioneer_tracking {
+
+const char* toString(Reject r) {
+  switch (r) {
+    case Reject::kNone:
+      return "none";
+    case Reject::kNonFinite:
+      return "non_finite";
+    case Reject::kBadQuaternion:
+      return "bad_quaternion";
+    case Reject::kImpossibleJump:
+      return "impossible_jump";
+    case Reject::kStampNotIncreasing:
+      return "stamp_not_increasing";
+    case Reject::kEmptyScan:
+      return "empty_scan";
+    case Reject::kBadAngles:
+      return "bad_angles";
+    case Reject::kBadRangeLimits:
+      return "bad_range_limits";
+    case Reject::kBadIntensities:
+      return "bad_intensities";
+    case Reject::kTooManyBeams:
+      return "too_many_beams";
+    case Reject::kUnknownFrame:
+      return "unknown_frame";
+    case Reject::kCount:
+      break;
+  }
+  return "?";
+}
+
+std::size_t RejectCounters::total() const {
+  std::size_t t = 0;
+  for (size_t i = 1; i < n.size(); ++i) t += n[i];
+  return t;
+}
+
+Reject OdometryValidator::check(const OdometryInput& in, double& yaw) {
+  const double f[] = {in.stamp, in.x, in.y, in.z, in.qx, in.qy, in.qz, in.qw, in.u, in.omega};
+  for (double v : f) {
+    if (!std::isfinite(v)) return Reject::kNonFinite;
+  }
+  const double n2 = in.qx * in.qx + in.qy * in.qy + in.qz * in.qz + in.qw * in.qw;
+  if (n2 < 1e-6) return Reject::kBadQuaternion;
+  // A planar robot's orientation is a rotation about z: qx, qy (relative to the norm) ~ 0.
+  const double n = std::sqrt(n2);
+  if (std::hypot(in.qx, in.qy) / n > 1e-3) return Reject::kBadQuaternion;
+  const double qz = in.qz / n, qw = in.qw / n;
+  yaw = 2.0 * std::atan2(qz, qw);
+  if (yaw > M_PI) yaw -= 2.0 * M_PI;
+  if (yaw <= -M_PI) yaw += 2.0 * M_PI;
+  if (have_last_) {
+    const double dt = in.stamp - last_stamp_;
+    if (!(dt > 0.0)) return Reject::kStampNotIncreasing;
+    const double d = std::hypot(in.x - last_x_, in.y - last_y_);
+    if (d > max_speed_ * dt + 1e-3) {
+      have_last_ = false;  // re-initialise: the next message starts afresh
+      return Reject::kImpossibleJump;
+    }
+  }
+  have_last_ = true;
+  last_stamp_ = in.stamp;
+  last_x_ = in.x;
+  last_y_ = in.y;
+  return Reject::kNone;
+}
+
+Reject checkScan(const ScanInput& in, std::vector<Vec2>& pts) {
+  pts.clear();
+  if (in.ranges.empty()) return Reject::kEmptyScan;
+  if (in.ranges.size() > 10000) return Reject::kTooManyBeams;
+  if (!std::isfinite(in.angle_min) || !std::isfinite(in.angle_max) ||
+      !std::isfinite(in.angle_increment) || in.angle_increment == 0.0) {
+    return Reject::kBadAngles;
+  }
+  // The beam count must agree with the angles (one beam per increment, both ends included).
+  const double expected = (in.angle_max - in.angle_min) / in.angle_increment + 1.0;
+  if (std::abs(expected - static_cast<double>(in.ranges.size())) > 1.0 + 1e-6) {
+    return Reject::kBadAngles;
+  }
+  if (!std::isfinite(in.range_min) || !std::isfinite(in.range_max) || in.range_min < 0.0 ||
+      in.range_min >= in.range_max) {
+    return Reject::kBadRangeLimits;
+  }
+  if (in.intensities != 0 && in.intensities != in.ranges.size()) return Reject::kBadIntensities;
+  pts.reserve(in.ranges.size());
+  for (size_t i = 0; i < in.ranges.size(); ++i) {
+    const double r = in.ranges[i];
+    double d;
+    if (std::isnan(r)) continue;                // erroneous
+    if (r == INFINITY) continue;                // nothing in range: free
+    if (r < 0.0 && r != -INFINITY) continue;    // negative (RosAria's −1: ignored beam)
+    if (r == -INFINITY || r <= in.range_min) {  // something too close
+      d = in.range_min;
+    } else if (r > in.range_max) {
+      continue;  // beyond range: discarded
+    } else {
+      d = r;
+    }
+    const double a = in.angle_min + static_cast<double>(i) * in.angle_increment;
+    pts.emplace_back(d * std::cos(a), d * std::sin(a));
+  }
+  return Reject::kNone;
+}
+
+}  // namespace pioneer_tracking

@@ -1,0 +1,428 @@
+#include "pioneer_tracking/ros/tracker.hpp"
+
+#include <geometry_msgs/Twist.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2/utils.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "pioneer_tracking/TrackerStatus.h"
+#include "pioneer_tracking/io/robot_description.hpp"
+#include "pioneer_tracking/io/scenario_loader.hpp"
+#include "pioneer_tracking/ros/conversions.hpp"
+#include "pioneer_tracking/ros/param_reader.hpp"
+
+namespace pioneer_tracking {
+
+const std::vector<NodeParamDoc>& trackerNodeParams() {
+  static const std::vector<NodeParamDoc> p = {
+      {"scenario", "string", "\"\"",
+       "scenario file: its trajectory and all its controller settings (then the controller/ "
+       "keys below are not used)"},
+      {"trajectory", "map", "{type: circle}",
+       "the trajectory when no scenario is given: the scenario format's trajectory section "
+       "(docs/scenario_format.md)"},
+      {"controller/preset", "string", "default", "paper or default: the base of controller/*"},
+      {"frame", "string", "odom", "frame of the trajectory (odometry is transformed via tf2)"},
+      {"base_frame", "string", "base_link", "the robot's frame (its laser transform via tf2)"},
+      {"timer_rate", "double", "20", "[Hz] the watchdog timer that catches stale odometry"},
+      {"robot_description_param", "string", "robot_description",
+       "the URDF (footprint for the stop zone); the built-in Pioneer 3-DX when unset"},
+  };
+  return p;
+}
+
+namespace {
+
+template <class T>
+void yamlTable(std::ostringstream& os, const ParamTable<T>& table, const T& def,
+               const std::string& indent, bool (*skip)(const std::string&)) {
+  for (const auto& s : table) {
+    if (skip && skip(s.name)) continue;
+    const double v = s.get(def);
+    os << indent << "# " << s.doc << ". " << (s.unit.empty() ? "" : "[" + s.unit + "] ")
+       << (s.type == ParamType::kBool ? std::string("bool") : "range " + s.range.str()) << "\n";
+    std::string name = s.name;
+    std::string ind = indent;
+    const auto slash = name.find('/');
+    if (slash != std::string::npos) name = name.substr(slash + 1);  // model/a -> under model:
+    os << ind << name << ": "
+       << (s.type == ParamType::kBool ? (v != 0.0 ? "true" : "false") : formatValue(v)) << "\n";
+  }
+}
+
+bool isModel(const std::string& n) { return n.rfind("model/", 0) == 0; }
+bool notModel(const std::string& n) { return !isModel(n); }
+
+// A ROS parameter value as YAML flow text (for the trajectory section).
+std::string toYaml(const XmlRpc::XmlRpcValue& v) {
+  std::ostringstream os;
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      os << (static_cast<bool>(const_cast<XmlRpc::XmlRpcValue&>(v)) ? "true" : "false");
+      break;
+    case XmlRpc::XmlRpcValue::TypeInt:
+      os << static_cast<int>(const_cast<XmlRpc::XmlRpcValue&>(v));
+      break;
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      os << formatValue(static_cast<double>(const_cast<XmlRpc::XmlRpcValue&>(v)));
+      break;
+    case XmlRpc::XmlRpcValue::TypeString:
+      os << "\"" << static_cast<std::string>(const_cast<XmlRpc::XmlRpcValue&>(v)) << "\"";
+      break;
+    case XmlRpc::XmlRpcValue::TypeArray: {
+      os << "[";
+      for (int i = 0; i < v.size(); ++i) os << (i ? ", " : "") << toYaml(v[i]);
+      os << "]";
+      break;
+    }
+    case XmlRpc::XmlRpcValue::TypeStruct: {
+      os << "{";
+      bool first = true;
+      for (auto it = v.begin(); it != v.end(); ++it) {
+        os << (first ? "" : ", ") << it->first << ": " << toYaml(it->second);
+        first = false;
+      }
+      os << "}";
+      break;
+    }
+    default:
+      os << "null";
+  }
+  return os.str();
+}
+
+}  // namespace
+
+std::string trackerParamsYaml() {
+  std::ostringstream os;
+  os << "# tracker_node / TrackerNodelet parameters: every one, with its default, range and "
+        "meaning.\n"
+     << "# Generated from the core's parameter tables (TrackerParams, ControllerParams) by\n"
+     << "# `rosrun pioneer_tracking tracker_node --print-params`; a test checks that this file is\n"
+     << "# current. Load it into the node's private namespace (launch/tracker.launch does).\n\n";
+  for (const auto& p : trackerNodeParams()) {
+    if (p.name.find('/') != std::string::npos || p.name == "trajectory") continue;
+    os << "# " << p.doc << ". (" << p.type << ")\n" << p.name << ": " << p.def << "\n";
+  }
+  os << "# the trajectory when no scenario is given (docs/scenario_format.md, `trajectory`)\n"
+     << "trajectory: {type: circle, radius: 0.6, angular_rate: 0.6667157742618339, duration: "
+        "28.272251308900522}\n\n";
+  yamlTable(os, TrackerParams::params(), TrackerParams{}, "", nullptr);
+  os << "\ncontroller:\n  # paper or default: the base values the keys below override. (string)\n"
+     << "  preset: default\n";
+  yamlTable(os, ControllerParams::params(), ControllerParams::defaults(), "  ", isModel);
+  os << "  model:\n";
+  yamlTable(os, ControllerParams::params(), ControllerParams::defaults(), "    ", notModel);
+  return os.str();
+}
+
+bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
+  nh_ = nh;
+  pnh_ = pnh;
+  ParamReader r(pnh_);
+  std::string scenario_file, preset = "default", description_param = "robot_description";
+  r.get("scenario", scenario_file);
+  r.get("controller/preset", preset);
+  r.get("frame", frame_);
+  r.get("base_frame", base_frame_);
+  r.get("timer_rate", timer_rate_);
+  r.get("robot_description_param", description_param);
+  if (!(timer_rate_ > 0.0) || !std::isfinite(timer_rate_)) {
+    r.addError("parameter '" + r.resolved("timer_rate") + "' = " + formatValue(timer_rate_) +
+               " must be > 0");
+  }
+  if (preset != "paper" && preset != "default") {
+    r.addError("parameter '" + r.resolved("controller/preset") + "' = '" + preset +
+               "' must be paper or default");
+  }
+  ControllerParams cp =
+      preset == "paper" ? ControllerParams::paperPreset() : ControllerParams::defaults();
+  TrajectoryPtr traj;
+  bool scenario_controller = false;
+  try {
+    if (!scenario_file.empty()) {
+      const Scenario sc = loadScenario(scenario_file);
+      cp = sc.controller;
+      traj = sc.trajectory;
+      scenario_controller = true;
+    } else if (pnh_.hasParam("trajectory")) {
+      XmlRpc::XmlRpcValue v;
+      pnh_.getParam("trajectory", v);
+      if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
+        r.addError("parameter '" + r.resolved("trajectory") + "' must be a map (type: ...)");
+      } else {
+        traj = parseTrajectory(toYaml(v), r.resolved("trajectory"), ".");
+      }
+    } else {
+      traj = makeCircle(CircleSpec{});
+    }
+  } catch (const ScenarioError& e) {
+    r.addError(e.what());
+  } catch (const InvalidParameter& e) {
+    r.addError(e.what());
+  }
+  if (scenario_controller) {
+    ROS_INFO(
+        "tracker: controller settings from the scenario (the ~controller/* parameters are "
+        "not used)");
+  } else {
+    r.getTable("controller/", ControllerParams::params(), cp);
+  }
+  TrackerParams tp;
+  r.getTable("", TrackerParams::params(), tp);
+  RobotGeometry geometry;
+  std::string urdf;
+  if (nh_.getParam(description_param, urdf)) {
+    try {
+      geometry = parseRobotGeometry(urdf, nh_.resolveName(description_param));
+      have_urdf_ = true;
+      urdf_laser_mount_ = geometry.laser_mount;
+    } catch (const RobotDescriptionError& e) {
+      r.addError(e.what());
+    }
+  }
+  if (r.ok()) {
+    try {
+      core_ = std::make_unique<TrackerCore>(cp, tp, traj, geometry);
+    } catch (const InvalidParameter& e) {
+      r.addError(e.what());
+    }
+  }
+  if (!r.ok()) {
+    for (const auto& e : r.errors()) ROS_FATAL("tracker: %s", e.c_str());
+    return false;
+  }
+  ROS_INFO("tracker: %s, preset %s, frame %s", traj->describe().c_str(), preset.c_str(),
+           frame_.c_str());
+  for (const auto& e : r.effective()) ROS_INFO("tracker: %s", e.c_str());
+
+  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh_);
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("RosAria/cmd_vel", 10);
+  status_pub_ = pnh_.advertise<pioneer_tracking::TrackerStatus>("status", 10);
+  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+  scan_sub_ = nh_.subscribe("scan", 10, &Tracker::onScan, this, hints);
+  odom_sub_ = nh_.subscribe("RosAria/pose", 10, &Tracker::onOdometry, this, hints);
+  start_srv_ = pnh_.advertiseService("start", &Tracker::onStart, this);
+  stop_srv_ = pnh_.advertiseService("stop", &Tracker::onStop, this);
+  timer_ = nh_.createTimer(ros::Duration(1.0 / timer_rate_), &Tracker::onTimer, this);
+  diag_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_);
+  diag_->setHardwareID("pioneer_tracking");
+  diag_->add("tracker", this, &Tracker::diagnose);
+  ok_ = true;
+  return true;
+}
+
+Tracker::~Tracker() {
+  if (ok_ && ros::ok()) publishZero();
+}
+
+void Tracker::publishZero() {
+  if (cmd_pub_) cmd_pub_.publish(toTwist(Command{}));
+}
+
+void Tracker::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
+  try {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // Before the first scan the robot cannot start (blind). The first odometry is held until a
+    // scan of at least its instant arrives (odometry and scan of one instant travel on two
+    // connections; whichever comes first, the first step then sees both) — or replaced by newer
+    // odometry. Only before the start: afterwards every odometry is answered at once.
+    if (core_->params().require_scan && !core_->haveScan() &&
+        core_->mode() == TrackerMode::kWaiting) {
+      held_odom_ = msg;
+      return;
+    }
+    handleOdometry(msg);
+  } catch (const std::exception& e) {  // never out of a callback; send zero instead
+    ROS_ERROR_THROTTLE(5.0, "tracker: odometry callback failed: %s", e.what());
+    publishZero();
+  }
+}
+
+void Tracker::handleOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
+  {
+    ++odom_count_;
+    OdometryInput in;
+    in.stamp = msg->header.stamp.toSec();
+    in.x = msg->pose.pose.position.x;
+    in.y = msg->pose.pose.position.y;
+    in.z = msg->pose.pose.position.z;
+    in.qx = msg->pose.pose.orientation.x;
+    in.qy = msg->pose.pose.orientation.y;
+    in.qz = msg->pose.pose.orientation.z;
+    in.qw = msg->pose.pose.orientation.w;
+    in.u = msg->twist.twist.linear.x;
+    in.omega = msg->twist.twist.angular.z;
+    if (frame_ != msg->header.frame_id && std::isfinite(in.stamp)) {
+      // The trajectory lives in another frame: move the base pose there (tf2, latest transform).
+      try {
+        const geometry_msgs::TransformStamped t =
+            tf_buffer_->lookupTransform(frame_, msg->header.frame_id, ros::Time(0));
+        tf2::Quaternion q(t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z,
+                          t.transform.rotation.w);
+        const Pose2 T{t.transform.translation.x, t.transform.translation.y, tf2::getYaw(q)};
+        const Pose2 base{in.x, in.y, yawOf(msg->pose.pose.orientation)};
+        const Pose2 b = T.compose(base);
+        in.x = b.x;
+        in.y = b.y;
+        in.qx = in.qy = 0.0;
+        in.qz = std::sin(0.5 * b.yaw);
+        in.qw = std::cos(0.5 * b.yaw);
+      } catch (const tf2::TransformException& e) {
+        ROS_WARN_THROTTLE(5.0, "tracker: no transform %s <- %s: %s", frame_.c_str(),
+                          msg->header.frame_id.c_str(), e.what());
+        in.x = NAN;  // rejected as non-finite: a safe command goes out
+      }
+    }
+    if (std::isfinite(in.stamp)) {
+      if (last_odom_stamp_ >= 0.0) {
+        last_jitter_ = std::abs((in.stamp - last_odom_stamp_) - core_->controllerParams().period);
+        max_jitter_ = std::max(max_jitter_, last_jitter_);
+      }
+      last_odom_stamp_ = in.stamp;
+    }
+    const TrackerStep s = core_->onOdometry(in);
+    if (s.rejected != Reject::kNone) {
+      ROS_WARN_THROTTLE(5.0, "tracker: rejected odometry (%s); %zu rejected so far",
+                        toString(s.rejected), core_->rejectedOdometry().total());
+    }
+    publish(s);
+  }
+}
+
+void Tracker::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+  try {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++scan_count_;
+    ScanInput in;
+    in.stamp = msg->header.stamp.toSec();
+    in.angle_min = msg->angle_min;
+    in.angle_max = msg->angle_max;
+    in.angle_increment = msg->angle_increment;
+    in.range_min = msg->range_min;
+    in.range_max = msg->range_max;
+    in.ranges = msg->ranges;
+    in.intensities = msg->intensities.size();
+    Pose2 mount;
+    try {
+      const geometry_msgs::TransformStamped t =
+          tf_buffer_->lookupTransform(base_frame_, msg->header.frame_id, ros::Time(0));
+      tf2::Quaternion q(t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z,
+                        t.transform.rotation.w);
+      mount = Pose2{t.transform.translation.x, t.transform.translation.y, tf2::getYaw(q)};
+    } catch (const tf2::TransformException& e) {
+      if (have_urdf_ && msg->header.frame_id == urdf_laser_frame_) {
+        // Until tf2 has the static transform (robot_state_publisher starts alongside), the same
+        // transform straight from the URDF it publishes: no start-up race.
+        mount = urdf_laser_mount_;
+      } else {
+        ROS_WARN_THROTTLE(5.0, "tracker: scan in frame '%s' has no transform to '%s': %s",
+                          msg->header.frame_id.c_str(), base_frame_.c_str(), e.what());
+        in.ranges.clear();  // rejected below (counted)
+      }
+    }
+    const Reject r = core_->onScan(in, mount);
+    if (r != Reject::kNone) {
+      ROS_WARN_THROTTLE(5.0, "tracker: rejected scan (%s)", toString(r));
+    }
+    if (held_odom_ && core_->haveScan()) {  // the first odometry waited for this scan
+      nav_msgs::Odometry::ConstPtr m = held_odom_;
+      held_odom_.reset();
+      handleOdometry(m);
+    }
+  } catch (const std::exception& e) {
+    ROS_ERROR_THROTTLE(5.0, "tracker: scan callback failed: %s", e.what());
+  }
+}
+
+void Tracker::onTimer(const ros::TimerEvent&) {
+  try {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const TrackerStep s = core_->onTimer(ros::Time::now().toSec());
+    if (s.publish) publish(s);
+    diag_->update();
+  } catch (const std::exception& e) {
+    ROS_ERROR_THROTTLE(5.0, "tracker: timer failed: %s", e.what());
+    publishZero();
+  }
+}
+
+bool Tracker::onStart(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  core_->start();
+  ROS_INFO("tracker: start requested: the trajectory starts at the next valid odometry");
+  return true;
+}
+
+bool Tracker::onStop(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  core_->stop();
+  publishZero();
+  ROS_INFO("tracker: stopped");
+  return true;
+}
+
+void Tracker::publish(const TrackerStep& s) {
+  if (!s.publish) return;
+  cmd_pub_.publish(toTwist(s.command));
+  ++cmd_count_;
+  if (s.fault != last_fault_) {
+    if (!s.fault.empty()) ROS_WARN("tracker: %s: decelerating to zero", s.fault.c_str());
+    last_fault_ = s.fault;
+  }
+  if (status_pub_.getNumSubscribers() == 0) return;
+  pioneer_tracking::TrackerStatus st;
+  st.header.stamp = toRosTime(s.stamp);
+  st.header.frame_id = frame_;
+  st.mode = toString(s.mode);
+  st.fault = s.fault;
+  st.t_trajectory = s.t_trajectory;
+  st.reference.x = s.reference.x();
+  st.reference.y = s.reference.y();
+  st.desired.x = s.output.desired.x();
+  st.desired.y = s.output.desired.y();
+  st.controlled_point.x = s.point.x();
+  st.controlled_point.y = s.point.y();
+  st.error = s.error;
+  st.u_cmd = s.command.u;
+  st.omega_cmd = s.command.omega;
+  st.u_desired = s.output.u_d;
+  st.omega_desired = s.output.omega_d;
+  st.saturated = s.output.saturated_u || s.output.saturated_omega;
+  st.obstacle_ahead = s.obstacle_ahead;
+  st.rejected_odometry = core_->rejectedOdometry().total();
+  st.rejected_scans = core_->rejectedScans().total();
+  st.period_jitter = last_jitter_;
+  status_pub_.publish(st);
+}
+
+void Tracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  const double now = ros::Time::now().toSec();
+  const TrackerMode m = core_->mode();
+  if (m == TrackerMode::kStopping) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "stopping: " + last_fault_);
+  } else {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, toString(m));
+  }
+  stat.add("mode", toString(m));
+  stat.add("odometry messages", odom_count_);
+  stat.add("scan messages", scan_count_);
+  stat.add("commands sent", cmd_count_);
+  stat.add("odometry age [s]", core_->haveOdometry() ? now - core_->lastOdometryStamp() : -1.0);
+  stat.add("scan age [s]", core_->haveScan() ? now - core_->lastScanStamp() : -1.0);
+  stat.add("max period jitter [s]", max_jitter_);
+  for (size_t i = 1; i < static_cast<size_t>(Reject::kCount); ++i) {
+    const Reject r = static_cast<Reject>(i);
+    if (core_->rejectedOdometry().get(r)) {
+      stat.add(std::string("rejected odometry: ") + toString(r), core_->rejectedOdometry().get(r));
+    }
+    if (core_->rejectedScans().get(r)) {
+      stat.add(std::string("rejected scans: ") + toString(r), core_->rejectedScans().get(r));
+    }
+  }
+}
+
+}  // namespace pioneer_tracking
