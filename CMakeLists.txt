@@ -134,7 +134,7 @@ endif()
 ###########################################################################
 # Install: the core library and headers are exported so that another package can link the
 # controller (find_package(catkin REQUIRED COMPONENTS pioneer_tracking)).
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_io ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_io ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -155,7 +155,7 @@ install(DIRECTORY include/${PROJECT_NAME}/
 # clang-formatted. scripts/test.sh runs them all and counts the result files.
 if(CATKIN_ENABLE_TESTING)
   foreach(name parameters dynamic_model trajectory controller metrics closed_loop geometry laser
-               world sim_robot)
+               world sim_robot tracker)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
     strict_warnings(test_${name})
@@ -171,9 +171,17 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_dependencies(test_runner ${PROJECT_NAME}_run)
 
+  catkin_add_gtest(test_tracker_params test/ros/test_tracker_params.cpp)
+  target_include_directories(test_tracker_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_tracker_params ${PROJECT_NAME}_ros GTest::gtest_main)
+  target_compile_definitions(test_tracker_params PRIVATE PT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  strict_warnings(test_tracker_params)
+
   # Every launch file resolves (packages, args, files): roslaunch's own check.
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch/simulator.launch)
+  roslaunch_add_file_check(launch/tracker.launch)
+  roslaunch_add_file_check(launch/sim.launch)
 
   # rostests: the ROS nodes on sim time (lockstep), with a gtest client.
   find_package(rostest REQUIRED)
@@ -184,6 +192,17 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(tests test_simulator_node)
   add_rostest(test/ros/simulator_ideal.test DEPENDENCIES test_simulator_node simulator_node)
   add_rostest(test/ros/simulator_lockstep.test DEPENDENCIES test_simulator_node simulator_node)
+
+  add_executable(test_tracker_node EXCLUDE_FROM_ALL test/ros/test_tracker_node.cpp)
+  target_include_directories(test_tracker_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_tracker_node ${PROJECT_NAME}_ros GTest::gtest)
+  add_dependencies(test_tracker_node ${PROJECT_NAME}_generate_messages_cpp)
+  strict_warnings(test_tracker_node)
+  add_dependencies(tests test_tracker_node)
+  foreach(t tracker_loop tracker_loop_circle tracker_nodelet tracker_faults tracker_bad_param)
+    add_rostest(test/ros/${t}.test
+      DEPENDENCIES test_tracker_node simulator_node tracker_node ${PROJECT_NAME}_nodelets)
+  endforeach()
 
   set(_check "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/junit_check.py")
   set(_results ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME})

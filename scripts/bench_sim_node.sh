@@ -10,12 +10,9 @@ source "$here/env.sh"
 seconds=${1:-600}
 bash "$here/build.sh" > /dev/null
 pt_source "$PT_WS/devel/setup.bash"
-port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI=http://localhost:$port
-roscore -p "$port" > /dev/null 2>&1 &
-core=$!
-trap 'kill $core 2>/dev/null; wait $core 2>/dev/null || true' EXIT
-for i in $(seq 50); do rosparam list > /dev/null 2>&1 && break; sleep 0.2; done
+source "$here/ros_env.sh"
+pt_start_roscore
+port=$PT_ROS_PORT
 for world in "$PT_ROOT/config/worlds/room.yaml" "$PT_ROOT/bench/worlds/room10.yaml"; do
   line=$(roslaunch -p "$port" pioneer_tracking simulator.launch world_file:="$world" pace:=fast \
            duration:="$seconds" 2>&1 | grep -o "ran .* real time)" || true)

@@ -1,0 +1,225 @@
+// The tracker's logic without ROS: input validation (faults.md) and TrackerCore's behaviour.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "pioneer_tracking/core/tracker.hpp"
+
+using namespace pioneer_tracking;
+
+namespace {
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+OdometryInput odom(double t, double x, double y, double yaw, double u = 0.0, double w = 0.0) {
+  OdometryInput o;
+  o.stamp = t;
+  o.x = x;
+  o.y = y;
+  o.qz = std::sin(yaw / 2);
+  o.qw = std::cos(yaw / 2);
+  o.u = u;
+  o.omega = w;
+  return o;
+}
+
+ScanInput freeScan(double t, float range = INFINITY) {
+  ScanInput s;
+  s.stamp = t;
+  s.angle_min = -M_PI / 2;
+  s.angle_max = M_PI / 2;
+  s.angle_increment = M_PI / 180;
+  s.range_min = 0.0;
+  s.range_max = 8.1;
+  s.ranges.assign(181, range);
+  return s;
+}
+
+TrackerCore makeTracker(TrackerParams tp = {}, ControllerParams cp = ControllerParams::defaults()) {
+  LineSpec l;
+  l.start = Vec2(0.2, 0.0);
+  l.end = Vec2(5.0, 0.0);
+  l.speed = 0.3;
+  return TrackerCore(cp, tp, makeLine(l));
+}
+}  // namespace
+
+TEST(OdometryValidator, RejectsEveryBadField) {
+  OdometryValidator v;
+  double yaw;
+  EXPECT_EQ(v.check(odom(0.0, 0, 0, 0.5), yaw), Reject::kNone);
+  EXPECT_NEAR(yaw, 0.5, 1e-12);
+  OdometryInput o = odom(0.1, 0, 0, 0);
+  o.x = kNaN;
+  EXPECT_EQ(v.check(o, yaw), Reject::kNonFinite);
+  o = odom(0.1, 0, 0, 0);
+  o.omega = INFINITY;
+  EXPECT_EQ(v.check(o, yaw), Reject::kNonFinite);
+  o = odom(0.1, 0, 0, 0);
+  o.qx = o.qy = o.qz = o.qw = 1e-4;  // ‖q‖² = 4e-8 < 1e-6
+  EXPECT_EQ(v.check(o, yaw), Reject::kBadQuaternion);
+  o = odom(0.1, 0, 0, 0);
+  o.qx = 0.3;  // tilted axis
+  EXPECT_EQ(v.check(o, yaw), Reject::kBadQuaternion);
+  EXPECT_EQ(v.check(odom(0.0, 0, 0, 0), yaw), Reject::kStampNotIncreasing);
+  // 1 m in 0.1 s (10 m/s) is impossible; the next message starts afresh.
+  EXPECT_EQ(v.check(odom(0.1, 1.0, 0, 0), yaw), Reject::kImpossibleJump);
+  EXPECT_EQ(v.check(odom(0.2, 1.0, 0, 0), yaw), Reject::kNone);
+  EXPECT_EQ(v.check(odom(0.3, 1.1, 0, 0), yaw), Reject::kNone);  // 1 m/s: fine
+  // An unnormalised quaternion is fine (normalised for the yaw).
+  o = odom(0.4, 1.1, 0, 1.0);
+  o.qz *= 3.0;
+  o.qw *= 3.0;
+  EXPECT_EQ(v.check(o, yaw), Reject::kNone);
+  EXPECT_NEAR(yaw, 1.0, 1e-12);
+}
+
+TEST(ScanValidator, RejectsBadHeadersAndClassifiesBeams) {
+  std::vector<Vec2> pts;
+  ScanInput s = freeScan(0.0);
+  EXPECT_EQ(checkScan(s, pts), Reject::kNone);
+  EXPECT_TRUE(pts.empty());  // +inf everywhere: free
+  ScanInput e = s;
+  e.ranges.clear();
+  EXPECT_EQ(checkScan(e, pts), Reject::kEmptyScan);
+  for (double inc : {0.0, kNaN, double(INFINITY)}) {
+    ScanInput b = s;
+    b.angle_increment = inc;
+    EXPECT_EQ(checkScan(b, pts), Reject::kBadAngles) << inc;
+  }
+  ScanInput count = s;
+  count.ranges.resize(150);
+  EXPECT_EQ(checkScan(count, pts), Reject::kBadAngles);
+  ScanInput lim = s;
+  lim.range_min = 9.0;
+  EXPECT_EQ(checkScan(lim, pts), Reject::kBadRangeLimits);
+  ScanInput inten = s;
+  inten.intensities = 3;
+  EXPECT_EQ(checkScan(inten, pts), Reject::kBadIntensities);
+  ScanInput huge = s;
+  huge.ranges.assign(20000, 1.0f);
+  EXPECT_EQ(checkScan(huge, pts), Reject::kTooManyBeams);
+  // Beam values (REP 117): NaN ignored, +inf free, -inf / 0 too close, negative and > max dropped.
+  ScanInput v = s;
+  v.ranges[0] = NAN;
+  v.ranges[10] = -INFINITY;
+  v.ranges[20] = 0.0f;
+  v.ranges[30] = -1.0f;
+  v.ranges[40] = 9.0f;
+  v.ranges[90] = 2.0f;
+  ASSERT_EQ(checkScan(v, pts), Reject::kNone);
+  ASSERT_EQ(pts.size(), 3u);
+  EXPECT_NEAR(pts[2].x(), 2.0, 1e-6);  // beam 90: straight ahead
+  EXPECT_NEAR(pts[2].y(), 0.0, 1e-6);
+  // A negative increment is legal.
+  ScanInput neg = s;
+  std::swap(neg.angle_min, neg.angle_max);
+  neg.angle_increment = -neg.angle_increment;
+  EXPECT_EQ(checkScan(neg, pts), Reject::kNone);
+}
+
+TEST(TrackerCore, NothingMovesBeforeAScanThenTracksAndFinishes) {
+  TrackerCore tr = makeTracker();
+  TrackerStep s = tr.onOdometry(odom(0.0, 0.0, 0.0, 0.0));
+  EXPECT_TRUE(s.publish);
+  EXPECT_EQ(s.command.u, 0.0);
+  EXPECT_EQ(tr.mode(), TrackerMode::kWaiting);  // blind: not started
+  ASSERT_EQ(tr.onScan(freeScan(0.1), Pose2{0.02, 0, 0}), Reject::kNone);
+  s = tr.onOdometry(odom(0.1, 0.0, 0.0, 0.0));
+  EXPECT_EQ(tr.mode(), TrackerMode::kTracking);
+  EXPECT_GT(s.command.u, 0.0);
+  EXPECT_DOUBLE_EQ(s.t_trajectory, 0.0);  // the clock started here
+  // Past the trajectory's end: finished, zero.
+  tr.onScan(freeScan(100.0), Pose2{0.02, 0, 0});
+  s = tr.onOdometry(odom(100.0, 0.1, 0.0, 0.0));
+  EXPECT_EQ(tr.mode(), TrackerMode::kFinished);
+  EXPECT_EQ(s.command.u, 0.0);
+  EXPECT_EQ(s.command.omega, 0.0);
+}
+
+TEST(TrackerCore, StopAndStart) {
+  TrackerCore tr = makeTracker();
+  tr.onScan(freeScan(0.0), Pose2{});
+  EXPECT_GT(tr.onOdometry(odom(0.0, 0, 0, 0)).command.u, 0.0);
+  tr.stop();
+  EXPECT_EQ(tr.onOdometry(odom(0.1, 0, 0, 0)).command.u, 0.0);
+  EXPECT_EQ(tr.mode(), TrackerMode::kStopped);
+  tr.start();
+  const TrackerStep s = tr.onOdometry(odom(0.2, 0, 0, 0));
+  EXPECT_EQ(tr.mode(), TrackerMode::kTracking);
+  EXPECT_DOUBLE_EQ(s.t_trajectory, 0.0);  // restarted at this odometry
+}
+
+TEST(TrackerCore, ReturnInTheStopZoneCapsForwardSpeed) {
+  TrackerCore tr = makeTracker();
+  // A return 0.4 m ahead of the laser (0.02 m ahead of the axle): 0.21 m beyond the front edge.
+  ScanInput s = freeScan(0.0);
+  s.ranges[90] = 0.4f;
+  tr.onScan(s, Pose2{0.02, 0, 0});
+  const TrackerStep st = tr.onOdometry(odom(0.0, 0, 0, 0));
+  EXPECT_TRUE(st.obstacle_ahead);
+  EXPECT_EQ(st.command.u, 0.0);
+  // The same return off to the side (beam 0, to the right) does not stop it.
+  ScanInput side = freeScan(0.1);
+  side.ranges[0] = 0.4f;
+  tr.onScan(side, Pose2{0.02, 0, 0});
+  EXPECT_GT(tr.onOdometry(odom(0.1, 0, 0, 0)).command.u, 0.0);
+}
+
+TEST(TrackerCore, StaleOdometryDeceleratesToZero) {
+  TrackerCore tr = makeTracker();
+  tr.onScan(freeScan(0.0), Pose2{});
+  double u = tr.onOdometry(odom(0.0, 0, 0, 0)).command.u;
+  ASSERT_GT(u, 0.0);
+  EXPECT_FALSE(tr.onTimer(0.2).publish);  // not stale yet (0.3 s)
+  double t = 0.35, last = u;
+  for (; t < 0.8; t += 0.05) {
+    const TrackerStep s = tr.onTimer(t);
+    ASSERT_TRUE(s.publish);
+    EXPECT_EQ(s.fault, "stale_odometry");
+    EXPECT_LE(s.command.u, last);
+    last = s.command.u;
+  }
+  EXPECT_EQ(last, 0.0);  // zero within 0.5 s of the last odometry
+  EXPECT_EQ(tr.mode(), TrackerMode::kStopping);
+}
+
+TEST(TrackerCore, StaleScanStopsAndRejectedOdometryAnswersSafely) {
+  TrackerCore tr = makeTracker();
+  tr.onScan(freeScan(0.0), Pose2{});
+  ASSERT_GT(tr.onOdometry(odom(0.0, 0, 0, 0)).command.u, 0.0);
+  OdometryInput bad = odom(0.1, 0, 0, 0);
+  bad.y = kNaN;
+  const TrackerStep r = tr.onOdometry(bad);
+  EXPECT_TRUE(r.publish);
+  EXPECT_EQ(r.rejected, Reject::kNonFinite);
+  EXPECT_TRUE(r.command.isFinite());
+  EXPECT_EQ(tr.rejectedOdometry().get(Reject::kNonFinite), 1u);
+  // No scan since t = 0: at t = 0.6 the scan is stale: stopping.
+  const TrackerStep s = tr.onOdometry(odom(0.6, 0.05, 0, 0));
+  EXPECT_EQ(s.fault, "stale_scan");
+  EXPECT_EQ(tr.mode(), TrackerMode::kStopping);
+}
+
+TEST(TrackerCore, NeverReversesUnlessAllowed) {
+  TrackerCore tr = makeTracker();
+  tr.onScan(freeScan(0.0), Pose2{});
+  // The reference is behind the robot (robot at x = 3 facing +x, line starts at 0.2).
+  const TrackerStep s = tr.onOdometry(odom(0.0, 3.0, 0.0, 0.0));
+  EXPECT_GE(s.command.u, 0.0);
+  TrackerCore rev = makeTracker({}, ControllerParams::paperPreset());
+  rev.onScan(freeScan(0.0), Pose2{});
+  EXPECT_LT(rev.onOdometry(odom(0.0, 3.0, 0.0, 0.0)).command.u, 0.0);
+}
+
+TEST(TrackerParams, DefaultsValidAndBadValuesRejected) {
+  EXPECT_TRUE(TrackerParams{}.validate().empty());
+  TrackerParams p;
+  p.odom_timeout = 0.0;
+  EXPECT_THROW(makeTracker(p), InvalidParameter);
+  p = TrackerParams{};
+  p.decel_linear = kNaN;
+  const ParamErrors e = p.validate();
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].name, "decel_linear");
+}

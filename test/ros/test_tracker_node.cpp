@@ -1,0 +1,265 @@
+// rostest client of tracker_node (or its nodelet) with simulator_node in lockstep on sim time.
+//   TrackerLoop.*   (tracker_loop.test, tracker_nodelet.test): the ROS loop reproduces the
+//                   headless runner's summary for the same scenario, profile and seed; one command
+//                   per odometry message; nothing sent before the first odometry.
+//   TrackerFaults.* (tracker_faults.test): the test relays odometry and scans to the tracker and
+//                   injects faults — NaN odometry, scans stopping, odometry stopping.
+//   TrackerBadParam.* (tracker_bad_param.test): an invalid parameter: the tracker never comes up.
+// Wall time only guards against a hung run (a failure, never a pass).
+#include <geometry_msgs/Twist.h>
+#include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <vector>
+
+#include "pioneer_tracking/TrackerStatus.h"
+#include "pioneer_tracking/core/closed_loop.hpp"
+#include "pioneer_tracking/core/metrics.hpp"
+#include "pioneer_tracking/io/scenario_loader.hpp"
+
+using namespace pioneer_tracking;
+
+namespace {
+
+bool spinUntil(const std::function<bool()>& pred, double wall_limit = 90.0) {
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_limit);
+  while (ros::ok() && !pred()) {
+    if (ros::WallTime::now() > end) return false;
+    ros::spinOnce();
+    ros::WallDuration(0.0005).sleep();
+  }
+  return pred();
+}
+
+long index(const ros::Time& t) { return std::lround(t.toSec() / 0.1); }
+
+struct CmdRecord {
+  double sim_time;  // /clock when received
+  double u, omega;
+};
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// The loop: ground truth recorded from base_pose_ground_truth, commands and odometry counted.
+
+TEST(TrackerLoop, ReproducesTheHeadlessRunner) {
+  ros::NodeHandle nh, pnh("~");
+  std::string scenario, profile;
+  int seed = 0;
+  pnh.getParam("scenario", scenario);
+  pnh.getParam("profile", profile);
+  pnh.getParam("seed", seed);
+  ASSERT_FALSE(scenario.empty());
+  ScenarioOverrides ov;
+  ov.profile = profile;
+  ov.has_seed = true;
+  ov.seed = static_cast<std::uint64_t>(seed);
+  const Scenario sc = loadScenario(scenario, ov);
+  const double T = sc.trajectory->duration();
+
+  std::map<long, Vec2> truth;    // controlled point by sample index
+  long odom_msgs = 0, cmds = 0;  // counted from the first odometry this test sees
+  const double a = sc.controller.model.a;
+  auto truth_sub = nh.subscribe<nav_msgs::Odometry>(
+      "base_pose_ground_truth", 100000, [&](const nav_msgs::Odometry::ConstPtr& m) {
+        const double yaw = 2.0 * std::atan2(m->pose.pose.orientation.z, m->pose.pose.orientation.w);
+        truth[index(m->header.stamp)] = Vec2(m->pose.pose.position.x + a * std::cos(yaw),
+                                             m->pose.pose.position.y + a * std::sin(yaw));
+      });
+  auto odom_sub = nh.subscribe<nav_msgs::Odometry>(
+      "RosAria/pose", 100000, [&](const nav_msgs::Odometry::ConstPtr&) { ++odom_msgs; });
+  auto cmd_sub = nh.subscribe<geometry_msgs::Twist>("RosAria/cmd_vel", 100000,
+                                                    [&](const geometry_msgs::Twist::ConstPtr&) {
+                                                      if (odom_msgs > 0) ++cmds;
+                                                    });
+  const long last = static_cast<long>(std::floor(T / 0.1 + 1e-9));
+  ASSERT_TRUE(spinUntil([&] { return truth.count(last) > 0; }))
+      << "the run did not reach t = " << T;
+
+  // The runner, in process, on the same scenario.
+  LinearAlgebraController c(sc.controller);
+  const ClosedLoopResult ref = runClosedLoop(*sc.trajectory, c, sc.closedLoopConfig());
+  // The test's subscription may connect a few samples after the simulator's t = 0 (it waits for
+  // the tracker only): leading samples may be missing — they are in the approach, before the
+  // robot reaches the path, so they do not enter the maximum — but none after the first.
+  TrackingMetrics m(sc.metrics);
+  ASSERT_FALSE(truth.empty());
+  const long first = truth.begin()->first;
+  EXPECT_LT(first, 10) << "ground truth only from k = " << first;
+  for (long k = first; k <= last; ++k) {
+    ASSERT_TRUE(truth.count(k)) << "missing ground truth at k = " << k;
+    m.add(k * 0.1, sc.trajectory->position(k * 0.1), truth.at(k));
+  }
+  ASSERT_TRUE(ref.summary.reached);
+  EXPECT_GT(ref.summary.reach_time, first * 0.1);
+  const TrackingSummary ros_summary = m.summary();
+  ASSERT_TRUE(ros_summary.reached);
+  EXPECT_NEAR(ros_summary.max_error, ref.summary.max_error, 0.002);
+  EXPECT_NEAR(ros_summary.rms_error, ref.summary.rms_error, 0.002);
+  RecordProperty("ros_max_error_mm", std::to_string(1000 * ros_summary.max_error));
+  RecordProperty("runner_max_error_mm", std::to_string(1000 * ref.summary.max_error));
+  // One command per odometry message, counted from the first odometry this test saw (its answer
+  // may arrive just before or after it; the last one's may still be in flight).
+  EXPECT_GE(cmds, odom_msgs - 2);
+  EXPECT_LE(cmds, odom_msgs + 1);
+  EXPECT_GT(odom_msgs, last - first);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Faults, injected by relaying the simulator's odometry and scans to the tracker.
+
+namespace {
+struct FaultRun {
+  std::vector<CmdRecord> cmds;
+  long cmds_before_odometry = 0;  ///< commands while the tracker had no odometry yet
+  bool relaying = false;
+  std::vector<pioneer_tracking::TrackerStatus> status;
+  double nan_at = 1.0, scans_stop = 2.0, scans_resume = 4.0, odom_stop = 6.0, end = 8.0;
+  bool done = false;
+};
+FaultRun* g_run = nullptr;
+
+void runFaults() {
+  static FaultRun run;
+  if (g_run) return;
+  g_run = &run;
+  ros::NodeHandle nh;
+  ros::Publisher pose_out = nh.advertise<nav_msgs::Odometry>("relay/pose", 100);
+  ros::Publisher scan_out = nh.advertise<sensor_msgs::LaserScan>("relay/scan", 100);
+  bool nan_sent = false;
+  // The tracker gets no odometry for the first 1.5 s (wall) of the run: it must send nothing.
+  ros::WallTime hold_until;
+  bool holding = false;
+  auto pose_in = nh.subscribe<nav_msgs::Odometry>(
+      "RosAria/pose", 100000, [&](const nav_msgs::Odometry::ConstPtr& m) {
+        if (!run.relaying) {
+          if (!holding) {
+            holding = true;
+            hold_until = ros::WallTime::now() + ros::WallDuration(1.5);
+          }
+          if (ros::WallTime::now() < hold_until) return;
+          run.relaying = true;
+        }
+        const double t = m->header.stamp.toSec();
+        if (t >= run.odom_stop - 1e-6) return;  // odometry stops
+        nav_msgs::Odometry o = *m;
+        if (!nan_sent && t >= run.nan_at - 1e-6) {
+          o.pose.pose.position.x = std::numeric_limits<double>::quiet_NaN();
+          nan_sent = true;
+        }
+        pose_out.publish(o);
+      });
+  auto scan_in = nh.subscribe<sensor_msgs::LaserScan>(
+      "scan", 100000, [&](const sensor_msgs::LaserScan::ConstPtr& m) {
+        const double t = m->header.stamp.toSec();
+        if (t >= run.scans_stop - 1e-6 && t < run.scans_resume - 1e-6) return;  // scans stop
+        scan_out.publish(*m);
+      });
+  auto cmd_in = nh.subscribe<geometry_msgs::Twist>(
+      "RosAria/cmd_vel", 100000, [&](const geometry_msgs::Twist::ConstPtr& m) {
+        if (!run.relaying) ++run.cmds_before_odometry;
+        run.cmds.push_back({ros::Time::now().toSec(), m->linear.x, m->angular.z});
+      });
+  auto status_in = nh.subscribe<pioneer_tracking::TrackerStatus>(
+      "tracker/status", 100000,
+      [&](const pioneer_tracking::TrackerStatus::ConstPtr& s) { run.status.push_back(*s); });
+  run.done = spinUntil([&] { return ros::Time::now().toSec() >= run.end; }, 120.0);
+}
+
+std::vector<CmdRecord> cmdsBetween(double t0, double t1) {
+  std::vector<CmdRecord> out;
+  for (const auto& c : g_run->cmds) {
+    if (c.sim_time >= t0 && c.sim_time < t1) out.push_back(c);
+  }
+  return out;
+}
+}  // namespace
+
+TEST(TrackerFaults, NoCommandBeforeOdometry) {
+  runFaults();
+  ASSERT_TRUE(g_run->done);
+  EXPECT_TRUE(g_run->relaying);
+  EXPECT_EQ(g_run->cmds_before_odometry, 0);
+}
+
+TEST(TrackerFaults, NanOdometryRejectedAndCounted) {
+  runFaults();
+  ASSERT_TRUE(g_run->done);
+  bool counted = false;
+  for (const auto& s : g_run->status) counted |= s.rejected_odometry >= 1;
+  EXPECT_TRUE(counted);
+  for (const auto& c : g_run->cmds) {
+    ASSERT_TRUE(std::isfinite(c.u) && std::isfinite(c.omega));
+    EXPECT_LE(std::abs(c.u), 0.6 + 1e-9);
+    EXPECT_LE(std::abs(c.omega), M_PI / 3 + 1e-9);
+  }
+  // It was tracking before the fault, and still afterwards.
+  bool moving_before = false, moving_after = false;
+  for (const auto& c : cmdsBetween(0.5, 1.0)) moving_before |= c.u > 0.05;
+  for (const auto& c : cmdsBetween(1.2, 1.9)) moving_after |= c.u > 0.05;
+  EXPECT_TRUE(moving_before);
+  EXPECT_TRUE(moving_after);
+}
+
+TEST(TrackerFaults, StaleScanStopsThenResumes) {
+  runFaults();
+  ASSERT_TRUE(g_run->done);
+  // scan_timeout 0.5 s, then a ramp of at most 0.3 s (2 m/s² from ≤ 0.6 m/s): zero from 2.8 s.
+  const auto late = cmdsBetween(g_run->scans_stop + 0.8, g_run->scans_resume);
+  ASSERT_FALSE(late.empty());
+  for (const auto& c : late) {
+    EXPECT_EQ(c.u, 0.0) << "t " << c.sim_time;
+    EXPECT_EQ(c.omega, 0.0) << "t " << c.sim_time;
+  }
+  bool resumed = false;
+  for (const auto& c : cmdsBetween(g_run->scans_resume + 0.1, g_run->odom_stop)) {
+    resumed |= c.u > 0.05;
+  }
+  EXPECT_TRUE(resumed);
+}
+
+TEST(TrackerFaults, StaleOdometryStopsWithinHalfASecond) {
+  runFaults();
+  ASSERT_TRUE(g_run->done);
+  const auto late = cmdsBetween(g_run->odom_stop - 0.1 + 0.5, g_run->end);
+  ASSERT_FALSE(late.empty()) << "the tracker's timer sent nothing once odometry stopped";
+  for (const auto& c : late) {
+    EXPECT_EQ(c.u, 0.0) << "t " << c.sim_time;
+    EXPECT_EQ(c.omega, 0.0) << "t " << c.sim_time;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// A bad parameter: the tracker never comes up (no cmd_vel publisher, no status topic).
+
+TEST(TrackerBadParam, RefusesToStart) {
+  ros::NodeHandle nh;
+  bool seen_cmd_publisher = false;
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(5.0);
+  while (ros::ok() && ros::WallTime::now() < end) {
+    ros::master::V_TopicInfo topics;
+    ros::master::getTopics(topics);
+    for (const auto& t : topics) {
+      if (t.name == "/tracker/status" || t.name == "/RosAria/cmd_vel") seen_cmd_publisher = true;
+    }
+    ros::WallDuration(0.1).sleep();
+  }
+  EXPECT_FALSE(seen_cmd_publisher);
+  std::vector<std::string> nodes;
+  ros::master::getNodes(nodes);
+  for (const auto& n : nodes) EXPECT_NE(n, "/tracker");
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_tracker_node");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}
