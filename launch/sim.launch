@@ -17,6 +17,7 @@
   <arg name="results_dir" default=""/>
   <arg name="nodelet" default="false"/>
   <arg name="overlay" default=""/>
+  <arg name="wait_for" default="[]"/>
 
   <include file="$(find pioneer_tracking)/launch/simulator.launch">
     <arg name="world_file" value=""/>
@@ -27,6 +28,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="duration" value="$(arg duration)"/>
     <arg name="results_dir" value="$(arg results_dir)"/>
+    <arg name="wait_for" value="$(arg wait_for)"/>
   </include>
   <include file="$(find pioneer_tracking)/launch/tracker.launch">
     <arg name="scenario_file" value="$(arg scenario_file)"/>

@@ -22,6 +22,8 @@
   <arg name="plant" default=""/>
   <arg name="seed" default="-1"/>
   <arg name="ns" default="/"/>
+  <!-- lockstep: topics that must have a subscriber before t = 0, e.g. "[base_pose_ground_truth]" -->
+  <arg name="wait_for" default="[]"/>
 
   <!-- The simulator is the clock: everything in this launch runs on sim time. -->
   <param name="/use_sim_time" value="true"/>
@@ -40,6 +42,7 @@
       <param name="plant" value="$(arg plant)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="results_dir" value="$(arg results_dir)"/>
+      <rosparam param="wait_for" subst_value="true">$(arg wait_for)</rosparam>
     </node>
   </group>
 </launch>

@@ -94,6 +94,18 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   s.publish = true;
   s.stamp = in.stamp;
   const double period = controller_.params().period;
+  // Time went back by more than a second (a simulator reset, a replayed bag): everything that
+  // remembers time starts over — the validator, the controller's ψez, the trajectory clock.
+  if (have_odom_ && std::isfinite(in.stamp) && in.stamp < last_odom_stamp_ - 1.0) {
+    odom_check_.reset();
+    controller_.reset();
+    have_odom_ = have_scan_ = false;
+    last_cmd_ = Command{};
+    if (mode_ != TrackerMode::kStopped) {
+      mode_ = TrackerMode::kWaiting;
+      start_requested_ = params_.start_on_odometry || start_requested_;
+    }
+  }
   double yaw = 0.0;
   const Reject r = odom_check_.check(in, yaw);
   if (r != Reject::kNone) {

@@ -67,6 +67,17 @@ class SimulatorNode {
     r.get("laser_frame", laser_frame_);
     r.get("robot_description_param", description_param_);
     r.get("results_dir", results_dir_);
+    if (pnh_.hasParam("wait_for") && !pnh_.getParam("wait_for", wait_for_)) {
+      r.addError("parameter '" + r.resolved("wait_for") + "' must be a list of topic names");
+    }
+    for (const auto& w : wait_for_) {
+      if (w != "base_pose_ground_truth" && w != "scan" && w != "RosAria/pose" &&
+          w != "collisions" && w != "obstacles") {
+        r.addError("parameter '" + r.resolved("wait_for") + "': '" + w +
+                   "' is not one of base_pose_ground_truth, scan, RosAria/pose, collisions, "
+                   "obstacles");
+      }
+    }
     if (pnh_.hasParam("initial_pose") && !pnh_.getParam("initial_pose", initial_pose)) {
       r.addError("parameter '" + r.resolved("initial_pose") + "' must be a list [x, y, yaw]");
     }
@@ -292,7 +303,16 @@ class SimulatorNode {
         connected = true;
         grace_end = std::chrono::steady_clock::now() + std::chrono::seconds(2);
       }
-      if (connected &&
+      bool listeners = true;  // every topic of ~wait_for has a subscriber (a recorder, a test)
+      for (const auto& w : wait_for_) {
+        const ros::Publisher& p = w == "base_pose_ground_truth" ? truth_pub_
+                                  : w == "scan"                 ? scan_pub_
+                                  : w == "RosAria/pose"         ? pose_pub_
+                                  : w == "collisions"           ? collision_pub_
+                                                                : markers_pub_;
+        listeners = listeners && p.getNumSubscribers() > 0;
+      }
+      if (connected && listeners &&
           (scan_pub_.getNumSubscribers() > 0 || std::chrono::steady_clock::now() > grace_end)) {
         return;
       }
@@ -498,6 +518,7 @@ class SimulatorNode {
   bool reset_requested_ = false;
   std::vector<double> ranges_;
   std::string results_dir_;
+  std::vector<std::string> wait_for_;
   Scenario scenario_;
   std::unique_ptr<TrackingMetrics> metrics_;
   std::string rows_;

@@ -223,3 +223,24 @@ TEST(TrackerParams, DefaultsValidAndBadValuesRejected) {
   ASSERT_EQ(e.size(), 1u);
   EXPECT_EQ(e[0].name, "decel_linear");
 }
+
+// A simulator reset: time goes back to 0. The tracker starts over (validator, controller, clock)
+// instead of rejecting every odometry as "stamp not increasing".
+TEST(TrackerCore, TimeJumpingBackRestartsTheRun) {
+  TrackerCore tr = makeTracker();
+  tr.onScan(freeScan(0.0), Pose2{});
+  for (int k = 0; k < 50; ++k) {
+    tr.onScan(freeScan(0.1 * k), Pose2{});
+    tr.onOdometry(odom(0.1 * k, 0.01 * k, 0, 0));
+  }
+  ASSERT_EQ(tr.mode(), TrackerMode::kTracking);
+  TrackerStep s = tr.onOdometry(odom(0.0, 0.0, 0, 0));  // back to t = 0
+  EXPECT_EQ(s.rejected, Reject::kNone);
+  EXPECT_EQ(tr.mode(), TrackerMode::kWaiting);  // no scan of the new run yet
+  EXPECT_EQ(s.command.u, 0.0);
+  tr.onScan(freeScan(0.0), Pose2{});
+  s = tr.onOdometry(odom(0.1, 0.0, 0, 0));
+  EXPECT_EQ(tr.mode(), TrackerMode::kTracking);
+  EXPECT_DOUBLE_EQ(s.t_trajectory, 0.0);
+  EXPECT_EQ(tr.rejectedOdometry().total(), 0u);
+}

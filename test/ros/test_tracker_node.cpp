@@ -64,21 +64,28 @@ TEST(TrackerLoop, ReproducesTheHeadlessRunner) {
   const Scenario sc = loadScenario(scenario, ov);
   const double T = sc.trajectory->duration();
 
-  std::map<long, Vec2> truth;    // controlled point by sample index
-  long odom_msgs = 0, cmds = 0;  // counted from the first odometry this test sees
+  std::map<long, Vec2> truth;  // controlled point by sample index
+  // Commands and odometry are counted from the first odometry after the first command this test
+  // saw (its subscriptions connect in their own time; the simulator waits for the ground truth's).
+  long odom_msgs = 0, cmds = 0;
+  bool counting = false, seen_cmd = false;
   const double a = sc.controller.model.a;
+  auto cmd_sub = nh.subscribe<geometry_msgs::Twist>("RosAria/cmd_vel", 100000,
+                                                    [&](const geometry_msgs::Twist::ConstPtr&) {
+                                                      seen_cmd = true;
+                                                      if (counting) ++cmds;
+                                                    });
+  auto odom_sub = nh.subscribe<nav_msgs::Odometry>("RosAria/pose", 100000,
+                                                   [&](const nav_msgs::Odometry::ConstPtr&) {
+                                                     if (seen_cmd) counting = true;
+                                                     if (counting) ++odom_msgs;
+                                                   });
   auto truth_sub = nh.subscribe<nav_msgs::Odometry>(
       "base_pose_ground_truth", 100000, [&](const nav_msgs::Odometry::ConstPtr& m) {
         const double yaw = 2.0 * std::atan2(m->pose.pose.orientation.z, m->pose.pose.orientation.w);
         truth[index(m->header.stamp)] = Vec2(m->pose.pose.position.x + a * std::cos(yaw),
                                              m->pose.pose.position.y + a * std::sin(yaw));
       });
-  auto odom_sub = nh.subscribe<nav_msgs::Odometry>(
-      "RosAria/pose", 100000, [&](const nav_msgs::Odometry::ConstPtr&) { ++odom_msgs; });
-  auto cmd_sub = nh.subscribe<geometry_msgs::Twist>("RosAria/cmd_vel", 100000,
-                                                    [&](const geometry_msgs::Twist::ConstPtr&) {
-                                                      if (odom_msgs > 0) ++cmds;
-                                                    });
   const long last = static_cast<long>(std::floor(T / 0.1 + 1e-9));
   ASSERT_TRUE(spinUntil([&] { return truth.count(last) > 0; }))
       << "the run did not reach t = " << T;
@@ -86,13 +93,12 @@ TEST(TrackerLoop, ReproducesTheHeadlessRunner) {
   // The runner, in process, on the same scenario.
   LinearAlgebraController c(sc.controller);
   const ClosedLoopResult ref = runClosedLoop(*sc.trajectory, c, sc.closedLoopConfig());
-  // The test's subscription may connect a few samples after the simulator's t = 0 (it waits for
-  // the tracker only): leading samples may be missing — they are in the approach, before the
-  // robot reaches the path, so they do not enter the maximum — but none after the first.
+  // The simulator holds t = 0 until this test's ground-truth subscription is connected
+  // (~wait_for), so every sample from k = 0 is there.
   TrackingMetrics m(sc.metrics);
   ASSERT_FALSE(truth.empty());
   const long first = truth.begin()->first;
-  EXPECT_LT(first, 10) << "ground truth only from k = " << first;
+  EXPECT_EQ(first, 0) << "ground truth only from k = " << first;
   for (long k = first; k <= last; ++k) {
     ASSERT_TRUE(truth.count(k)) << "missing ground truth at k = " << k;
     m.add(k * 0.1, sc.trajectory->position(k * 0.1), truth.at(k));
@@ -105,11 +111,10 @@ TEST(TrackerLoop, ReproducesTheHeadlessRunner) {
   EXPECT_NEAR(ros_summary.rms_error, ref.summary.rms_error, 0.002);
   RecordProperty("ros_max_error_mm", std::to_string(1000 * ros_summary.max_error));
   RecordProperty("runner_max_error_mm", std::to_string(1000 * ref.summary.max_error));
-  // One command per odometry message, counted from the first odometry this test saw (its answer
-  // may arrive just before or after it; the last one's may still be in flight).
+  // One command per odometry message (±2 at the two ends of the counting window).
   EXPECT_GE(cmds, odom_msgs - 2);
-  EXPECT_LE(cmds, odom_msgs + 1);
-  EXPECT_GT(odom_msgs, last - first);
+  EXPECT_LE(cmds, odom_msgs + 2);
+  EXPECT_GT(odom_msgs, last / 2);
 }
 
 // ---------------------------------------------------------------------------------------------

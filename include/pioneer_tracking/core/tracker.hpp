@@ -7,7 +7,8 @@
 // Triggering: one control step per accepted odometry message (the robot's own ~10 Hz cycle): the
 // sample time is the message's stamp, and the trajectory time is stamp − start. A rejected message
 // still answers with one (safe) command, so a lockstep simulator is never left waiting. A timer
-// (onTimer) catches odometry that stopped arriving.
+// (onTimer) catches odometry that stopped arriving. Time jumping back by more than 1 s (a
+// simulator reset, a replayed bag) restarts everything that remembers time.
 #pragma once
 
 #include <cstdint>
