@@ -35,7 +35,10 @@ for preset in paper default; do
     --out "$out/eight-lab-laser-$preset"
 done
 "$run" "$scenarios/circle.yaml" --profile lab --plant laser --seed 1 --out "$out/circle-lab-laser-paper"
+/usr/bin/python3 "$here/pt_results.py" "$out/eight-lab-laser-paper" > /dev/null
+report=$(/usr/bin/python3 "$here/pt_results.py" "$out/eight-ros")
 echo
 echo "Results: $out"
 echo "  main job (ROS loop): $out/eight-ros/{truth.csv,summary.json}, log $out/eight-ros.log"
-echo "  headless runner:     $out/eight-lab-laser-paper/{log.csv,summary.json}"
+echo "  headless runner:     $out/eight-lab-laser-paper/{log.csv,summary.json,report.html}"
+echo "Report: $report"
