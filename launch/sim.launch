@@ -18,6 +18,9 @@
   <arg name="nodelet" default="false"/>
   <arg name="overlay" default=""/>
   <arg name="wait_for" default="[]"/>
+  <!-- rviz:=true opens config/pioneer_tracking.rviz (needs a display; see scripts/rviz_dump.sh) -->
+  <arg name="rviz" default="false"/>
+  <arg name="rviz_config" default="$(find pioneer_tracking)/config/pioneer_tracking.rviz"/>
 
   <include file="$(find pioneer_tracking)/launch/simulator.launch">
     <arg name="world_file" value=""/>
@@ -35,4 +38,5 @@
     <arg name="nodelet" value="$(arg nodelet)"/>
     <arg name="overlay" value="$(arg overlay)"/>
   </include>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
 </launch>

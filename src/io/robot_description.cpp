@@ -64,6 +64,8 @@ RobotGeometry parseRobotGeometry(const std::string& xml, const std::string& sour
   if (!left || !right) {
     fail(source, "joints *left_wheel* / *right_wheel*", "two continuous wheel joints are needed");
   }
+  g.left_wheel_joint = left->name;
+  g.right_wheel_joint = right->name;
   g.wheel_separation = std::abs(left->parent_to_joint_origin_transform.position.y -
                                 right->parent_to_joint_origin_transform.position.y);
   if (!(g.wheel_separation > 0.0)) fail(source, "wheel joints", "wheel separation must be > 0");

@@ -12,6 +12,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/JointState.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -207,6 +208,7 @@ class SimulatorNode {
     markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("obstacles", 1, true);
     collision_pub_ = nh_.advertise<pioneer_tracking::CollisionEvent>("collisions", 100, true);
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    joints_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
     reset_srv_ = pnh_.advertiseService("reset", &SimulatorNode::onReset, this);
     robot_pose_srv_ = pnh_.advertiseService("set_robot_pose", &SimulatorNode::onSetRobotPose, this);
     obstacle_pose_srv_ =
@@ -412,6 +414,20 @@ class SimulatorNode {
     tf_.sendTransform({tf_map, tf_odom});
 
     if (markers_pub_.getNumSubscribers() > 0) publishMarkers(t);
+    // Wheel angles for robot_state_publisher (RViz's robot model): integrated from the true
+    // motion, v_wheel = u ∓ ω·separation/2.
+    const RobotGeometry& g = sim_->robot(0).geometry();
+    const double dt = t - last_joint_time_;
+    if (dt > 0.0) {
+      wheel_left_ += (m.truth.u - 0.5 * g.wheel_separation * m.truth.omega) * dt / g.wheel_radius;
+      wheel_right_ += (m.truth.u + 0.5 * g.wheel_separation * m.truth.omega) * dt / g.wheel_radius;
+    }
+    last_joint_time_ = t;
+    sensor_msgs::JointState js;
+    js.header.stamp = stamp;
+    js.name = {g.left_wheel_joint, g.right_wheel_joint};
+    js.position = {wheel_left_, wheel_right_};
+    joints_pub_.publish(js);
   }
 
   void publishMarkers(double t) {
@@ -505,7 +521,9 @@ class SimulatorNode {
               laser_frame_ = "laser", description_param_ = "robot_description";
 
   ros::Subscriber cmd_sub_;
-  ros::Publisher pose_pub_, scan_pub_, truth_pub_, markers_pub_, collision_pub_, clock_pub_;
+  ros::Publisher pose_pub_, scan_pub_, truth_pub_, markers_pub_, collision_pub_, clock_pub_,
+      joints_pub_;
+  double wheel_left_ = 0.0, wheel_right_ = 0.0, last_joint_time_ = 0.0;
   ros::ServiceServer reset_srv_, robot_pose_srv_, obstacle_pose_srv_;
   tf2_ros::TransformBroadcaster tf_;
 

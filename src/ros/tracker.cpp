@@ -12,6 +12,7 @@
 #include "pioneer_tracking/io/scenario_loader.hpp"
 #include "pioneer_tracking/ros/conversions.hpp"
 #include "pioneer_tracking/ros/param_reader.hpp"
+#include "pioneer_tracking/ros/visualization.hpp"
 
 namespace pioneer_tracking {
 
@@ -202,6 +203,8 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh_);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("RosAria/cmd_vel", 10);
   status_pub_ = pnh_.advertise<pioneer_tracking::TrackerStatus>("status", 10);
+  markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1);
+  markers_ = std::make_unique<TrackerMarkers>(frame_);
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   scan_sub_ = nh_.subscribe("scan", 10, &Tracker::onScan, this, hints);
   odom_sub_ = nh_.subscribe("RosAria/pose", 10, &Tracker::onOdometry, this, hints);
@@ -369,6 +372,8 @@ void Tracker::publish(const TrackerStep& s) {
   if (!s.publish) return;
   cmd_pub_.publish(toTwist(s.command));
   ++cmd_count_;
+  markers_->add(s);
+  if (markers_pub_.getNumSubscribers() > 0) markers_pub_.publish(markers_->build(*core_, s));
   if (s.fault != last_fault_) {
     if (!s.fault.empty()) ROS_WARN("tracker: %s: decelerating to zero", s.fault.c_str());
     last_fault_ = s.fault;

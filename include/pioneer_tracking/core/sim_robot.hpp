@@ -35,6 +35,8 @@ struct RobotGeometry {
   Pose2 laser_mount{0.02, 0.0, 0.0};  ///< laser frame in base_link (LMS200 ≈ 0.02 m ahead)
   double wheel_separation = 0.33;     ///< [m]
   double wheel_radius = 0.0975;       ///< [m]
+  std::string left_wheel_joint = "left_wheel_joint";  ///< URDF joint names (joint_states)
+  std::string right_wheel_joint = "right_wheel_joint";
 };
 
 struct SimRobotParams {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "pioneer_tracking/core/tracker.hpp"
+#include "pioneer_tracking/ros/visualization.hpp"
 
 namespace pioneer_tracking {
 
@@ -53,7 +54,8 @@ class Tracker {
   std::string frame_ = "odom", base_frame_ = "base_link";
   double timer_rate_ = 20.0;
   ros::Subscriber odom_sub_, scan_sub_;
-  ros::Publisher cmd_pub_, status_pub_;
+  ros::Publisher cmd_pub_, status_pub_, markers_pub_;
+  std::unique_ptr<TrackerMarkers> markers_;
   ros::ServiceServer start_srv_, stop_srv_;
   ros::Timer timer_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;

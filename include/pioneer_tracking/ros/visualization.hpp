@@ -1,0 +1,37 @@
+// RViz markers of the tracker, from one class: the whole desired path, the path travelled, the
+// current reference point and the controlled point, with stable namespaces and ids (ns
+// "desired_path", "real_path", "reference", "controlled_point"; id 0 each). The force-field
+// issues add obstacles, the modified path and the deflection angle here. Building the array costs
+// nothing when nobody subscribes: the caller only calls build() when there is a subscriber; the
+// travelled path is kept regardless (bounded: decimated by 2 when it reaches max_points).
+#pragma once
+
+#include <visualization_msgs/MarkerArray.h>
+
+#include <string>
+#include <vector>
+
+#include "pioneer_tracking/core/tracker.hpp"
+
+namespace pioneer_tracking {
+
+class TrackerMarkers {
+ public:
+  explicit TrackerMarkers(std::string frame, std::size_t max_points = 5000)
+      : frame_(std::move(frame)), max_points_(max_points) {}
+
+  /// Records one control step (the controlled point joins the travelled path).
+  void add(const TrackerStep& s);
+  /// Forgets the travelled path (a restart).
+  void reset() { real_.clear(); }
+  /// The markers now; `desired` is sampled from the tracker's trajectory and anchor.
+  visualization_msgs::MarkerArray build(const TrackerCore& core, const TrackerStep& last) const;
+  std::size_t travelledPoints() const { return real_.size(); }
+
+ private:
+  std::string frame_;
+  std::size_t max_points_;
+  std::vector<Vec2> real_;
+};
+
+}  // namespace pioneer_tracking
