@@ -6,6 +6,7 @@
 //                   injects faults — NaN odometry, scans stopping, odometry stopping.
 //   TrackerBadParam.* (tracker_bad_param.test): an invalid parameter: the tracker never comes up.
 // Wall time only guards against a hung run (a failure, never a pass).
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
@@ -80,6 +81,17 @@ TEST(TrackerLoop, ReproducesTheHeadlessRunner) {
                                                      if (seen_cmd) counting = true;
                                                      if (counting) ++odom_msgs;
                                                    });
+  // The tracker's own counters (diagnostics): commands sent vs odometry messages handled.
+  long diag_odom = -1, diag_cmds = -1;
+  auto diag_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 1000, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& d) {
+        for (const auto& st : d->status) {
+          for (const auto& kv : st.values) {
+            if (kv.key == "odometry messages") diag_odom = std::stol(kv.value);
+            if (kv.key == "commands sent") diag_cmds = std::stol(kv.value);
+          }
+        }
+      });
   auto truth_sub = nh.subscribe<nav_msgs::Odometry>(
       "base_pose_ground_truth", 100000, [&](const nav_msgs::Odometry::ConstPtr& m) {
         const double yaw = 2.0 * std::atan2(m->pose.pose.orientation.z, m->pose.pose.orientation.w);
@@ -111,9 +123,12 @@ TEST(TrackerLoop, ReproducesTheHeadlessRunner) {
   EXPECT_NEAR(ros_summary.rms_error, ref.summary.rms_error, 0.002);
   RecordProperty("ros_max_error_mm", std::to_string(1000 * ros_summary.max_error));
   RecordProperty("runner_max_error_mm", std::to_string(1000 * ref.summary.max_error));
-  // One command per odometry message (±2 at the two ends of the counting window).
-  EXPECT_GE(cmds, odom_msgs - 2);
-  EXPECT_LE(cmds, odom_msgs + 2);
+  // One command per odometry message: by the tracker's own counters (diagnostics, exact: the
+  // watchdog timer never had to act), and as seen on the wire (±3 at the ends of the window).
+  ASSERT_TRUE(spinUntil([&] { return diag_odom > last; }, 30.0)) << "no diagnostics";
+  EXPECT_EQ(diag_cmds, diag_odom);
+  EXPECT_GE(cmds, odom_msgs - 3);
+  EXPECT_LE(cmds, odom_msgs + 3);
   EXPECT_GT(odom_msgs, last / 2);
 }
 
