@@ -13,6 +13,7 @@ endif()
 # ROS is used by the nodes only (src/ros); the core and the io library never see these.
 find_package(catkin REQUIRED COMPONENTS
   diagnostic_updater
+  dynamic_reconfigure
   geometry_msgs
   message_generation
   nav_msgs
@@ -34,11 +35,13 @@ find_package(urdfdom REQUIRED)
 add_message_files(FILES CollisionEvent.msg TrackerStatus.msg)
 add_service_files(FILES SetPose.srv)
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
+# Live tuning: generated from the core's tables (tracker_node --print-cfg; a test keeps them current).
+generate_dynamic_reconfigure_options(cfg/Controller.cfg cfg/Safety.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_io
-  CATKIN_DEPENDS diagnostic_updater geometry_msgs message_runtime nav_msgs nodelet pluginlib roscpp
+  CATKIN_DEPENDS diagnostic_updater dynamic_reconfigure geometry_msgs message_runtime nav_msgs nodelet pluginlib roscpp
                  rosgraph_msgs sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS EIGEN3 YAML_CPP urdfdom
 )
@@ -98,7 +101,7 @@ strict_warnings(${PROJECT_NAME}_run)
 add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/tracker.cpp src/ros/visualization.cpp)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_io ${catkin_LIBRARIES})
-add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 strict_warnings(${PROJECT_NAME}_ros)
 
 add_executable(simulator_node src/ros/simulator_node.cpp)
@@ -199,7 +202,8 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_tracker_node ${PROJECT_NAME}_generate_messages_cpp)
   strict_warnings(test_tracker_node)
   add_dependencies(tests test_tracker_node)
-  foreach(t tracker_loop tracker_loop_circle tracker_nodelet tracker_faults tracker_bad_param)
+  foreach(t tracker_loop tracker_loop_circle tracker_nodelet tracker_faults tracker_bad_param
+          tracker_reconfigure)
     add_rostest(test/ros/${t}.test
       DEPENDENCIES test_tracker_node simulator_node tracker_node ${PROJECT_NAME}_nodelets)
   endforeach()

@@ -60,6 +60,12 @@ LinearAlgebraController::LinearAlgebraController(const ControllerParams& params)
   throwIfInvalid(params_.validate());
 }
 
+ParamErrors LinearAlgebraController::setParams(const ControllerParams& params) {
+  ParamErrors e = params.validate();
+  if (e.empty()) params_ = params;
+  return e;
+}
+
 void LinearAlgebraController::reset() {
   has_psi_ez_ = false;
   psi_ez_ = 0.0;

@@ -62,6 +62,15 @@ TrackerCore::TrackerCore(const ControllerParams& controller, const TrackerParams
   start_requested_ = params_.start_on_odometry;
 }
 
+ParamErrors TrackerCore::setParams(const TrackerParams& p) {
+  ParamErrors e = p.validate();
+  if (e.empty()) {
+    params_ = p;
+    odom_check_ = OdometryValidator(p.max_jump_speed);
+  }
+  return e;
+}
+
 void TrackerCore::start() {
   start_requested_ = true;
   if (mode_ != TrackerMode::kTracking) mode_ = TrackerMode::kWaiting;

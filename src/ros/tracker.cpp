@@ -96,6 +96,54 @@ std::string toYaml(const XmlRpc::XmlRpcValue& v) {
 
 }  // namespace
 
+namespace {
+// The parameters tunable live (dynamic_reconfigure), by table: the gains and limits a user tunes
+// on the robot, and the safety distances and ramps. Names, defaults and ranges are the tables'.
+const char* const kLiveController[] = {"k_x",     "k_y",   "k_psi",     "k_u",
+                                       "k_omega", "u_max", "omega_max", "allow_reverse"};
+const char* const kLiveSafety[] = {"stop_distance", "stop_margin",  "decel_linear",
+                                   "decel_angular", "odom_timeout", "scan_timeout"};
+
+template <class T>
+void cfgLines(std::ostringstream& os, const ParamTable<T>& table, const T& def,
+              const char* const* names, size_t n) {
+  for (size_t i = 0; i < n; ++i) {
+    const ParamSpec<T>* s = findParam(table, names[i]);
+    const double v = s->get(def);
+    if (s->type == ParamType::kBool) {
+      os << "gen.add(\"" << s->name << "\", bool_t, 0, \"" << s->doc << "\", "
+         << (v != 0.0 ? "True" : "False") << ")\n";
+    } else {
+      os << "gen.add(\"" << s->name << "\", double_t, 0, \"" << s->doc
+         << (s->unit.empty() ? "" : " [" + s->unit + "]") << "; allowed " << s->range.str()
+         << "\", " << formatValue(v) << ", " << formatValue(s->range.lo) << ", "
+         << formatValue(s->range.hi) << ")\n";
+    }
+  }
+}
+}  // namespace
+
+std::string dynamicReconfigureCfg(const std::string& which) {
+  std::ostringstream os;
+  os << "#!/usr/bin/python3\n"
+     << "# dynamic_reconfigure for tracker_node: generated from the core's parameter tables by\n"
+     << "# `tracker_node --print-cfg " << which << "`; a test checks that this file is current.\n"
+     << "# Same names, defaults and ranges as config/tracker.yaml. An open bound such as k_x < 1\n"
+     << "# cannot be written here: the node validates every update and refuses invalid ones.\n"
+     << "PACKAGE = \"pioneer_tracking\"\n"
+     << "from dynamic_reconfigure.parameter_generator_catkin import ParameterGenerator, bool_t, "
+        "double_t\n\ngen = ParameterGenerator()\n";
+  if (which == "Controller") {
+    cfgLines(os, ControllerParams::params(), ControllerParams::defaults(), kLiveController,
+             sizeof(kLiveController) / sizeof(kLiveController[0]));
+  } else {
+    cfgLines(os, TrackerParams::params(), TrackerParams{}, kLiveSafety,
+             sizeof(kLiveSafety) / sizeof(kLiveSafety[0]));
+  }
+  os << "exit(gen.generate(PACKAGE, \"tracker_node\", \"" << which << "\"))\n";
+  return os.str();
+}
+
 std::string trackerParamsYaml() {
   std::ostringstream os;
   os << "# tracker_node / TrackerNodelet parameters: every one, with its default, range and "
@@ -211,6 +259,39 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   start_srv_ = pnh_.advertiseService("start", &Tracker::onStart, this);
   stop_srv_ = pnh_.advertiseService("stop", &Tracker::onStop, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / timer_rate_), &Tracker::onTimer, this);
+  // Live tuning: the servers start from the effective values (which may come from a scenario),
+  // then every update is validated by the core and refused when invalid.
+  controller_server_ =
+      std::make_unique<dynamic_reconfigure::Server<pioneer_tracking::ControllerConfig>>(
+          mutex_dr_, ros::NodeHandle(pnh_, "controller"));
+  safety_server_ = std::make_unique<dynamic_reconfigure::Server<pioneer_tracking::SafetyConfig>>(
+      mutex_dr_, pnh_);
+  {
+    const ControllerParams& c = core_->controllerParams();
+    pioneer_tracking::ControllerConfig cc;
+    cc.k_x = c.k_x;
+    cc.k_y = c.k_y;
+    cc.k_psi = c.k_psi;
+    cc.k_u = c.k_u;
+    cc.k_omega = c.k_omega;
+    cc.u_max = c.u_max;
+    cc.omega_max = c.omega_max;
+    cc.allow_reverse = c.allow_reverse;
+    controller_server_->updateConfig(cc);
+    const TrackerParams& t = core_->params();
+    pioneer_tracking::SafetyConfig sc;
+    sc.stop_distance = t.stop_distance;
+    sc.stop_margin = t.stop_margin;
+    sc.decel_linear = t.decel_linear;
+    sc.decel_angular = t.decel_angular;
+    sc.odom_timeout = t.odom_timeout;
+    sc.scan_timeout = t.scan_timeout;
+    safety_server_->updateConfig(sc);
+  }
+  controller_server_->setCallback(
+      [this](pioneer_tracking::ControllerConfig& cfg, uint32_t) { onControllerConfig(cfg); });
+  safety_server_->setCallback(
+      [this](pioneer_tracking::SafetyConfig& cfg, uint32_t) { onSafetyConfig(cfg); });
   diag_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_);
   diag_->setHardwareID("pioneer_tracking");
   diag_->add("tracker", this, &Tracker::diagnose);
@@ -366,6 +447,59 @@ bool Tracker::onStop(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   publishZero();
   ROS_INFO("tracker: stopped");
   return true;
+}
+
+void Tracker::onControllerConfig(pioneer_tracking::ControllerConfig& cfg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ControllerParams c = core_->controllerParams();
+  c.k_x = cfg.k_x;
+  c.k_y = cfg.k_y;
+  c.k_psi = cfg.k_psi;
+  c.k_u = cfg.k_u;
+  c.k_omega = cfg.k_omega;
+  c.u_max = cfg.u_max;
+  c.omega_max = cfg.omega_max;
+  c.allow_reverse = cfg.allow_reverse;
+  const ParamErrors e = core_->setControllerParams(c);
+  const ControllerParams& now = core_->controllerParams();
+  if (!e.empty()) {
+    ROS_ERROR("tracker: refused update: %s", joinMessages(e).c_str());
+  } else {
+    ROS_INFO(
+        "tracker: controller updated: k_x %g k_y %g k_psi %g k_u %g k_omega %g u_max %g "
+        "omega_max %g allow_reverse %d",
+        now.k_x, now.k_y, now.k_psi, now.k_u, now.k_omega, now.u_max, now.omega_max,
+        now.allow_reverse);
+  }
+  // Report what is in force (the refused values are replaced by the current ones).
+  cfg.k_x = now.k_x;
+  cfg.k_y = now.k_y;
+  cfg.k_psi = now.k_psi;
+  cfg.k_u = now.k_u;
+  cfg.k_omega = now.k_omega;
+  cfg.u_max = now.u_max;
+  cfg.omega_max = now.omega_max;
+  cfg.allow_reverse = now.allow_reverse;
+}
+
+void Tracker::onSafetyConfig(pioneer_tracking::SafetyConfig& cfg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  TrackerParams t = core_->params();
+  t.stop_distance = cfg.stop_distance;
+  t.stop_margin = cfg.stop_margin;
+  t.decel_linear = cfg.decel_linear;
+  t.decel_angular = cfg.decel_angular;
+  t.odom_timeout = cfg.odom_timeout;
+  t.scan_timeout = cfg.scan_timeout;
+  const ParamErrors e = core_->setParams(t);
+  if (!e.empty()) ROS_ERROR("tracker: refused update: %s", joinMessages(e).c_str());
+  const TrackerParams& now = core_->params();
+  cfg.stop_distance = now.stop_distance;
+  cfg.stop_margin = now.stop_margin;
+  cfg.decel_linear = now.decel_linear;
+  cfg.decel_angular = now.decel_angular;
+  cfg.odom_timeout = now.odom_timeout;
+  cfg.scan_timeout = now.scan_timeout;
 }
 
 void Tracker::publish(const TrackerStep& s) {

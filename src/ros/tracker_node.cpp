@@ -25,6 +25,10 @@ int main(int argc, char** argv) {
       std::cout << pioneer_tracking::trackerParamsYaml();
       return 0;
     }
+    if (std::strcmp(argv[i], "--print-cfg") == 0 && i + 1 < argc) {
+      std::cout << pioneer_tracking::dynamicReconfigureCfg(argv[i + 1]);
+      return 0;
+    }
   }
   ros::init(argc, argv, "tracker", ros::init_options::NoSigintHandler);
   pioneer_tracking::Tracker tracker;

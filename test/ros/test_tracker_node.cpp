@@ -19,6 +19,9 @@
 #include <map>
 #include <vector>
 
+#include <dynamic_reconfigure/client.h>
+
+#include "pioneer_tracking/ControllerConfig.h"
 #include "pioneer_tracking/TrackerStatus.h"
 #include "pioneer_tracking/core/closed_loop.hpp"
 #include "pioneer_tracking/core/metrics.hpp"
@@ -275,6 +278,31 @@ TEST(TrackerBadParam, RefusesToStart) {
   std::vector<std::string> nodes;
   ros::master::getNodes(nodes);
   for (const auto& n : nodes) EXPECT_NE(n, "/tracker");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Live tuning: a valid update is applied, an invalid one (k_x = 1: the cfg's bound is closed, the
+// core's open) is refused and the value in force is reported back.
+
+TEST(TrackerReconfigure, ValidUpdateAppliedInvalidRefused) {
+  ros::AsyncSpinner spinner(1);  // the client's updates arrive on callbacks
+  spinner.start();
+  dynamic_reconfigure::Client<pioneer_tracking::ControllerConfig> client("tracker/controller");
+  pioneer_tracking::ControllerConfig cfg;
+  ASSERT_TRUE(client.getCurrentConfiguration(cfg, ros::Duration(30.0)));
+  EXPECT_DOUBLE_EQ(cfg.k_x, 0.9);  // tracker.yaml's default
+  cfg.k_x = 0.5;
+  ASSERT_TRUE(client.setConfiguration(cfg));
+  pioneer_tracking::ControllerConfig now;
+  ASSERT_TRUE(client.getCurrentConfiguration(now, ros::Duration(5.0)));
+  EXPECT_DOUBLE_EQ(now.k_x, 0.5);
+  double param = 0.0;
+  EXPECT_TRUE(ros::param::get("tracker/controller/k_x", param));
+  EXPECT_DOUBLE_EQ(param, 0.5);
+  cfg.k_x = 1.0;
+  ASSERT_TRUE(client.setConfiguration(cfg));
+  ASSERT_TRUE(client.getCurrentConfiguration(now, ros::Duration(5.0)));
+  EXPECT_DOUBLE_EQ(now.k_x, 0.5);  // refused: still the last valid value
 }
 
 int main(int argc, char** argv) {

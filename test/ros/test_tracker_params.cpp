@@ -28,3 +28,21 @@ TEST(TrackerYaml, EveryTableParameterIsThere) {
     EXPECT_NE(y.find(" " + leaf + ": "), std::string::npos) << p.name;
   }
 }
+
+// cfg/Controller.cfg and cfg/Safety.cfg are generated from the same tables.
+TEST(TrackerYaml, DynamicReconfigureFilesAreCurrent) {
+  for (const char* which : {"Controller", "Safety"}) {
+    std::ifstream f(std::string(PT_SOURCE_DIR) + "/cfg/" + which + ".cfg");
+    ASSERT_TRUE(f) << which;
+    std::stringstream b;
+    b << f.rdbuf();
+    EXPECT_EQ(b.str(), dynamicReconfigureCfg(which))
+        << "regenerate: tracker_node --print-cfg " << which << " > cfg/" << which << ".cfg";
+  }
+  // The live parameters have the names, defaults and ranges of tracker.yaml's tables.
+  const std::string c = dynamicReconfigureCfg("Controller");
+  EXPECT_NE(c.find("gen.add(\"k_x\", double_t, 0, "), std::string::npos);
+  EXPECT_NE(c.find(", 0.9, 0, 1)"), std::string::npos);
+  EXPECT_NE(c.find("gen.add(\"u_max\", double_t, 0, "), std::string::npos);
+  EXPECT_NE(c.find(", 0.6, 0, 2.2)"), std::string::npos);
+}

@@ -93,6 +93,10 @@ class LinearAlgebraController {
 
   const ControllerParams& params() const { return params_; }
 
+  /// Live tuning: replaces the parameters when they validate (the memory ψez is kept); otherwise
+  /// returns the errors and changes nothing. Never throws.
+  ParamErrors setParams(const ControllerParams& params);
+
   /// Forgets ψez(k): the next step starts with ψez(0) = ψ_0. Call when (re)starting a trajectory.
   void reset();
 

@@ -84,6 +84,9 @@ class TrackerCore {
   void start();
   /// Stops: zero from now on, until start().
   void stop();
+  /// Live tuning (dynamic_reconfigure): applied when valid, else the errors and no change.
+  ParamErrors setControllerParams(const ControllerParams& p) { return controller_.setParams(p); }
+  ParamErrors setParams(const TrackerParams& p);
 
   TrackerMode mode() const { return mode_; }
   const RejectCounters& rejectedOdometry() const { return odom_rejects_; }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
@@ -16,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "pioneer_tracking/ControllerConfig.h"
+#include "pioneer_tracking/SafetyConfig.h"
 #include "pioneer_tracking/core/tracker.hpp"
 #include "pioneer_tracking/ros/visualization.hpp"
 
@@ -29,6 +32,8 @@ struct NodeParamDoc {
 const std::vector<NodeParamDoc>& trackerNodeParams();
 /// config/tracker.yaml as generated from the core tables and trackerNodeParams().
 std::string trackerParamsYaml();
+/// cfg/Controller.cfg ("Controller") or cfg/Safety.cfg ("Safety") for dynamic_reconfigure.
+std::string dynamicReconfigureCfg(const std::string& which);
 
 class Tracker {
  public:
@@ -47,6 +52,8 @@ class Tracker {
   bool onStart(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool onStop(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   void publish(const TrackerStep& s);
+  void onControllerConfig(pioneer_tracking::ControllerConfig& cfg);
+  void onSafetyConfig(pioneer_tracking::SafetyConfig& cfg);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   ros::NodeHandle nh_, pnh_;
@@ -61,6 +68,10 @@ class Tracker {
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<diagnostic_updater::Updater> diag_;
+  boost::recursive_mutex mutex_dr_;
+  std::unique_ptr<dynamic_reconfigure::Server<pioneer_tracking::ControllerConfig>>
+      controller_server_;
+  std::unique_ptr<dynamic_reconfigure::Server<pioneer_tracking::SafetyConfig>> safety_server_;
   std::mutex mutex_;
   bool ok_ = false;
   // statistics for diagnostics
