@@ -185,6 +185,7 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch/simulator.launch)
   roslaunch_add_file_check(launch/tracker.launch)
   roslaunch_add_file_check(launch/sim.launch)
+  roslaunch_add_file_check(launch/robot.launch)
 
   # rostests: the ROS nodes on sim time (lockstep), with a gtest client.
   find_package(rostest REQUIRED)
@@ -203,7 +204,7 @@ if(CATKIN_ENABLE_TESTING)
   strict_warnings(test_tracker_node)
   add_dependencies(tests test_tracker_node)
   foreach(t tracker_loop tracker_loop_circle tracker_nodelet tracker_faults tracker_bad_param
-          tracker_reconfigure)
+          tracker_reconfigure tracker_bag)
     add_rostest(test/ros/${t}.test
       DEPENDENCIES test_tracker_node simulator_node tracker_node ${PROJECT_NAME}_nodelets)
   endforeach()

@@ -17,9 +17,13 @@
   <arg name="results_dir" default=""/>
   <arg name="nodelet" default="false"/>
   <arg name="overlay" default=""/>
-  <arg name="wait_for" default="[]"/>
   <!-- rviz:=true opens config/pioneer_tracking.rviz (needs a display; see scripts/rviz_dump.sh) -->
   <arg name="rviz" default="false"/>
+  <!-- record:=true writes a rosbag of what a run is judged by (see the README) -->
+  <arg name="record" default="false"/>
+  <arg name="bag" default="$(env HOME)/.ros/pioneer_tracking_$(arg scenario).bag"/>
+  <!-- lockstep: wait for these subscribers before t = 0 (the recorder, when recording) -->
+  <arg name="wait_for" default="$(eval '[base_pose_ground_truth]' if arg('record') else '[]')"/>
   <arg name="rviz_config" default="$(find pioneer_tracking)/config/pioneer_tracking.rviz"/>
 
   <include file="$(find pioneer_tracking)/launch/simulator.launch">
@@ -39,4 +43,7 @@
     <arg name="overlay" value="$(arg overlay)"/>
   </include>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
+        args="-O $(arg bag) /clock /tf /tf_static /RosAria/pose /RosAria/cmd_vel /scan
+              /base_pose_ground_truth /tracker/status /collisions /obstacles /joint_states"/>
 </launch>

@@ -27,6 +27,9 @@ catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 run_tests -j1 || true
 # Checks that need the finished build (not run inside make): another package links the core.
 /usr/bin/python3 "$here/junit_check.py" "$results/check-downstream.xml" checks downstream_links_core \
   -- bash "$here/check_downstream.sh"
+# The install space alone runs sim.launch.
+/usr/bin/python3 "$here/junit_check.py" "$results/check-install_space.xml" checks install_space_sim_launch \
+  -- bash "$here/check_install_space.sh"
 # pytest (Debian's python3-pytest) on the Python tools: plots and reports.
 /usr/bin/python3 -m pytest -q -p no:cacheprovider "$PT_ROOT/test/python" \
   --junitxml="$results/pytest-python.xml" || true

@@ -305,6 +305,31 @@ TEST(TrackerReconfigure, ValidUpdateAppliedInvalidRefused) {
   EXPECT_DOUBLE_EQ(now.k_x, 0.5);  // refused: still the last valid value
 }
 
+// ---------------------------------------------------------------------------------------------
+// A recorded bag played back through the tracker: every command finite and inside the limits.
+
+TEST(TrackerBag, CommandsFiniteAndLimited) {
+  ros::NodeHandle nh;
+  std::vector<geometry_msgs::Twist> cmds;
+  auto sub = nh.subscribe<geometry_msgs::Twist>(
+      "RosAria/cmd_vel", 10000,
+      [&](const geometry_msgs::Twist::ConstPtr& m) { cmds.push_back(*m); });
+  // The bag holds ~60 odometry messages; wait for most of them to be answered.
+  EXPECT_TRUE(spinUntil([&] { return cmds.size() >= 40; }, 60.0)) << cmds.size() << " commands";
+  int moving = 0;
+  for (const auto& c : cmds) {
+    ASSERT_TRUE(std::isfinite(c.linear.x) && std::isfinite(c.angular.z));
+    EXPECT_LE(std::abs(c.linear.x), 0.6 + 1e-9);
+    EXPECT_LE(std::abs(c.angular.z), M_PI / 3 + 1e-9);
+    EXPECT_EQ(c.linear.y, 0.0);
+    EXPECT_EQ(c.linear.z, 0.0);
+    EXPECT_EQ(c.angular.x, 0.0);
+    EXPECT_EQ(c.angular.y, 0.0);
+    moving += c.linear.x > 0.05;
+  }
+  EXPECT_GT(moving, 10);  // it really tracked
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_tracker_node");

@@ -1,0 +1,65 @@
+<!--
+  The lab robot: the tracker on a real Pioneer 3-DX behind RosAria, with a SICK LMS200.
+    roslaunch pioneer_tracking robot.launch with_rosaria:=true port:=/dev/ttyUSB0 \
+        with_laser:=true laser_port:=/dev/ttyUSB1 scenario_file:=/path/scenario.yaml
+  with_rosaria / with_laser start the drivers here (they are not in Debian: build RosAria against
+  AriaCoda and sicktoolbox_wrapper from source, see the README); leave them false when the
+  drivers run elsewhere (another launch, the robot's own PC): then only the tracker and
+  robot_state_publisher start, and `rosaria` / `scan_topic` name the driver's topics.
+  No real time here: /use_sim_time must be false on the robot.
+-->
+<launch>
+  <arg name="with_rosaria" default="false"/>
+  <arg name="port" default="/dev/ttyUSB0"/>
+  <!-- the RosAria node's name: its topics are /NAME/pose, /NAME/cmd_vel -->
+  <arg name="rosaria" default="RosAria"/>
+  <!-- RosAria's set-point ramps (m/s², rad/s²). The identified model (theta) asks for up to
+       uc/theta1 ≈ 2.5 m/s² from rest; the firmware's usual 0.3 m/s² would make the robot follow
+       an 8x slower response than the model the controller compensates. See the README. -->
+  <arg name="trans_accel" default="2.5"/>
+  <arg name="trans_decel" default="2.5"/>
+  <arg name="rot_accel" default="5.0"/>
+  <arg name="rot_decel" default="5.0"/>
+  <arg name="with_laser" default="false"/>
+  <arg name="laser_port" default="/dev/ttyUSB1"/>
+  <arg name="laser_baud" default="38400"/>
+  <arg name="scan_topic" default="scan"/>
+  <arg name="scenario_file" default=""/>
+  <arg name="overlay" default=""/>
+  <arg name="nodelet" default="false"/>
+
+  <param name="/use_sim_time" value="false"/>
+  <param name="robot_description" textfile="$(find pioneer_tracking)/urdf/pioneer3dx.urdf"/>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+
+  <group if="$(arg with_rosaria)">
+    <node pkg="rosaria" type="RosAria" name="$(arg rosaria)" output="screen" required="true">
+      <param name="port" value="$(arg port)"/>
+      <param name="trans_accel" value="$(arg trans_accel)"/>
+      <param name="trans_decel" value="$(arg trans_decel)"/>
+      <param name="rot_accel" value="$(arg rot_accel)"/>
+      <param name="rot_decel" value="$(arg rot_decel)"/>
+    </node>
+    <!-- the motors are off after connecting: switch them on once RosAria offers the service -->
+    <node pkg="rosservice" type="rosservice" name="enable_motors"
+          args="call --wait /$(arg rosaria)/enable_motors"/>
+  </group>
+
+  <group if="$(arg with_laser)">
+    <node pkg="sicktoolbox_wrapper" type="sicklms" name="sicklms" output="screen">
+      <param name="port" value="$(arg laser_port)"/>
+      <param name="baud" value="$(arg laser_baud)"/>
+      <param name="frame_id" value="laser"/>
+      <remap from="scan" to="$(arg scan_topic)"/>
+    </node>
+  </group>
+
+  <include file="$(find pioneer_tracking)/launch/tracker.launch">
+    <arg name="scenario_file" value="$(arg scenario_file)"/>
+    <arg name="overlay" value="$(arg overlay)"/>
+    <arg name="nodelet" value="$(arg nodelet)"/>
+    <remap from="RosAria/pose" to="$(arg rosaria)/pose"/>
+    <remap from="RosAria/cmd_vel" to="$(arg rosaria)/cmd_vel"/>
+    <remap from="scan" to="$(arg scan_topic)"/>
+  </include>
+</launch>
