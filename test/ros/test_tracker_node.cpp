@@ -126,13 +126,13 @@ TEST(TrackerLoop, ReproducesTheHeadlessRunner) {
   EXPECT_NEAR(ros_summary.rms_error, ref.summary.rms_error, 0.002);
   RecordProperty("ros_max_error_mm", std::to_string(1000 * ros_summary.max_error));
   RecordProperty("runner_max_error_mm", std::to_string(1000 * ref.summary.max_error));
-  // One command per odometry message: by the tracker's own counters (diagnostics, exact: the
-  // watchdog timer never had to act), and as seen on the wire (±3 at the ends of the window).
+  // One command per odometry message, by the tracker's own counters (diagnostics; exact: the
+  // watchdog timer never had to act). On the wire this test only sees that both flowed: its
+  // two subscriptions connect at different moments, so counts there differ at the start.
   ASSERT_TRUE(spinUntil([&] { return diag_odom > last; }, 30.0)) << "no diagnostics";
   EXPECT_EQ(diag_cmds, diag_odom);
-  EXPECT_GE(cmds, odom_msgs - 3);
-  EXPECT_LE(cmds, odom_msgs + 3);
   EXPECT_GT(odom_msgs, last / 2);
+  EXPECT_GT(cmds, last / 2);
 }
 
 // ---------------------------------------------------------------------------------------------
