@@ -19,6 +19,11 @@
   <arg name="overlay" default=""/>
   <!-- rviz:=true opens config/pioneer_tracking.rviz (needs a display; see scripts/rviz_dump.sh) -->
   <arg name="rviz" default="false"/>
+  <!-- dump:=true: RViz headless (Xvfb, software GL), snapshots into dump_dir (rviz_end.png at the
+       end, and every dump_every wall seconds when > 0); for a framed view use scripts/rviz_dump.sh -->
+  <arg name="dump" default="false"/>
+  <arg name="dump_dir" default="$(env HOME)/.ros/rviz_dump"/>
+  <arg name="dump_every" default="0"/>
   <!-- record:=true writes a rosbag of what a run is judged by (see the README) -->
   <arg name="record" default="false"/>
   <arg name="bag" default="$(env HOME)/.ros/pioneer_tracking_$(arg scenario).bag"/>
@@ -43,6 +48,11 @@
     <arg name="overlay" value="$(arg overlay)"/>
   </include>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
+  <node if="$(arg dump)" pkg="rviz" type="rviz" name="rviz_dump" args="-d $(arg rviz_config)"
+        launch-prefix="bash $(find pioneer_tracking)/scripts/rviz_headless.sh">
+    <env name="PT_DUMP_DIR" value="$(arg dump_dir)"/>
+    <env name="PT_DUMP_EVERY" value="$(arg dump_every)"/>
+  </node>
   <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
         args="-O $(arg bag) /clock /tf /tf_static /RosAria/pose /RosAria/cmd_vel /scan
               /base_pose_ground_truth /tracker/status /collisions /obstacles /joint_states"/>
