@@ -25,11 +25,6 @@
       <origin xyz="-0.0455 0 0.0975" rpy="0 0 0"/>
       <geometry><box size="0.511 0.425 0.237"/></geometry>
     </collision>
-    <inertial>
-      <origin xyz="-0.0455 0 0.0975" rpy="0 0 0"/>
-      <mass value="9.0"/>
-      <inertia ixx="0.178" ixy="0" ixz="0" iyy="0.238" iyz="0" izz="0.331"/>
-    </inertial>
   </link>
 
   <link name="left_wheel">

@@ -825,4 +825,52 @@ Scenario loadScenario(const std::string& path, const ScenarioOverrides& override
 
 Scenario loadScenario(const std::string& path) { return loadScenario(path, ScenarioOverrides{}); }
 
+Scenario loadScenario(const std::string& path, const ScenarioOverrides& overrides,
+                      const std::vector<std::string>& sets) {
+  if (sets.empty()) return loadScenario(path, overrides);
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ScenarioError(path, 0, "", "cannot open the scenario file");
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML syntax: " + e.msg);
+  }
+  for (const auto& kv : sets) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw ScenarioError(path, 0, kv, "--set needs KEY=VALUE (KEY dotted, e.g. controller.k_x)");
+    }
+    const std::string key = kv.substr(0, eq);
+    YAML::Node value;
+    try {
+      value = YAML::Load(kv.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      throw ScenarioError(path, 0, key, "--set value: YAML syntax: " + e.msg);
+    }
+    // Walk (and create) the dotted path; yaml-cpp nodes are references into the tree.
+    std::vector<YAML::Node> chain{root};
+    std::string rest = key;
+    while (true) {
+      const auto dot = rest.find('.');
+      const std::string part = rest.substr(0, dot);
+      if (dot == std::string::npos) {
+        chain.back()[part] = value;
+        break;
+      }
+      YAML::Node next = chain.back()[part];
+      if (!next.IsDefined() || next.IsNull()) {
+        chain.back()[part] = YAML::Node(YAML::NodeType::Map);
+        next = chain.back()[part];
+      }
+      chain.push_back(next);
+      rest = rest.substr(dot + 1);
+    }
+  }
+  YAML::Emitter out;
+  out << root;
+  // Line numbers in messages refer to the file with the --set values merged in.
+  return parseScenario(out.c_str(), path, dirOf(path), overrides);
+}
+
 }  // namespace pioneer_tracking

@@ -1,7 +1,9 @@
 // pioneer_tracking_run: run a scenario headless, at full speed, without ROS.
 //
 //   pioneer_tracking_run SCENARIO.yaml [--profile ideal|lab] [--plant nominal|laser|loaded]
-//                        [--preset paper|default] [--seed N] [--out DIR] [--quiet]
+//                        [--preset paper|default] [--seed N] [--set KEY=VALUE]...
+//                        [--out DIR] [--quiet]
+// --set merges a value into the scenario before it is checked (e.g. --set controller.k_x=0.8).
 //   pioneer_tracking_run --format      (prints the scenario format reference, Markdown)
 //
 // Writes DIR/log.csv (one row per sample) and DIR/summary.json, and prints a one-line summary.
@@ -16,6 +18,7 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "pioneer_tracking/core/closed_loop.hpp"
 #include "pioneer_tracking/io/run_output.hpp"
@@ -27,7 +30,8 @@ namespace {
 
 const char* kUsage =
     "usage: pioneer_tracking_run SCENARIO.yaml [--profile ideal|lab] "
-    "[--plant nominal|laser|loaded] [--preset paper|default] [--seed N] [--out DIR] [--quiet]\n"
+    "[--plant nominal|laser|loaded] [--preset paper|default] [--seed N] [--set KEY=VALUE]... "
+    "[--out DIR] [--quiet]\n"
     "       pioneer_tracking_run --format\n";
 
 int bad(const std::string& problem) {
@@ -52,6 +56,7 @@ int main(int argc, char** argv) {
   std::string file, out;
   ScenarioOverrides ov;
   bool quiet = false;
+  std::vector<std::string> sets;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](const char* what) -> const char* {
@@ -95,6 +100,9 @@ int main(int argc, char** argv) {
       } else {
         out = s;
       }
+    } else if (arg == "--set") {
+      if (i + 1 >= argc) return bad("--set needs KEY=VALUE");
+      sets.push_back(argv[++i]);
     } else if (arg == "--quiet") {
       quiet = true;
     } else if (!arg.empty() && arg[0] == '-') {
@@ -109,7 +117,7 @@ int main(int argc, char** argv) {
 
   Scenario sc;
   try {
-    sc = loadScenario(file, ov);
+    sc = loadScenario(file, ov, sets);
   } catch (const ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return 2;

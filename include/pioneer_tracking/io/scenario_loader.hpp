@@ -84,6 +84,10 @@ struct ScenarioOverrides {
 
 /// Loads a scenario with overrides. Throws ScenarioError.
 Scenario loadScenario(const std::string& path, const ScenarioOverrides& overrides);
+/// Same, with `KEY=VALUE` assignments merged into the file first (KEY dotted, e.g.
+/// "controller.k_x=0.8"; VALUE is YAML). Every merged key is then checked like the file's.
+Scenario loadScenario(const std::string& path, const ScenarioOverrides& overrides,
+                      const std::vector<std::string>& sets);
 Scenario parseScenario(const std::string& yaml, const std::string& source,
                        const std::string& base_dir, const ScenarioOverrides& overrides);
 
