@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Plots like the paper's and a self-contained HTML report for one run.
 
-Usage: pt_results.py RUN_DIR [--scenario SCENARIO.yaml] [--out DIR]
+Usage: pt_results.py RUN_DIR [--scenario SCENARIO.yaml] [--rviz PNG] [--out DIR]
 
 RUN_DIR holds what a run left: the headless runner's log.csv + summary.json, or the simulator's
 truth.csv + summary.json (sim.launch results_dir:=...). Writes into --out (default RUN_DIR):
@@ -9,7 +9,8 @@ truth.csv + summary.json (sim.launch results_dir:=...). Writes into --out (defau
                   scenario's obstacles (Figs. 3a, 4a)
   velocities.png  linear [m/s] and angular [deg/s] velocity, and the commands (Figs. 3b, 4b)
   error.png       tracking error [mm] over time, the reach instant, excluded intervals shaded
-  report.html     one self-contained page: scenario, parameters, metrics, the three pictures
+  report.html     one self-contained page: scenario, parameters, metrics, the pictures (and an
+                  RViz dump, --rviz, from scripts/rviz_dump.sh)
 A missing or truncated input gives one line on stderr and exit status 2, never a traceback.
 Debian's python3-matplotlib (Agg backend, no display needed) and python3-yaml.
 """
@@ -250,8 +251,10 @@ def write_report(summary, pictures, out, csv_path):
     for label, text in metrics_rows(summary):
         parts.append("<tr><th>%s</th><td>%s</td></tr>" % (e(label), e(text)))
     parts.append("</table>")
-    for key, title in (("path", "Path"), ("velocities", "Velocities"), ("error", "Error")):
-        parts.append("<h2>%s</h2><img src='%s' alt='%s'>" % (title, img(pictures[key]), key))
+    for key, title in (("rviz", "RViz (headless)"), ("path", "Path"), ("velocities", "Velocities"),
+                       ("error", "Error")):
+        if key in pictures:
+            parts.append("<h2>%s</h2><img src='%s' alt='%s'>" % (title, img(pictures[key]), key))
     for group in ("controller_params", "profile_params"):
         if group in summary:
             parts.append("<h2>%s</h2><table>" % e(group.replace("_", " ")))
@@ -270,6 +273,7 @@ def main(argv=None):
     ap.add_argument("run_dir")
     ap.add_argument("--scenario", default=None)
     ap.add_argument("--out", default=None)
+    ap.add_argument("--rviz", default=None, help="an RViz snapshot to include in the report")
     args = ap.parse_args(argv)
     out = args.out or args.run_dir
     try:
@@ -281,6 +285,10 @@ def main(argv=None):
         obstacles = load_obstacles(scenario)
         os.makedirs(out, exist_ok=True)
         pictures = plot_all(cols, summary, obstacles, out)
+        if args.rviz:
+            if not os.path.exists(args.rviz):
+                raise InputError("%s: no such RViz snapshot" % args.rviz)
+            pictures["rviz"] = args.rviz
         report = write_report(summary, pictures, out, csv_path)
     except InputError as e:
         sys.stderr.write("pt_results: %s\n" % e)

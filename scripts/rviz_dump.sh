@@ -4,6 +4,8 @@
 # the RViz window into OUT_DIR: rviz_end.png at the end, and rviz_NNN.png every N sim seconds with
 # --every N. No display is needed.
 #   bash scripts/rviz_dump.sh SCENARIO_NAME [OUT_DIR] [--every N]
+# PT_SIM_ARGS adds roslaunch arguments (e.g. "profile:=lab seed:=1"). The run's truth.csv and
+# summary.json land in OUT_DIR/run (python3 scripts/pt_results.py OUT_DIR/run --rviz ... reports).
 set -euo pipefail
 here=$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")" && pwd -P)
 source "$here/env.sh"
@@ -56,7 +58,7 @@ for i in \$(seq 300); do  # RViz up and listening to the tracker's markers
 done
 roslaunch -p "\$PT_ROS_PORT" pioneer_tracking sim.launch scenario:=$scenario \
   pace:=$([ "$every" = 0 ] && echo lockstep || echo realtime) wait_for:="[obstacles]" \
-  results_dir:="$out/run" > "$out/sim.log" 2>&1 &
+  results_dir:="$out/run" ${PT_SIM_ARGS:-} > "$out/sim.log" 2>&1 &
 sim=\$!
 n=0
 if [ "$every" != 0 ]; then

@@ -87,3 +87,15 @@ def test_metrics_rows_without_reaching():
     rows = dict(pt_results.metrics_rows({"reached": False, "final_error_m": 0.1}))
     assert rows["reached the path"].startswith("NO")
     assert "max error after reaching" not in rows
+
+
+def test_rviz_dump_goes_into_the_report(run_copy):
+    d = run_copy("run_small")
+    png = os.path.join(ROOT, "docs", "images", "eight_rviz.png")
+    assert run([d, "--rviz", png]).returncode == 0
+    with open(os.path.join(d, "report.html")) as f:
+        page = f.read()
+    assert "<h2>RViz (headless)</h2>" in page
+    assert page.count("data:image/png;base64,") == 4
+    p = run([d, "--rviz", "/nonexistent.png"])
+    assert p.returncode == 2 and "no such RViz snapshot" in p.stderr
