@@ -19,6 +19,7 @@ find_package(catkin REQUIRED COMPONENTS
   nav_msgs
   nodelet
   pluginlib
+  rosbag
   roscpp
   rosgraph_msgs
   sensor_msgs
@@ -41,7 +42,7 @@ generate_dynamic_reconfigure_options(cfg/Controller.cfg cfg/Safety.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_io
-  CATKIN_DEPENDS diagnostic_updater dynamic_reconfigure geometry_msgs message_runtime nav_msgs nodelet pluginlib roscpp
+  CATKIN_DEPENDS diagnostic_updater dynamic_reconfigure geometry_msgs message_runtime nav_msgs nodelet pluginlib rosbag roscpp
                  rosgraph_msgs sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS EIGEN3 YAML_CPP urdfdom
 )
@@ -110,6 +111,11 @@ target_link_libraries(simulator_node ${PROJECT_NAME}_ros)
 add_dependencies(simulator_node ${PROJECT_NAME}_generate_messages_cpp)
 strict_warnings(simulator_node)
 
+add_executable(${PROJECT_NAME}_bag2run src/ros/bag_to_run.cpp)
+target_include_directories(${PROJECT_NAME}_bag2run SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_bag2run ${PROJECT_NAME}_ros)
+strict_warnings(${PROJECT_NAME}_bag2run)
+
 add_executable(tracker_node src/ros/tracker_node.cpp)
 target_include_directories(tracker_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(tracker_node ${PROJECT_NAME}_ros)
@@ -142,7 +148,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_io ${PROJECT_NAME}_nodelets
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS ${PROJECT_NAME}_run simulator_node tracker_node
+install(TARGETS ${PROJECT_NAME}_bag2run ${PROJECT_NAME}_run simulator_node tracker_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -29,6 +29,7 @@
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>rosbag</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>

@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Plots like the paper's and a self-contained HTML report for one run.
 
-Usage: pt_results.py RUN_DIR [--scenario SCENARIO.yaml] [--rviz PNG] [--out DIR]
+Usage: pt_results.py RUN_DIR|RUN.bag [--scenario SCENARIO.yaml] [--rviz PNG] [--out DIR]
 
 RUN_DIR holds what a run left: the headless runner's log.csv + summary.json, or the simulator's
-truth.csv + summary.json (sim.launch results_dir:=...). Writes into --out (default RUN_DIR):
+truth.csv + summary.json (sim.launch results_dir:=...). A bag (sim.launch record:=true) is first
+turned into the runner's files by pioneer_tracking_bag2run (same metrics code) in OUT. Writes into --out (default RUN_DIR):
   path.png        desired (dotted) vs real (solid) path of the controlled point, with the
                   scenario's obstacles (Figs. 3a, 4a)
   velocities.png  linear [m/s] and angular [deg/s] velocity, and the commands (Figs. 3b, 4b)
@@ -21,6 +22,7 @@ import html
 import json
 import math
 import os
+import subprocess
 import sys
 
 REQUIRED = ("t", "x", "y", "x_ref", "y_ref", "error")
@@ -70,6 +72,28 @@ def read_run(run_dir):
     if len(cols["t"]) < 2:
         raise InputError("%s: fewer than 2 samples" % csv_path)
     return cols, summary, csv_path
+
+
+def bag_to_run(bag, out, scenario):
+    """Runs pioneer_tracking_bag2run BAG OUT [--scenario FILE] (devel or install space)."""
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    ws = os.environ.get("PT_WS", os.path.join(root, ".ws"))
+    tool = None
+    for space in ("devel", "install"):
+        cand = os.path.join(ws, space, "lib", "pioneer_tracking", "pioneer_tracking_bag2run")
+        if os.access(cand, os.X_OK):
+            tool = cand
+            break
+    if tool is None:
+        raise InputError("%s: pioneer_tracking_bag2run is not built (bash scripts/build.sh)" % bag)
+    if not os.path.exists(bag):
+        raise InputError("%s: no such bag" % bag)
+    cmd = [tool, bag, out] + (["--scenario", scenario] if scenario else [])
+    os.makedirs(out, exist_ok=True)
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True)
+    if p.returncode != 0:
+        raise InputError((p.stderr.strip().splitlines() or ["%s failed" % tool])[-1])
 
 
 def load_obstacles(scenario_path):
@@ -277,6 +301,10 @@ def main(argv=None):
     args = ap.parse_args(argv)
     out = args.out or args.run_dir
     try:
+        if args.run_dir.endswith(".bag"):
+            out = args.out or args.run_dir[:-4] + "_run"
+            bag_to_run(args.run_dir, out, args.scenario)
+            args.run_dir = out
         cols, summary, csv_path = read_run(args.run_dir)
         scenario = args.scenario
         if scenario is None and summary.get("source", "").endswith(".yaml") and \

@@ -99,3 +99,23 @@ def test_rviz_dump_goes_into_the_report(run_copy):
     assert page.count("data:image/png;base64,") == 4
     p = run([d, "--rviz", "/nonexistent.png"])
     assert p.returncode == 2 and "no such RViz snapshot" in p.stderr
+
+
+BAG2RUN = os.path.join(os.environ.get("PT_WS", os.path.join(ROOT, ".ws")), "devel", "lib",
+                       "pioneer_tracking", "pioneer_tracking_bag2run")
+
+
+@pytest.mark.skipif(not os.access(BAG2RUN, os.X_OK), reason="bag2run is not built")
+def test_plots_and_report_from_a_bag(tmp_path):
+    bag = os.path.join(ROOT, "test", "data", "circle_run.bag")  # sim.launch record:=true, 12 s
+    out = tmp_path / "from_bag"
+    p = run([bag, "--scenario", os.path.join(ROOT, "config", "scenarios", "circle.yaml"),
+             "--out", str(out)])
+    assert p.returncode == 0, p.stderr
+    with open(out / "summary.json") as f:
+        s = json.load(f)
+    assert s["reached"] and s["max_error_m"] < 0.015  # the paper's circle, ideal: ≈ 11.8 mm
+    for name in ("path.png", "velocities.png", "error.png", "report.html"):
+        assert (out / name).stat().st_size > 5000
+    p = run([str(tmp_path / "missing.bag")])
+    assert p.returncode == 2 and p.stderr.count("\n") == 1
