@@ -9,6 +9,7 @@
   <arg name="scenario" default="circle"/>
   <arg name="scenario_file" default="$(find pioneer_tracking)/config/scenarios/$(arg scenario).yaml"/>
   <arg name="pace" default="lockstep"/>
+  <arg name="lockstep_timeout" default="1.0"/>
   <arg name="profile" default=""/>
   <arg name="plant" default=""/>
   <arg name="seed" default="-1"/>
@@ -35,6 +36,7 @@
     <arg name="world_file" value=""/>
     <arg name="scenario" value="$(arg scenario_file)"/>
     <arg name="pace" value="$(arg pace)"/>
+    <arg name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
     <arg name="profile" value="$(arg profile)"/>
     <arg name="plant" value="$(arg plant)"/>
     <arg name="seed" value="$(arg seed)"/>

@@ -14,6 +14,8 @@
   <!-- realtime | factor (rate_factor x real time) | fast | lockstep (waits for each command) -->
   <arg name="pace" default="realtime"/>
   <arg name="rate_factor" default="10.0"/>
+  <!-- lockstep: wall seconds to wait for the controller's command before stepping on -->
+  <arg name="lockstep_timeout" default="1.0"/>
   <!-- sim seconds to run, then stop (0: until killed; -1: the scenario's duration) -->
   <arg name="duration" default="0"/>
   <!-- when set: write truth.csv and summary.json (tracking metrics) there at the end -->
@@ -37,6 +39,7 @@
       <param name="scenario" value="$(arg scenario)"/>
       <param name="pace" value="$(arg pace)"/>
       <param name="rate_factor" value="$(arg rate_factor)"/>
+      <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
       <param name="duration" value="$(arg duration)"/>
       <param name="profile" value="$(arg profile)"/>
       <param name="plant" value="$(arg plant)"/>
