@@ -245,7 +245,10 @@ def metrics_rows(summary):
                  len(summary.get("excluded_intervals") or []))),
              ("collisions", "%d (%d with the robot at fault)" % (
                  summary.get("collisions", 0), summary.get("collisions_robot_at_fault", 0))),
-             ("minimum laser range (clearance proxy)",
+             ("minimum clearance (footprint to any obstacle)",
+              "— (no obstacles)" if summary.get("min_clearance_m") is None
+              else "%.3f m" % summary["min_clearance_m"]),
+             ("minimum laser range",
               "—" if summary.get("min_laser_range_m") is None
               else "%.3f m" % summary["min_laser_range_m"]),
              ("path length", "%.2f m" % summary.get("path_length_m", 0.0)),

@@ -25,6 +25,7 @@ ClosedLoopResult runClosedLoop(const Trajectory& trajectory, LinearAlgebraContro
   result.log.reserve(static_cast<size_t>(n + 1));
   controller.reset();
   std::vector<double> ranges;
+  std::vector<Shape> shapes;
   for (long k = 0; k <= n; ++k) {
     ClosedLoopSample smp;
     smp.t = static_cast<double>(k) * To;
@@ -41,6 +42,12 @@ ClosedLoopResult runClosedLoop(const Trajectory& trajectory, LinearAlgebraContro
     // The metrics cover the trajectory's own time span; after its end the robot is stopping,
     // not tracking (those samples are logged, not counted).
     if (smp.t <= t_end + 1e-9) metrics.add(smp.t, smp.reference, smp.state.position());
+    if (!config.world.obstacles.empty()) {
+      sim.shapesFor(0, shapes, nullptr);
+      const Shape fp = sim.robot(0).footprintNow();
+      for (const auto& sh : shapes)
+        result.min_clearance = std::min(result.min_clearance, clearance(fp, sh));
+    }
     sim.command(0, smp.output.command);
     sim.step();
     smp.applied = sim.robot(0).setpoint();

@@ -125,6 +125,7 @@ void writeRunSummaryJson(std::ostream& os, const Scenario& sc, const ClosedLoopR
   os << "  \"world\": " << jsonString(sc.world.name) << ",\n";
   os << "  \"obstacles\": " << sc.world.obstacles.size() << ",\n";
   os << "  \"min_laser_range_m\": " << jnum(min_range) << ",\n";
+  os << "  \"min_clearance_m\": " << jnum(r.min_clearance) << ",\n";
   size_t at_fault = 0;
   for (const auto& c : r.collisions) at_fault += c.robot_at_fault;
   os << "  \"collisions\": " << r.collisions.size() << ",\n";

@@ -340,6 +340,10 @@ class SimulatorNode {
     const State& x = r.trueState();
     const Vec2 ref = scenario_.trajectory->position(t);
     if (t <= scenario_.trajectory->duration() + 1e-9) metrics_->add(t, ref, x.position());
+    std::vector<Shape> shapes;
+    sim_->shapesFor(0, shapes, nullptr);
+    const Shape fp = r.footprintNow();
+    for (const auto& sh : shapes) min_clearance_ = std::min(min_clearance_, clearance(fp, sh));
     char line[512];
     std::snprintf(
         line, sizeof(line), "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", t, x.x,
@@ -358,6 +362,7 @@ class SimulatorNode {
     ClosedLoopResult res;
     res.summary = metrics_->summary();
     res.collisions = sim_->collisions();
+    res.min_clearance = min_clearance_;
     std::ofstream js(results_dir_ + "/summary.json");
     writeRunSummaryJson(js, scenario_, res);
     ROS_INFO("simulator_node: %s -> %s/{truth.csv,summary.json}",
@@ -540,6 +545,7 @@ class SimulatorNode {
   Scenario scenario_;
   std::unique_ptr<TrackingMetrics> metrics_;
   std::string rows_;
+  double min_clearance_ = kInf;
 };
 
 }  // namespace

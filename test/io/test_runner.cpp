@@ -195,7 +195,12 @@ world:
   // (laser noise sigma 5 mm).
   EXPECT_NEAR(r.log.front().min_range, 2.0 - (-0.2 + 0.02), 0.03);
   EXPECT_LT(r.log.back().min_range, 0.3);
+  // The bumper put it back to its last free pose: within one RK4 sub-step (≤ 6 cm/s · 0.01 s…) of
+  // the wall, well under 2 cm.
+  EXPECT_LT(r.min_clearance, 0.02);
+  EXPECT_GE(r.min_clearance, 0.0);
   std::ostringstream js;
   writeRunSummaryJson(js, sc, r);
   EXPECT_NE(js.str().find("\"collisions_robot_at_fault\": 1"), std::string::npos) << js.str();
+  EXPECT_NE(js.str().find("\"min_clearance_m\": "), std::string::npos) << js.str();
 }

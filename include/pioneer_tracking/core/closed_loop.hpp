@@ -51,6 +51,9 @@ struct ClosedLoopResult {
   std::vector<ClosedLoopSample> log;
   TrackingSummary summary;
   std::vector<Collision> collisions;
+  /// Smallest distance between the robot's footprint and any obstacle over the run [m]
+  /// (+inf: no obstacles; 0: contact).
+  double min_clearance = kInf;
 };
 
 /// Runs the loop for the configured duration: samples at t = k·To for every k with t ≤ duration.
