@@ -5,9 +5,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")" && pwd -P)
 source "$here/env.sh"
-cd "$PT_WS"
-catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 install > "$PT_WS/install.log" 2>&1 ||
-  { tail -30 "$PT_WS/install.log"; exit 1; }
+pt_install
 ws=$(mktemp -d)
 trap 'rm -rf "$ws"' EXIT
 mkdir -p "$ws/src"

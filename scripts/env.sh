@@ -22,3 +22,10 @@ pt_source() {
   [ $had_u -eq 1 ] && set -u
   return 0
 }
+
+# `catkin_make install` into the workspace's install space; its log in $PT_WS/install.log, the
+# tail shown on failure.
+pt_install() {
+  (cd "$PT_WS" && catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 install > "$PT_WS/install.log" 2>&1) ||
+    { tail -30 "$PT_WS/install.log"; return 1; }
+}

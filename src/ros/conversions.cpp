@@ -62,20 +62,27 @@ void fillScan(const LaserParams& p, const std::vector<double>& ranges, const std
   msg.intensities.clear();
 }
 
-visualization_msgs::Marker shapeMarker(const Shape& s, const std::string& frame,
-                                       const std::string& ns, int id, double stamp, float r,
-                                       float g, float b) {
+visualization_msgs::Marker markerBase(const std::string& frame, const std::string& ns, int id,
+                                      int type, double stamp, float r, float g, float b) {
   visualization_msgs::Marker m;
   m.header.frame_id = frame;
   m.header.stamp = toRosTime(stamp);
   m.ns = ns;
   m.id = id;
+  m.type = type;
   m.action = visualization_msgs::Marker::ADD;
   m.pose.orientation.w = 1.0;
   m.color.r = r;
   m.color.g = g;
   m.color.b = b;
   m.color.a = 1.0f;
+  return m;
+}
+
+visualization_msgs::Marker shapeMarker(const Shape& s, const std::string& frame,
+                                       const std::string& ns, int id, double stamp, float r,
+                                       float g, float b) {
+  visualization_msgs::Marker m = markerBase(frame, ns, id, 0, stamp, r, g, b);
   auto point = [](const Vec2& v) {
     geometry_msgs::Point p;
     p.x = v.x();

@@ -15,22 +15,6 @@ geometry_msgs::Point point(const Vec2& v, double z = 0.02) {
   return p;
 }
 
-visualization_msgs::Marker base(const std::string& frame, const std::string& ns, int type,
-                                double stamp, float r, float g, float b) {
-  visualization_msgs::Marker m;
-  m.header.frame_id = frame;
-  m.header.stamp = toRosTime(stamp);
-  m.ns = ns;
-  m.id = 0;
-  m.type = type;
-  m.action = visualization_msgs::Marker::ADD;
-  m.pose.orientation.w = 1.0;
-  m.color.r = r;
-  m.color.g = g;
-  m.color.b = b;
-  m.color.a = 1.0f;
-  return m;
-}
 }  // namespace
 
 void TrackerMarkers::add(const TrackerStep& s) {
@@ -50,7 +34,7 @@ visualization_msgs::MarkerArray TrackerMarkers::build(const TrackerCore& core,
                                                       const TrackerStep& last) const {
   visualization_msgs::MarkerArray arr;
   using M = visualization_msgs::Marker;
-  M desired = base(frame_, "desired_path", M::LINE_STRIP, last.stamp, 0.1f, 0.3f, 0.9f);
+  M desired = markerBase(frame_, "desired_path", 0, M::LINE_STRIP, last.stamp, 0.1f, 0.3f, 0.9f);
   desired.scale.x = 0.012;
   const Trajectory& tr = core.trajectory();
   const double T = tr.duration();
@@ -60,18 +44,18 @@ visualization_msgs::MarkerArray TrackerMarkers::build(const TrackerCore& core,
   }
   arr.markers.push_back(desired);
 
-  M real = base(frame_, "real_path", M::LINE_STRIP, last.stamp, 0.05f, 0.05f, 0.05f);
+  M real = markerBase(frame_, "real_path", 0, M::LINE_STRIP, last.stamp, 0.05f, 0.05f, 0.05f);
   real.scale.x = 0.012;
   for (const auto& p : real_) real.points.push_back(point(p, 0.03));
   if (real.points.size() == 1) real.points.push_back(real.points.front());
   if (!real.points.empty()) arr.markers.push_back(real);
 
-  M ref = base(frame_, "reference", M::SPHERE, last.stamp, 0.1f, 0.4f, 1.0f);
+  M ref = markerBase(frame_, "reference", 0, M::SPHERE, last.stamp, 0.1f, 0.4f, 1.0f);
   ref.pose.position = point(last.reference, 0.05);
   ref.scale.x = ref.scale.y = ref.scale.z = 0.08;
   arr.markers.push_back(ref);
 
-  M cp = base(frame_, "controlled_point", M::SPHERE, last.stamp, 0.9f, 0.1f, 0.1f);
+  M cp = markerBase(frame_, "controlled_point", 0, M::SPHERE, last.stamp, 0.9f, 0.1f, 0.1f);
   cp.pose.position = point(last.point, 0.05);
   cp.scale.x = cp.scale.y = cp.scale.z = 0.07;
   arr.markers.push_back(cp);

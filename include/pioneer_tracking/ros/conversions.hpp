@@ -38,6 +38,10 @@ ros::Time toRosTime(double t);
 void fillScan(const LaserParams& p, const std::vector<double>& ranges, const std::string& frame,
               double stamp, sensor_msgs::LaserScan& msg);
 
+/// A marker with its header, namespace, id, type and colour set (ADD, identity orientation).
+visualization_msgs::Marker markerBase(const std::string& frame, const std::string& ns, int id,
+                                      int type, double stamp, float r, float g, float b);
+
 /// A marker drawing a shape (circle: cylinder; polygon: closed line strip; segment: line list).
 visualization_msgs::Marker shapeMarker(const Shape& s, const std::string& frame,
                                        const std::string& ns, int id, double stamp, float r,
