@@ -95,6 +95,12 @@ TEST(TrackerLoop, ReproducesTheHeadlessRunner) {
           }
         }
       });
+  // Commands the watchdog timer sent while the trajectory ran (status fault stale_odometry).
+  long watchdog_during_run = 0;
+  auto status_sub = nh.subscribe<pioneer_tracking::TrackerStatus>(
+      "tracker/status", 100000, [&](const pioneer_tracking::TrackerStatus::ConstPtr& s) {
+        if (s->fault == "stale_odometry" && s->header.stamp.toSec() < T) ++watchdog_during_run;
+      });
   auto truth_sub = nh.subscribe<nav_msgs::Odometry>(
       "base_pose_ground_truth", 100000, [&](const nav_msgs::Odometry::ConstPtr& m) {
         const double yaw = 2.0 * std::atan2(m->pose.pose.orientation.z, m->pose.pose.orientation.w);
@@ -126,11 +132,13 @@ TEST(TrackerLoop, ReproducesTheHeadlessRunner) {
   EXPECT_NEAR(ros_summary.rms_error, ref.summary.rms_error, 0.002);
   RecordProperty("ros_max_error_mm", std::to_string(1000 * ros_summary.max_error));
   RecordProperty("runner_max_error_mm", std::to_string(1000 * ref.summary.max_error));
-  // One command per odometry message, by the tracker's own counters (diagnostics; exact: the
-  // watchdog timer never had to act). On the wire this test only sees that both flowed: its
-  // two subscriptions connect at different moments, so counts there differ at the start.
+  // One command per odometry message, by the tracker's own counters (diagnostics): every
+  // odometry answered, and the watchdog timer never had to act while the trajectory ran. (After
+  // its end — the simulator runs on — an occasional watchdog command was seen and is allowed.)
   ASSERT_TRUE(spinUntil([&] { return diag_odom > last; }, 30.0)) << "no diagnostics";
-  EXPECT_EQ(diag_cmds, diag_odom);
+  EXPECT_GE(diag_cmds, diag_odom);
+  EXPECT_LE(diag_cmds, diag_odom + 3);
+  EXPECT_EQ(watchdog_during_run, 0);
   EXPECT_GT(odom_msgs, last / 2);
   EXPECT_GT(cmds, last / 2);
 }
