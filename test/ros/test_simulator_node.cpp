@@ -17,6 +17,7 @@
 
 #include "pioneer_tracking/core/dynamic_model.hpp"
 #include "pioneer_tracking/ros/conversions.hpp"
+#include "spin_until.hpp"
 
 using namespace pioneer_tracking;
 
@@ -70,13 +71,7 @@ struct Harness {
   }
   /// Spins until `pred` holds; false after `wall_limit` seconds (the simulator hung).
   bool spinUntil(const std::function<bool()>& pred, double wall_limit = 60.0) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_limit);
-    while (ros::ok() && !pred()) {
-      if (ros::WallTime::now() > end) return false;
-      ros::spinOnce();
-      ros::WallDuration(0.0005).sleep();
-    }
-    return pred();
+    return pioneer_tracking::spinUntil(pred, wall_limit);
   }
   /// Resets the simulator and waits for its new t = 0 observation. The old run is first let past
   /// t = 0, so its observations (stamp > 0) cannot be taken for the new run's.

@@ -26,20 +26,11 @@
 #include "pioneer_tracking/core/closed_loop.hpp"
 #include "pioneer_tracking/core/metrics.hpp"
 #include "pioneer_tracking/io/scenario_loader.hpp"
+#include "spin_until.hpp"
 
 using namespace pioneer_tracking;
 
 namespace {
-
-bool spinUntil(const std::function<bool()>& pred, double wall_limit = 90.0) {
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_limit);
-  while (ros::ok() && !pred()) {
-    if (ros::WallTime::now() > end) return false;
-    ros::spinOnce();
-    ros::WallDuration(0.0005).sleep();
-  }
-  return pred();
-}
 
 long index(const ros::Time& t) { return std::lround(t.toSec() / 0.1); }
 
