@@ -388,23 +388,19 @@ class SimulatorNode {
     scan_pub_.publish(scan);
     const Measurement m = sim_->measure(0);
 
-    nav_msgs::Odometry odom;
-    odom.header.stamp = stamp;
-    odom.header.frame_id = odom_frame_;
-    odom.child_frame_id = base_frame_;
-    odom.pose.pose = toPoseMsg(m.odom_base);
-    odom.twist.twist.linear.x = m.measured.u;
-    odom.twist.twist.angular.z = m.measured.omega;
+    auto odometry = [&](const std::string& frame, const Pose2& pose, const State& vel) {
+      nav_msgs::Odometry o;
+      o.header.stamp = stamp;
+      o.header.frame_id = frame;
+      o.child_frame_id = base_frame_;
+      o.pose.pose = toPoseMsg(pose);
+      o.twist.twist.linear.x = vel.u;
+      o.twist.twist.angular.z = vel.omega;
+      return o;
+    };
+    const nav_msgs::Odometry odom = odometry(odom_frame_, m.odom_base, m.measured);
     pose_pub_.publish(odom);
-
-    nav_msgs::Odometry truth;
-    truth.header.stamp = stamp;
-    truth.header.frame_id = map_frame_;
-    truth.child_frame_id = base_frame_;
-    truth.pose.pose = toPoseMsg(m.true_base);
-    truth.twist.twist.linear.x = m.truth.u;
-    truth.twist.twist.angular.z = m.truth.omega;
-    truth_pub_.publish(truth);
+    truth_pub_.publish(odometry(map_frame_, m.true_base, m.truth));
 
     geometry_msgs::TransformStamped tf_odom;
     tf_odom.header = odom.header;

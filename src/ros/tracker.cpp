@@ -167,6 +167,52 @@ std::string trackerParamsYaml() {
   return os.str();
 }
 
+namespace {
+// The live-tunable subset, between the core's parameter structs and dynamic_reconfigure's.
+pioneer_tracking::ControllerConfig toConfig(const ControllerParams& c) {
+  pioneer_tracking::ControllerConfig cfg;
+  cfg.k_x = c.k_x;
+  cfg.k_y = c.k_y;
+  cfg.k_psi = c.k_psi;
+  cfg.k_u = c.k_u;
+  cfg.k_omega = c.k_omega;
+  cfg.u_max = c.u_max;
+  cfg.omega_max = c.omega_max;
+  cfg.allow_reverse = c.allow_reverse;
+  return cfg;
+}
+ControllerParams applied(const pioneer_tracking::ControllerConfig& cfg, ControllerParams c) {
+  c.k_x = cfg.k_x;
+  c.k_y = cfg.k_y;
+  c.k_psi = cfg.k_psi;
+  c.k_u = cfg.k_u;
+  c.k_omega = cfg.k_omega;
+  c.u_max = cfg.u_max;
+  c.omega_max = cfg.omega_max;
+  c.allow_reverse = cfg.allow_reverse;
+  return c;
+}
+pioneer_tracking::SafetyConfig toConfig(const TrackerParams& t) {
+  pioneer_tracking::SafetyConfig cfg;
+  cfg.stop_distance = t.stop_distance;
+  cfg.stop_margin = t.stop_margin;
+  cfg.decel_linear = t.decel_linear;
+  cfg.decel_angular = t.decel_angular;
+  cfg.odom_timeout = t.odom_timeout;
+  cfg.scan_timeout = t.scan_timeout;
+  return cfg;
+}
+TrackerParams applied(const pioneer_tracking::SafetyConfig& cfg, TrackerParams t) {
+  t.stop_distance = cfg.stop_distance;
+  t.stop_margin = cfg.stop_margin;
+  t.decel_linear = cfg.decel_linear;
+  t.decel_angular = cfg.decel_angular;
+  t.odom_timeout = cfg.odom_timeout;
+  t.scan_timeout = cfg.scan_timeout;
+  return t;
+}
+}  // namespace
+
 bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   nh_ = nh;
   pnh_ = pnh;
@@ -266,28 +312,8 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
           mutex_dr_, ros::NodeHandle(pnh_, "controller"));
   safety_server_ = std::make_unique<dynamic_reconfigure::Server<pioneer_tracking::SafetyConfig>>(
       mutex_dr_, pnh_);
-  {
-    const ControllerParams& c = core_->controllerParams();
-    pioneer_tracking::ControllerConfig cc;
-    cc.k_x = c.k_x;
-    cc.k_y = c.k_y;
-    cc.k_psi = c.k_psi;
-    cc.k_u = c.k_u;
-    cc.k_omega = c.k_omega;
-    cc.u_max = c.u_max;
-    cc.omega_max = c.omega_max;
-    cc.allow_reverse = c.allow_reverse;
-    controller_server_->updateConfig(cc);
-    const TrackerParams& t = core_->params();
-    pioneer_tracking::SafetyConfig sc;
-    sc.stop_distance = t.stop_distance;
-    sc.stop_margin = t.stop_margin;
-    sc.decel_linear = t.decel_linear;
-    sc.decel_angular = t.decel_angular;
-    sc.odom_timeout = t.odom_timeout;
-    sc.scan_timeout = t.scan_timeout;
-    safety_server_->updateConfig(sc);
-  }
+  controller_server_->updateConfig(toConfig(core_->controllerParams()));
+  safety_server_->updateConfig(toConfig(core_->params()));
   controller_server_->setCallback(
       [this](pioneer_tracking::ControllerConfig& cfg, uint32_t) { onControllerConfig(cfg); });
   safety_server_->setCallback(
@@ -451,16 +477,7 @@ bool Tracker::onStop(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
 
 void Tracker::onControllerConfig(pioneer_tracking::ControllerConfig& cfg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  ControllerParams c = core_->controllerParams();
-  c.k_x = cfg.k_x;
-  c.k_y = cfg.k_y;
-  c.k_psi = cfg.k_psi;
-  c.k_u = cfg.k_u;
-  c.k_omega = cfg.k_omega;
-  c.u_max = cfg.u_max;
-  c.omega_max = cfg.omega_max;
-  c.allow_reverse = cfg.allow_reverse;
-  const ParamErrors e = core_->setControllerParams(c);
+  const ParamErrors e = core_->setControllerParams(applied(cfg, core_->controllerParams()));
   const ControllerParams& now = core_->controllerParams();
   if (!e.empty()) {
     ROS_ERROR("tracker: refused update: %s", joinMessages(e).c_str());
@@ -471,35 +488,14 @@ void Tracker::onControllerConfig(pioneer_tracking::ControllerConfig& cfg) {
         now.k_x, now.k_y, now.k_psi, now.k_u, now.k_omega, now.u_max, now.omega_max,
         now.allow_reverse);
   }
-  // Report what is in force (the refused values are replaced by the current ones).
-  cfg.k_x = now.k_x;
-  cfg.k_y = now.k_y;
-  cfg.k_psi = now.k_psi;
-  cfg.k_u = now.k_u;
-  cfg.k_omega = now.k_omega;
-  cfg.u_max = now.u_max;
-  cfg.omega_max = now.omega_max;
-  cfg.allow_reverse = now.allow_reverse;
+  cfg = toConfig(now);  // report what is in force (refused values replaced by the current ones)
 }
 
 void Tracker::onSafetyConfig(pioneer_tracking::SafetyConfig& cfg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  TrackerParams t = core_->params();
-  t.stop_distance = cfg.stop_distance;
-  t.stop_margin = cfg.stop_margin;
-  t.decel_linear = cfg.decel_linear;
-  t.decel_angular = cfg.decel_angular;
-  t.odom_timeout = cfg.odom_timeout;
-  t.scan_timeout = cfg.scan_timeout;
-  const ParamErrors e = core_->setParams(t);
+  const ParamErrors e = core_->setParams(applied(cfg, core_->params()));
   if (!e.empty()) ROS_ERROR("tracker: refused update: %s", joinMessages(e).c_str());
-  const TrackerParams& now = core_->params();
-  cfg.stop_distance = now.stop_distance;
-  cfg.stop_margin = now.stop_margin;
-  cfg.decel_linear = now.decel_linear;
-  cfg.decel_angular = now.decel_angular;
-  cfg.odom_timeout = now.odom_timeout;
-  cfg.scan_timeout = now.scan_timeout;
+  cfg = toConfig(core_->params());
 }
 
 void Tracker::publish(const TrackerStep& s) {
