@@ -37,7 +37,7 @@ add_message_files(FILES CollisionEvent.msg TrackerStatus.msg)
 add_service_files(FILES SetPose.srv)
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 # Live tuning: generated from the core's tables (tracker_node --print-cfg; a test keeps them current).
-generate_dynamic_reconfigure_options(cfg/Controller.cfg cfg/Safety.cfg)
+generate_dynamic_reconfigure_options(cfg/Controller.cfg cfg/Safety.cfg cfg/Avoidance.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -61,9 +61,11 @@ add_library(${PROJECT_NAME}_core
   src/core/closed_loop.cpp
   src/core/controller.cpp
   src/core/dynamic_model.cpp
+  src/core/force_field.cpp
   src/core/geometry.cpp
   src/core/laser.cpp
   src/core/metrics.cpp
+  src/core/obstacles.cpp
   src/core/parameters.cpp
   src/core/profile.cpp
   src/core/scenario.cpp
@@ -164,7 +166,7 @@ install(DIRECTORY include/${PROJECT_NAME}/
 # clang-formatted. scripts/test.sh runs them all and counts the result files.
 if(CATKIN_ENABLE_TESTING)
   foreach(name parameters dynamic_model trajectory controller metrics closed_loop geometry laser
-               world sim_robot tracker)
+               world sim_robot tracker force_field)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
     strict_warnings(test_${name})

@@ -1,5 +1,6 @@
 # tracker_node / TrackerNodelet parameters: every one, with its default, range and meaning.
-# Generated from the core's parameter tables (TrackerParams, ControllerParams) by
+# Generated from the core's parameter tables (TrackerParams, ControllerParams,
+# ForceFieldParams) by
 # `rosrun pioneer_tracking tracker_node --print-params`; a test checks that this file is
 # current. Load it into the node's private namespace (launch/tracker.launch does).
 
@@ -23,7 +24,7 @@ scan_timeout: 0.5
 # without a fresh scan the robot does not move (never 'blind = free'). bool
 require_scan: true
 # a laser return this close ahead of the footprint's front caps u at 0. [m] range [0, 5]
-stop_distance: 0.3
+stop_distance: 0.1
 # extra width of the stop zone on each side of the footprint. [m] range [0, 1]
 stop_margin: 0.05
 # odometry implying a faster jump between two messages is rejected. [m/s] range (0, 100]
@@ -36,6 +37,10 @@ decel_angular: 4
 start_on_odometry: true
 # shift the trajectory so that it starts at the robot's controlled point. bool
 anchor_at_robot: false
+# after the trajectory's end, finished once the controlled point is this close. [m] range (0, 10]
+finish_distance: 0.02
+# ... or this long after the end (when an avoidance delayed the robot). [s] range [0, 3600]
+finish_timeout: 30
 
 controller:
   # paper or default: the base values the keys below override. (string)
@@ -75,3 +80,51 @@ controller:
     theta5: -0.0037256
     # theta6 of eq. (1): damping of omega. range any finite value
     theta6: 1.0915
+
+# the modified force field (Section 4; the scenario's avoidance section when a scenario is given)
+avoidance:
+  # run the modified force field (false: the reference and the stop zone only). bool
+  enabled: true
+  # eq. (16) d: minimum contact-free distance, robot centre to a laser return. [m] range (0, 5]
+  d: 0.3
+  # eq. (16) D: the zone where the force field acts (> d). [m] range (0, 10]
+  D: 0.7
+  # eq. (16) c_f: coverage constant of the force field. range (0, 100]
+  c_f: 0.99
+  # eq. (17) rho, in (0, 1]. range (0, 1]
+  rho: 0.467
+  # eq. (18) sigma: speed scale of the modified desired point while avoiding. range (0, 1)
+  sigma: 0.2
+  # bound of |F| used as the rotation angle alpha (and its value at dist <= d). [rad] range (0, 3.141592653589793]
+  alpha_max: 3.141592653589793
+  # |F| rises linearly to alpha_max over the last guard_band before d, whatever the speed. [m] range [0, 5]
+  guard_band: 0.1
+  # the distn +-pi/2 escape from V-shaped obstacles (Fig. 10). bool
+  escape: true
+  # half-angle around the normal direction in which distn looks. [rad] range (0, 1.5707963267948966]
+  escape_cone: 0.7853981633974483
+  # cosine test: the desired point P_d is the reference this far ahead. [s] range [0, 60]
+  t_look: 2
+  # avoidance ends when every near return has cos(phi) >= this. range [-1, 1]
+  release_cos: 0
+  # returns within D + this keep an avoidance going. [m] range [0, 5]
+  zone_hysteresis: 0.1
+  # shortest avoidance. [s] range [0, 60]
+  min_hold: 0.5
+  # an obstacle this close to dead ahead keeps the side chosen (first: left). [rad] range [0, 1.5707963267948966]
+  tie_angle: 0.08726646259971647
+  # after avoiding, back on the trajectory when the error is below this. [m] range (0, 10]
+  return_distance: 0.05
+  # eq. (18): while the reference rests, P_d is approached at its last speed, at least this. [m/s] range [0, 5]
+  min_speed: 0.1
+  obstacles:
+    # consecutive laser returns further apart than this start a new cluster. [m] range (0, 5]
+    cluster_gap: 0.15
+    # ... or further apart than this many beam spacings at their range. range [0, 100]
+    gap_beams: 3
+    # segment fit: a return further than this from its segment splits it. [m] range (0, 1]
+    split_distance: 0.04
+    # a cluster with a fitted segment at least this long is a wall. [m] range (0, 100]
+    wall_length: 0.8
+    # laser returns further than this are not turned into obstacles. [m] range (0, 100]
+    max_range: 4

@@ -16,3 +16,14 @@ bool obstacle_ahead                  # a laser return in the stop zone capped u 
 uint64 rejected_odometry             # totals since start
 uint64 rejected_scans
 float64 period_jitter                # [s] |odometry interval - To| of this step
+# The modified force field (Section 4; zeros and mode "disabled" when it is off)
+string avoidance                     # disabled, free, avoiding, returning
+bool excluded                        # avoiding or returning: not a tracking sample (Remark 6)
+geometry_msgs/Point modified_reference # what the controller tracks now (x_ref, or xd_alpha of eq. 18)
+geometry_msgs/Point obstacle         # nearest laser return (xb, yb) [m], when obstacle_near
+bool obstacle_near                   # a return within D + zone_hysteresis
+float64 obstacle_distance            # dist_k [m] (+inf: none)
+float64 force                        # |F| of eq. (16), used as an angle [rad]
+float64 alpha                        # alpha of eq. (19) plus the escape [rad]
+int8 escape                          # +1 / -1: the distn escape added +pi/2 / -pi/2; 0: none
+uint32 obstacle_clusters             # clusters in the latest scan

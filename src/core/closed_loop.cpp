@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "pioneer_tracking/core/simulator.hpp"
 
@@ -24,6 +25,23 @@ ClosedLoopResult runClosedLoop(const Trajectory& trajectory, LinearAlgebraContro
   ClosedLoopResult result;
   result.log.reserve(static_cast<size_t>(n + 1));
   controller.reset();
+  // The tracker core when avoiding (see the header); it owns a copy of the controller.
+  const bool avoid = config.laser && config.avoidance.enabled;
+  std::unique_ptr<TrackerCore> tracker;
+  TrackerParams tp = config.tracker;
+  tp.start_on_odometry = true;
+  tp.anchor_at_robot = false;
+  if (avoid) {
+    tracker = std::make_unique<TrackerCore>(controller.params(), tp,
+                                            TrajectoryPtr(&trajectory, [](const Trajectory*) {}),
+                                            config.geometry, config.avoidance);
+  }
+  ScanInput scan_in;
+  scan_in.angle_min = config.laser_params.angle_min;
+  scan_in.angle_max = config.laser_params.angle_max;
+  scan_in.angle_increment = config.laser_params.angleIncrement();
+  scan_in.range_min = config.laser_params.range_min;
+  scan_in.range_max = config.laser_params.range_max;
   std::vector<double> ranges;
   std::vector<Shape> shapes;
   for (long k = 0; k <= n; ++k) {
@@ -37,11 +55,34 @@ ClosedLoopResult runClosedLoop(const Trajectory& trajectory, LinearAlgebraContro
       for (double r : ranges) smp.min_range = std::min(smp.min_range, r);
     }
     smp.reference = trajectory.position(smp.t);
-    smp.output = controller.step(smp.measured, trajectory, smp.t);
+    if (tracker) {
+      // What the ROS node gets: the scan first, then the odometry of the same instant.
+      scan_in.stamp = smp.t;
+      scan_in.ranges.assign(ranges.begin(), ranges.end());
+      tracker->onScan(scan_in, config.geometry.laser_mount);
+      const double a = controller.params().model.a;
+      const Vec2 axle = axleFromControlledPoint(smp.measured, a);
+      OdometryInput od;
+      od.stamp = smp.t;
+      od.x = axle.x();
+      od.y = axle.y();
+      od.qz = std::sin(0.5 * smp.measured.psi);
+      od.qw = std::cos(0.5 * smp.measured.psi);
+      od.u = smp.measured.u;
+      od.omega = smp.measured.omega;
+      const TrackerStep ts = tracker->onOdometry(od);
+      smp.output = ts.output;
+      smp.output.command = ts.command;
+      smp.avoidance = ts.avoidance;
+      smp.obstacle_ahead = ts.obstacle_ahead;
+    } else {
+      smp.output = controller.step(smp.measured, trajectory, smp.t);
+    }
     smp.error = (smp.reference - smp.state.position()).norm();
     // The metrics cover the trajectory's own time span; after its end the robot is stopping,
     // not tracking (those samples are logged, not counted).
-    if (smp.t <= t_end + 1e-9) metrics.add(smp.t, smp.reference, smp.state.position());
+    if (smp.t <= t_end + 1e-9)
+      metrics.add(smp.t, smp.reference, smp.state.position(), smp.avoidance.excluded);
     if (!config.world.obstacles.empty()) {
       sim.shapesFor(0, shapes, nullptr);
       const Shape fp = sim.robot(0).footprintNow();

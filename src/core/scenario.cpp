@@ -17,6 +17,7 @@ ClosedLoopConfig Scenario::closedLoopConfig() const {
   c.world = world;
   c.laser = laser_enabled;
   c.laser_params = laser;
+  c.avoidance = avoidance;
   c.initial = initial;
   c.duration = duration;
   c.metrics = metrics;

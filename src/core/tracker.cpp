@@ -28,6 +28,10 @@ const ParamTable<TrackerParams>& TrackerParams::params() {
                 "start the trajectory at the first valid odometry (else wait for ~start)"),
       makeParam("anchor_at_robot", &P::anchor_at_robot, Range{}, "",
                 "shift the trajectory so that it starts at the robot's controlled point"),
+      makeParam("finish_distance", &P::finish_distance, Range::openClosed(0.0, 10.0), "m",
+                "after the trajectory's end, finished once the controlled point is this close"),
+      makeParam("finish_timeout", &P::finish_timeout, Range::closed(0.0, 3600.0), "s",
+                "... or this long after the end (when an avoidance delayed the robot)"),
   };
   return table;
 }
@@ -51,8 +55,11 @@ const char* toString(TrackerMode m) {
 }
 
 TrackerCore::TrackerCore(const ControllerParams& controller, const TrackerParams& params,
-                         TrajectoryPtr trajectory, const RobotGeometry& geometry)
+                         TrajectoryPtr trajectory, const RobotGeometry& geometry,
+                         const ForceFieldParams& avoidance)
     : controller_(controller),
+      field_(avoidance),
+      obstacles_(avoidance.obstacles),
       params_(params),
       trajectory_(std::move(trajectory)),
       geometry_(geometry),
@@ -68,6 +75,12 @@ ParamErrors TrackerCore::setParams(const TrackerParams& p) {
     params_ = p;
     odom_check_ = OdometryValidator(p.max_jump_speed);
   }
+  return e;
+}
+
+ParamErrors TrackerCore::setAvoidanceParams(const ForceFieldParams& p) {
+  ParamErrors e = field_.setParams(p);
+  if (e.empty()) obstacles_.setParams(p.obstacles);
   return e;
 }
 
@@ -102,12 +115,15 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   TrackerStep s;
   s.publish = true;
   s.stamp = in.stamp;
+  s.avoidance.mode = field_.mode();  // (the step below fills the rest when it runs)
   const double period = controller_.params().period;
   // Time went back by more than a second (a simulator reset, a replayed bag): everything that
   // remembers time starts over — the validator, the controller's ψez, the trajectory clock.
   if (have_odom_ && std::isfinite(in.stamp) && in.stamp < last_odom_stamp_ - 1.0) {
     odom_check_.reset();
     controller_.reset();
+    field_.reset();
+    obstacles_.reset();
     have_odom_ = have_scan_ = false;
     last_cmd_ = Command{};
     if (mode_ != TrackerMode::kStopped) {
@@ -133,6 +149,8 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   const Vec2 cp = controlledPointFromAxle(Vec2(in.x, in.y), yaw, a);
   const State x{cp.x(), cp.y(), yaw, in.u, in.omega};
   s.point = cp;
+  obstacles_.addPose(in.stamp, Pose2{in.x, in.y, yaw}, in.u, in.omega);
+  obstacles_.update();
 
   // The trajectory's clock starts at the first valid odometry from which the robot can move: with
   // require_scan, once a scan has been seen (a blind robot does not start).
@@ -141,6 +159,7 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
     start_requested_ = false;
     start_stamp_ = in.stamp;
     controller_.reset();
+    field_.reset();
     anchor_ = params_.anchor_at_robot ? Vec2(cp - trajectory_->position(0.0)) : Vec2::Zero();
     mode_ = TrackerMode::kTracking;
   }
@@ -154,7 +173,9 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   s.t_trajectory = t;
   s.reference = trajectory_->position(t) + anchor_;
   s.error = (s.reference - cp).norm();
-  if (t >= trajectory_->duration() - 1e-9) {
+  const double t_end = trajectory_->duration();
+  if (t >= t_end - 1e-9 &&
+      (s.error <= params_.finish_distance || t >= t_end + params_.finish_timeout - 1e-9)) {
     mode_ = TrackerMode::kFinished;
     s.mode = mode_;
     last_cmd_ = s.command = Command{};
@@ -172,7 +193,10 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   }
   mode_ = TrackerMode::kTracking;
   const ReferencePair ref{s.reference, trajectory_->position(t + period) + anchor_};
-  s.output = controller_.step(x, ref);
+  const Vec2 look = trajectory_->position(std::min(t + field_.params().t_look, t_end)) + anchor_;
+  s.avoidance =
+      field_.step(t, x, ref, look, obstacles_.current(), controller_.params().u_max, period);
+  s.output = controller_.step(x, s.avoidance.reference);
   Command c = s.output.command;
   if (obstacle_ahead_ && c.u > 0.0) {
     c.u = 0.0;
@@ -195,6 +219,8 @@ Reject TrackerCore::onScan(const ScanInput& scan, const Pose2& laser_in_base) {
   }
   have_scan_ = true;
   last_scan_stamp_ = scan.stamp;
+  // Placed in odom at the next odometry, with the pose at the scan's own stamp.
+  obstacles_.addScan(scan.stamp, scratch_, scan.angle_increment, laser_in_base);
   // The stop zone: ahead of the footprint's front edge, as wide as the footprint plus margins.
   double front = -1e9, half_width = 0.0;
   for (const auto& p : geometry_.footprint.points) {

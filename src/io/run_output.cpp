@@ -10,7 +10,10 @@ namespace pioneer_tracking {
 namespace {
 
 // Fixed, locale-independent number formatting: 10 significant digits.
+// Values below 1e-200 in magnitude are written as 0: a state decaying at rest reaches subnormal
+// numbers, which strtod-based readers (std::stod) reject as out of range.
 std::string f(double v) {
+  if (std::abs(v) < 1e-200) v = 0.0;
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.10g", v);
   return buf;
@@ -53,14 +56,17 @@ std::string jnum(double v) { return std::isfinite(v) ? f(v) : "null"; }
 std::string runCsvHeader() {
   return "t,x,y,psi,u,omega,x_meas,y_meas,psi_meas,u_meas,omega_meas,x_ref,y_ref,x_d,y_d,"
          "u_c,omega_c,u_applied,omega_applied,u_d,omega_d,error,valid,saturated_u,"
-         "saturated_omega,counted,excluded,min_range";
+         "saturated_omega,counted,excluded,min_range,avoidance,x_alpha,y_alpha,force,alpha,dist,"
+         "escape,"
+         "obstacle_ahead";
 }
 
 void writeRunCsv(std::ostream& os, const ClosedLoopResult& r) {
   os << runCsvHeader() << '\n';
   const TrackingSummary& m = r.summary;
   for (const auto& s : r.log) {
-    const bool counted = m.reached && s.t >= m.reach_time;
+    const ForceFieldOutput& a = s.avoidance;
+    const bool counted = m.reached && s.t >= m.reach_time && !a.excluded;
     const ControllerOutput& o = s.output;
     os << f(s.t) << ',' << f(s.state.x) << ',' << f(s.state.y) << ',' << f(s.state.psi) << ','
        << f(s.state.u) << ',' << f(s.state.omega) << ',' << f(s.measured.x) << ','
@@ -69,8 +75,10 @@ void writeRunCsv(std::ostream& os, const ClosedLoopResult& r) {
        << f(o.desired.x()) << ',' << f(o.desired.y()) << ',' << f(o.command.u) << ','
        << f(o.command.omega) << ',' << f(s.applied.u) << ',' << f(s.applied.omega) << ','
        << f(o.u_d) << ',' << f(o.omega_d) << ',' << f(s.error) << ',' << o.valid << ','
-       << o.saturated_u << ',' << o.saturated_omega << ',' << counted << ',' << 0 << ','
-       << f(s.min_range) << '\n';
+       << o.saturated_u << ',' << o.saturated_omega << ',' << counted << ',' << a.excluded << ','
+       << f(s.min_range) << ',' << static_cast<int>(a.mode) << ',' << f(a.reference.now.x()) << ','
+       << f(a.reference.now.y()) << ',' << f(a.force) << ',' << f(a.alpha) << ',' << f(a.dist)
+       << ',' << a.escape << ',' << s.obstacle_ahead << '\n';
   }
 }
 
@@ -139,6 +147,27 @@ void writeRunSummaryJson(std::ostream& os, const Scenario& sc, const ClosedLoopR
        << ", \"robot_at_fault\": " << (c.robot_at_fault ? "true" : "false") << "}";
   }
   os << "],\n";
+  // The whole run (also after the trajectory's end): what the paper's Table I calls the cover
+  // distance, and where the robot ended.
+  double cover = 0.0, avoiding = 0.0;
+  int avoidances = 0;
+  for (size_t i = 1; i < r.log.size(); ++i) {
+    cover += (r.log[i].state.position() - r.log[i - 1].state.position()).norm();
+    const bool on = r.log[i].avoidance.mode == AvoidanceMode::kAvoiding;
+    if (on) avoiding += r.log[i].t - r.log[i - 1].t;
+    if (on && r.log[i - 1].avoidance.mode != AvoidanceMode::kAvoiding) ++avoidances;
+  }
+  const double t_end = sc.trajectory ? sc.trajectory->duration() : 0.0;
+  const double to_end =
+      r.log.empty() || !sc.trajectory
+          ? kInf
+          : (r.log.back().state.position() - sc.trajectory->position(t_end)).norm();
+  os << "  \"avoidance_enabled\": " << (sc.laser_enabled && sc.avoidance.enabled ? "true" : "false")
+     << ",\n";
+  os << "  \"avoidances\": " << avoidances << ",\n";
+  os << "  \"avoiding_time_s\": " << jnum(avoiding) << ",\n";
+  os << "  \"cover_distance_m\": " << jnum(cover) << ",\n";
+  os << "  \"final_distance_to_end_m\": " << jnum(to_end) << ",\n";
   os << "  \"path_length_m\": " << jnum(m.path_length) << ",\n";
   os << "  \"duration_s\": " << jnum(m.duration) << ",\n";
   os << "  \"samples\": " << m.samples << ",\n";
@@ -165,6 +194,15 @@ std::string runSummaryLine(const Scenario& sc, const ClosedLoopResult& r) {
                   1000.0 * m.final_error, m.path_length, m.duration);
   }
   os << buf;
+  if (!sc.world.obstacles.empty() && !r.log.empty() && sc.trajectory) {
+    double cover = 0.0;
+    for (size_t i = 1; i < r.log.size(); ++i)
+      cover += (r.log[i].state.position() - r.log[i - 1].state.position()).norm();
+    const Vec2 end = sc.trajectory->position(sc.trajectory->duration());
+    std::snprintf(buf, sizeof(buf), "; cover %.2f m, ends %.2f m from the end, clearance %.3f m",
+                  cover, (r.log.back().state.position() - end).norm(), r.min_clearance);
+    os << buf;
+  }
   if (!r.collisions.empty()) {
     size_t at_fault = 0;
     for (const auto& c : r.collisions) at_fault += c.robot_at_fault;

@@ -35,6 +35,9 @@ bool controllerKeyHidden(const std::string& name) {
   return name == "u_max" || name == "omega_max" || name.rfind("model/", 0) == 0;
 }
 
+// Keys of nested tables ("obstacles/…"): written as a nested map in the scenario file.
+bool nestedKeyHidden(const std::string& name) { return name.find('/') != std::string::npos; }
+
 template <class T>
 void addTableKeys(std::vector<ScenarioKey>& keys, const std::string& section,
                   const ParamTable<T>& table, const T& defaults, bool (*hidden)(const std::string&),
@@ -173,8 +176,11 @@ std::vector<ScenarioKey> buildKeys() {
                "peak (pingpong) or constant speed; > 80 % of u_max warns (assumption A3)"});
   k.push_back({"world.obstacles[].path.phase", "double", "0", "finite", "m",
                "arc length already travelled at t = 0"});
-  k.push_back({"avoidance", "map", "{}", "empty (reserved)", "",
-               "force-field parameters: reserved for the avoidance issues; must be empty for now"});
+  k.push_back({"avoidance", "map", "{}", "", "",
+               "the modified force field (Section 4; runs when the laser is enabled)"});
+  addTableKeys(k, "avoidance", ForceFieldParams::params(), ForceFieldParams{}, nestedKeyHidden);
+  k.push_back({"avoidance.obstacles", "map", "{}", "", "", "laser returns to obstacles"});
+  addTableKeys(k, "avoidance.obstacles", ObstacleParams::params(), ObstacleParams{}, nullptr);
   return k;
 }
 
@@ -642,13 +648,21 @@ World parseWorldMap(const Parser& P, const YAML::Node& n, const std::string& key
   return w;
 }
 
-void requireEmptyReserved(const Parser& P, const YAML::Node& n, const std::string& key) {
+void parseAvoidance(const Parser& P, const YAML::Node& n, Scenario& sc) {
   if (n.IsNull()) return;
-  if (!n.IsMap()) P.fail(n, key, "must be a map");
-  if (n.size() != 0) {
-    P.fail(n.begin()->first, key + "." + n.begin()->first.as<std::string>(),
-           "the '" + key + "' section is reserved and not implemented yet: leave it empty");
+  P.requireMap(n, "avoidance");
+  std::set<std::string> allowed = tableKeys(ForceFieldParams::params(), nestedKeyHidden);
+  allowed.insert("obstacles");
+  P.onlyKeys(n, "avoidance", allowed);
+  P.applyTable(n, "avoidance", ForceFieldParams::params(), sc.avoidance, nestedKeyHidden);
+  if (n["obstacles"]) {
+    const YAML::Node o = n["obstacles"];
+    P.requireMap(o, "avoidance.obstacles");
+    P.onlyKeys(o, "avoidance.obstacles", tableKeys(ObstacleParams::params(), nullptr));
+    P.applyTable(o, "avoidance.obstacles", ObstacleParams::params(), sc.avoidance.obstacles);
   }
+  const ParamErrors e = sc.avoidance.validate();
+  if (!e.empty()) P.fail(n, "avoidance", joinMessages(e));
 }
 
 Scenario parseRoot(const YAML::Node& root, const Parser& P, const std::string& default_name,
@@ -696,7 +710,7 @@ Scenario parseRoot(const YAML::Node& root, const Parser& P, const std::string& d
   }
   if (root["world"]) sc.world = parseWorldMap(P, root["world"], "world", sc.name);
   sc.warnings = sc.world.checkAssumptionA3(sc.controller.u_max);
-  if (root["avoidance"]) requireEmptyReserved(P, root["avoidance"], "avoidance");
+  if (root["avoidance"]) parseAvoidance(P, root["avoidance"], sc);
   if (!ov.plant.empty()) {
     if (ov.plant != "auto") Theta::named(ov.plant);  // validates the name
     sc.plant_name = ov.plant;

@@ -4,7 +4,9 @@
 // Reads /base_pose_ground_truth (the truth, base_link), /tracker/status (reference, commands)
 // and /collisions; joins them by stamp; computes the metrics with the core's TrackingMetrics (the
 // scenario's metrics parameters when given) and writes OUT_DIR/log.csv and summary.json in the
-// runner's format. Columns the bag does not carry (measured state, desired velocities) are 0.
+// runner's format, with the force field's state from the status (excluded samples left out of the
+// metrics as in the runner). Columns the bag does not carry (measured state, desired velocities)
+// are 0.
 // Exit status 2 with one line on a missing/unreadable bag or a bag without those topics.
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
@@ -86,7 +88,18 @@ int main(int argc, char** argv) {
     smp.output.valid = true;
     smp.applied = smp.output.command;
     smp.error = (smp.reference - smp.state.position()).norm();
-    metrics.add(smp.t, smp.reference, smp.state.position());
+    for (const AvoidanceMode m : {AvoidanceMode::kDisabled, AvoidanceMode::kFree,
+                                  AvoidanceMode::kAvoiding, AvoidanceMode::kReturning}) {
+      if (st.avoidance == toString(m)) smp.avoidance.mode = m;
+    }
+    smp.avoidance.excluded = st.excluded;
+    smp.avoidance.reference.now = Vec2(st.modified_reference.x, st.modified_reference.y);
+    smp.avoidance.force = st.force;
+    smp.avoidance.alpha = st.alpha;
+    smp.avoidance.dist = st.obstacle_distance;
+    smp.avoidance.escape = st.escape;
+    smp.obstacle_ahead = st.obstacle_ahead;
+    metrics.add(smp.t, smp.reference, smp.state.position(), st.excluded);
     r.log.push_back(smp);
   }
   if (r.log.size() < 2) {

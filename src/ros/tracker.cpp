@@ -55,6 +55,7 @@ void yamlTable(std::ostringstream& os, const ParamTable<T>& table, const T& def,
 
 bool isModel(const std::string& n) { return n.rfind("model/", 0) == 0; }
 bool notModel(const std::string& n) { return !isModel(n); }
+bool isNested(const std::string& n) { return n.find('/') != std::string::npos; }
 
 // A ROS parameter value as YAML flow text (for the trajectory section).
 std::string toYaml(const XmlRpc::XmlRpcValue& v) {
@@ -103,6 +104,8 @@ const char* const kLiveController[] = {"k_x",     "k_y",   "k_psi",     "k_u",
                                        "k_omega", "u_max", "omega_max", "allow_reverse"};
 const char* const kLiveSafety[] = {"stop_distance", "stop_margin",  "decel_linear",
                                    "decel_angular", "odom_timeout", "scan_timeout"};
+const char* const kLiveAvoidance[] = {"enabled", "d",         "D",      "c_f",    "rho",
+                                      "sigma",   "alpha_max", "escape", "t_look", "guard_band"};
 
 template <class T>
 void cfgLines(std::ostringstream& os, const ParamTable<T>& table, const T& def,
@@ -136,6 +139,9 @@ std::string dynamicReconfigureCfg(const std::string& which) {
   if (which == "Controller") {
     cfgLines(os, ControllerParams::params(), ControllerParams::defaults(), kLiveController,
              sizeof(kLiveController) / sizeof(kLiveController[0]));
+  } else if (which == "Avoidance") {
+    cfgLines(os, ForceFieldParams::params(), ForceFieldParams{}, kLiveAvoidance,
+             sizeof(kLiveAvoidance) / sizeof(kLiveAvoidance[0]));
   } else {
     cfgLines(os, TrackerParams::params(), TrackerParams{}, kLiveSafety,
              sizeof(kLiveSafety) / sizeof(kLiveSafety[0]));
@@ -148,7 +154,8 @@ std::string trackerParamsYaml() {
   std::ostringstream os;
   os << "# tracker_node / TrackerNodelet parameters: every one, with its default, range and "
         "meaning.\n"
-     << "# Generated from the core's parameter tables (TrackerParams, ControllerParams) by\n"
+     << "# Generated from the core's parameter tables (TrackerParams, ControllerParams,\n"
+     << "# ForceFieldParams) by\n"
      << "# `rosrun pioneer_tracking tracker_node --print-params`; a test checks that this file is\n"
      << "# current. Load it into the node's private namespace (launch/tracker.launch does).\n\n";
   for (const auto& p : trackerNodeParams()) {
@@ -164,6 +171,11 @@ std::string trackerParamsYaml() {
   yamlTable(os, ControllerParams::params(), ControllerParams::defaults(), "  ", isModel);
   os << "  model:\n";
   yamlTable(os, ControllerParams::params(), ControllerParams::defaults(), "    ", notModel);
+  os << "\n# the modified force field (Section 4; the scenario's avoidance section when a scenario "
+        "is given)\navoidance:\n";
+  yamlTable(os, ForceFieldParams::params(), ForceFieldParams{}, "  ", isNested);
+  os << "  obstacles:\n";
+  yamlTable(os, ObstacleParams::params(), ObstacleParams{}, "    ", nullptr);
   return os.str();
 }
 
@@ -211,6 +223,33 @@ TrackerParams applied(const pioneer_tracking::SafetyConfig& cfg, TrackerParams t
   t.scan_timeout = cfg.scan_timeout;
   return t;
 }
+pioneer_tracking::AvoidanceConfig toConfig(const ForceFieldParams& a) {
+  pioneer_tracking::AvoidanceConfig cfg;
+  cfg.enabled = a.enabled;
+  cfg.d = a.d;
+  cfg.D = a.D;
+  cfg.c_f = a.c_f;
+  cfg.rho = a.rho;
+  cfg.sigma = a.sigma;
+  cfg.alpha_max = a.alpha_max;
+  cfg.escape = a.escape;
+  cfg.t_look = a.t_look;
+  cfg.guard_band = a.guard_band;
+  return cfg;
+}
+ForceFieldParams applied(const pioneer_tracking::AvoidanceConfig& cfg, ForceFieldParams a) {
+  a.enabled = cfg.enabled;
+  a.d = cfg.d;
+  a.D = cfg.D;
+  a.c_f = cfg.c_f;
+  a.rho = cfg.rho;
+  a.sigma = cfg.sigma;
+  a.alpha_max = cfg.alpha_max;
+  a.escape = cfg.escape;
+  a.t_look = cfg.t_look;
+  a.guard_band = cfg.guard_band;
+  return a;
+}
 }  // namespace
 
 bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
@@ -235,11 +274,13 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   ControllerParams cp =
       preset == "paper" ? ControllerParams::paperPreset() : ControllerParams::defaults();
   TrajectoryPtr traj;
+  ForceFieldParams scenario_avoidance;
   bool scenario_controller = false;
   try {
     if (!scenario_file.empty()) {
       const Scenario sc = loadScenario(scenario_file);
       cp = sc.controller;
+      scenario_avoidance = sc.avoidance;
       traj = sc.trajectory;
       scenario_controller = true;
     } else if (pnh_.hasParam("trajectory")) {
@@ -267,6 +308,12 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   }
   TrackerParams tp;
   r.getTable("", TrackerParams::params(), tp);
+  ForceFieldParams ap;
+  if (scenario_controller) {
+    ap = scenario_avoidance;  // the scenario's avoidance section, like its controller
+  } else {
+    r.getTable("avoidance/", ForceFieldParams::params(), ap);
+  }
   RobotGeometry geometry;
   std::string urdf;
   if (nh_.getParam(description_param, urdf)) {
@@ -280,7 +327,7 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   }
   if (r.ok()) {
     try {
-      core_ = std::make_unique<TrackerCore>(cp, tp, traj, geometry);
+      core_ = std::make_unique<TrackerCore>(cp, tp, traj, geometry, ap);
     } catch (const InvalidParameter& e) {
       r.addError(e.what());
     }
@@ -289,8 +336,11 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
     for (const auto& e : r.errors()) ROS_FATAL("tracker: %s", e.c_str());
     return false;
   }
-  ROS_INFO("tracker: %s, preset %s, frame %s", traj->describe().c_str(), preset.c_str(),
-           frame_.c_str());
+  ROS_INFO(
+      "tracker: %s, preset %s, frame %s; force field %s (d %g m, D %g m, c_f %g, rho %g, "
+      "sigma %g)",
+      traj->describe().c_str(), preset.c_str(), frame_.c_str(), ap.enabled ? "on" : "off", ap.d,
+      ap.D, ap.c_f, ap.rho, ap.sigma);
   for (const auto& e : r.effective()) ROS_INFO("tracker: %s", e.c_str());
 
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
@@ -312,6 +362,12 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
           mutex_dr_, ros::NodeHandle(pnh_, "controller"));
   safety_server_ = std::make_unique<dynamic_reconfigure::Server<pioneer_tracking::SafetyConfig>>(
       mutex_dr_, pnh_);
+  avoidance_server_ =
+      std::make_unique<dynamic_reconfigure::Server<pioneer_tracking::AvoidanceConfig>>(
+          mutex_dr_, ros::NodeHandle(pnh_, "avoidance"));
+  avoidance_server_->updateConfig(toConfig(core_->avoidanceParams()));
+  avoidance_server_->setCallback(
+      [this](pioneer_tracking::AvoidanceConfig& cfg, uint32_t) { onAvoidanceConfig(cfg); });
   controller_server_->updateConfig(toConfig(core_->controllerParams()));
   safety_server_->updateConfig(toConfig(core_->params()));
   controller_server_->setCallback(
@@ -498,10 +554,25 @@ void Tracker::onSafetyConfig(pioneer_tracking::SafetyConfig& cfg) {
   cfg = toConfig(core_->params());
 }
 
+void Tracker::onAvoidanceConfig(pioneer_tracking::AvoidanceConfig& cfg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const ParamErrors e = core_->setAvoidanceParams(applied(cfg, core_->avoidanceParams()));
+  if (!e.empty()) ROS_ERROR("tracker: refused update: %s", joinMessages(e).c_str());
+  cfg = toConfig(core_->avoidanceParams());
+}
+
 void Tracker::publish(const TrackerStep& s) {
   if (!s.publish) return;
   cmd_pub_.publish(toTwist(s.command));
   ++cmd_count_;
+  if (s.avoidance.mode == AvoidanceMode::kAvoiding && last_avoidance_ != AvoidanceMode::kAvoiding)
+    ++avoidances_;
+  if (s.avoidance.mode != last_avoidance_ && s.rejected == Reject::kNone &&
+      s.mode == TrackerMode::kTracking) {
+    ROS_INFO("tracker: avoidance %s -> %s (obstacle at %.2f m)", toString(last_avoidance_),
+             toString(s.avoidance.mode), s.avoidance.dist);
+    last_avoidance_ = s.avoidance.mode;
+  }
   markers_->add(s);
   if (markers_pub_.getNumSubscribers() > 0) markers_pub_.publish(markers_->build(*core_, s));
   if (s.fault != last_fault_) {
@@ -531,6 +602,19 @@ void Tracker::publish(const TrackerStep& s) {
   st.rejected_odometry = core_->rejectedOdometry().total();
   st.rejected_scans = core_->rejectedScans().total();
   st.period_jitter = last_jitter_;
+  const ForceFieldOutput& a = s.avoidance;
+  st.avoidance = toString(a.mode);
+  st.excluded = a.excluded;
+  st.modified_reference.x = a.reference.now.x();
+  st.modified_reference.y = a.reference.now.y();
+  st.obstacle_near = a.have_obstacle;
+  st.obstacle.x = a.obstacle.x();
+  st.obstacle.y = a.obstacle.y();
+  st.obstacle_distance = a.dist;
+  st.force = a.force;
+  st.alpha = a.alpha;
+  st.escape = static_cast<int8_t>(a.escape);
+  st.obstacle_clusters = static_cast<uint32_t>(core_->obstacles().clusters.size());
   status_pub_.publish(st);
 }
 
@@ -549,6 +633,9 @@ void Tracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("odometry age [s]", core_->haveOdometry() ? now - core_->lastOdometryStamp() : -1.0);
   stat.add("scan age [s]", core_->haveScan() ? now - core_->lastScanStamp() : -1.0);
   stat.add("max period jitter [s]", max_jitter_);
+  stat.add("avoidance", toString(last_avoidance_));
+  stat.add("avoidances started", avoidances_);
+  stat.add("obstacle clusters in the latest scan", core_->obstacles().clusters.size());
   for (size_t i = 1; i < static_cast<size_t>(Reject::kCount); ++i) {
     const Reject r = static_cast<Reject>(i);
     if (core_->rejectedOdometry().get(r)) {

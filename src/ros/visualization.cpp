@@ -1,6 +1,7 @@
 #include "pioneer_tracking/ros/visualization.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "pioneer_tracking/ros/conversions.hpp"
 
@@ -15,19 +16,36 @@ geometry_msgs::Point point(const Vec2& v, double z = 0.02) {
   return p;
 }
 
+void decimate(std::vector<Vec2>& v, std::size_t max_points) {
+  if (v.size() < max_points) return;  // keep every other point: bounded memory, whole path
+  std::vector<Vec2> half;
+  half.reserve(v.size() / 2 + 1);
+  for (std::size_t i = 0; i < v.size(); i += 2) half.push_back(v[i]);
+  v.swap(half);
+}
+
+void circle(visualization_msgs::Marker& m, const Vec2& c, double r) {
+  for (int i = 0; i <= 48; ++i) {
+    const double a = 2.0 * M_PI * i / 48;
+    m.points.push_back(point(c + r * Vec2(std::cos(a), std::sin(a)), 0.01));
+  }
+}
+
 }  // namespace
 
 void TrackerMarkers::add(const TrackerStep& s) {
   if (s.mode != TrackerMode::kTracking && s.mode != TrackerMode::kStopping) return;
   if (s.rejected != Reject::kNone) return;  // no measured point
   if (!s.point.allFinite()) return;
-  real_.push_back(s.point);
-  if (real_.size() >= max_points_) {  // keep every other point: bounded memory, whole path
-    std::vector<Vec2> half;
-    half.reserve(real_.size() / 2 + 1);
-    for (std::size_t i = 0; i < real_.size(); i += 2) half.push_back(real_[i]);
-    real_.swap(half);
+  const bool avoiding = s.avoidance.mode == AvoidanceMode::kAvoiding;
+  if (avoiding && !was_avoiding_) modified_.clear();
+  was_avoiding_ = avoiding;
+  if (avoiding && s.avoidance.reference.now.allFinite()) {
+    modified_.push_back(s.avoidance.reference.now);
+    decimate(modified_, max_points_);
   }
+  real_.push_back(s.point);
+  decimate(real_, max_points_);
 }
 
 visualization_msgs::MarkerArray TrackerMarkers::build(const TrackerCore& core,
@@ -59,6 +77,71 @@ visualization_msgs::MarkerArray TrackerMarkers::build(const TrackerCore& core,
   cp.pose.position = point(last.point, 0.05);
   cp.scale.x = cp.scale.y = cp.scale.z = 0.07;
   arr.markers.push_back(cp);
+
+  // The force field.
+  const ForceFieldParams& ap = core.avoidanceParams();
+  M zd = markerBase(frame_, "zone_d", 0, M::LINE_STRIP, last.stamp, 0.9f, 0.2f, 0.2f);
+  M zD = markerBase(frame_, "zone_D", 0, M::LINE_STRIP, last.stamp, 0.9f, 0.6f, 0.1f);
+  zd.scale.x = zD.scale.x = 0.008;
+  if (ap.enabled && last.point.allFinite()) {
+    circle(zd, last.point, ap.d);
+    circle(zD, last.point, ap.D);
+  } else {
+    zd.action = zD.action = M::DELETE;
+  }
+  arr.markers.push_back(zd);
+  arr.markers.push_back(zD);
+
+  const ObstacleSet& obs = core.obstacles();
+  M compact = markerBase(frame_, "obstacles", 0, M::POINTS, last.stamp, 1.0f, 0.5f, 0.0f);
+  M walls = markerBase(frame_, "obstacles", 1, M::POINTS, last.stamp, 0.5f, 0.5f, 0.5f);
+  compact.scale.x = compact.scale.y = walls.scale.x = walls.scale.y = 0.03;
+  for (std::size_t i = 0; i < obs.points.size(); ++i) {
+    const bool wall = obs.cluster[i] < obs.clusters.size() && obs.clusters[obs.cluster[i]].wall;
+    (wall ? walls : compact).points.push_back(point(obs.points[i], 0.04));
+  }
+  for (M* m : {&compact, &walls})
+    if (m->points.empty()) m->action = M::DELETE;
+  arr.markers.push_back(compact);
+  arr.markers.push_back(walls);
+  M segs = markerBase(frame_, "segments", 0, M::LINE_LIST, last.stamp, 0.2f, 0.7f, 0.2f);
+  segs.scale.x = 0.015;
+  for (const auto& sg : obs.segments) {
+    if (sg.first == sg.last) continue;
+    segs.points.push_back(point(sg.a, 0.05));
+    segs.points.push_back(point(sg.b, 0.05));
+  }
+  if (segs.points.empty()) segs.action = M::DELETE;
+  arr.markers.push_back(segs);
+
+  M mod = markerBase(frame_, "modified_path", 0, M::LINE_STRIP, last.stamp, 0.9f, 0.1f, 0.8f);
+  mod.scale.x = 0.015;
+  for (const auto& p : modified_) mod.points.push_back(point(p, 0.04));
+  if (mod.points.size() == 1) mod.points.push_back(mod.points.front());
+  if (mod.points.empty()) mod.action = M::DELETE;
+  arr.markers.push_back(mod);
+
+  const ForceFieldOutput& a = last.avoidance;
+  M arrow = markerBase(frame_, "alpha", 0, M::ARROW, last.stamp, 0.9f, 0.1f, 0.8f);
+  M nearest = markerBase(frame_, "nearest", 0, M::SPHERE, last.stamp, 1.0f, 0.0f, 0.0f);
+  const Vec2 dir = a.reference.next - a.reference.now;
+  if (a.mode == AvoidanceMode::kAvoiding && dir.norm() > 1e-9 && last.point.allFinite()) {
+    arrow.scale.x = 0.02;  // shaft diameter
+    arrow.scale.y = 0.05;  // head diameter
+    arrow.scale.z = 0.08;  // head length
+    arrow.points.push_back(point(last.point, 0.06));
+    arrow.points.push_back(point(last.point + 0.5 * dir / dir.norm(), 0.06));
+  } else {
+    arrow.action = M::DELETE;
+  }
+  if (a.have_obstacle) {
+    nearest.pose.position = point(a.obstacle, 0.06);
+    nearest.scale.x = nearest.scale.y = nearest.scale.z = 0.06;
+  } else {
+    nearest.action = M::DELETE;
+  }
+  arr.markers.push_back(arrow);
+  arr.markers.push_back(nearest);
   return arr;
 }
 

@@ -35,12 +35,13 @@ ScanInput freeScan(double t, float range = INFINITY) {
   return s;
 }
 
-TrackerCore makeTracker(TrackerParams tp = {}, ControllerParams cp = ControllerParams::defaults()) {
+TrackerCore makeTracker(TrackerParams tp = {}, ControllerParams cp = ControllerParams::defaults(),
+                        ForceFieldParams ap = {}) {
   LineSpec l;
   l.start = Vec2(0.2, 0.0);
   l.end = Vec2(5.0, 0.0);
   l.speed = 0.3;
-  return TrackerCore(cp, tp, makeLine(l));
+  return TrackerCore(cp, tp, makeLine(l), RobotGeometry{}, ap);
 }
 }  // namespace
 
@@ -151,10 +152,14 @@ TEST(TrackerCore, StopAndStart) {
 }
 
 TEST(TrackerCore, ReturnInTheStopZoneCapsForwardSpeed) {
-  TrackerCore tr = makeTracker();
-  // A return 0.4 m ahead of the laser (0.02 m ahead of the axle): 0.21 m beyond the front edge.
+  // The stop zone alone (the force field would turn away from the return before it).
+  ForceFieldParams off;
+  off.enabled = false;
+  TrackerCore tr = makeTracker({}, ControllerParams::defaults(), off);
+  // A return 0.25 m ahead of the laser (0.02 m ahead of the axle): 0.06 m beyond the front edge,
+  // inside stop_distance (0.1 m).
   ScanInput s = freeScan(0.0);
-  s.ranges[90] = 0.4f;
+  s.ranges[90] = 0.25f;
   tr.onScan(s, Pose2{0.02, 0, 0});
   const TrackerStep st = tr.onOdometry(odom(0.0, 0, 0, 0));
   EXPECT_TRUE(st.obstacle_ahead);

@@ -181,6 +181,7 @@ TEST(Runner, IdealProfileIsExact) {
 TEST(Runner, WorldAndLaserInTheHeadlessRun) {
   const Scenario sc = parseScenario(R"(
 trajectory: {type: line, start: [0.2, 0.0], end: [4.0, 0.0], speed: 0.3}
+avoidance: {enabled: false}   # nothing stops it: the collision is the point
 world:
   obstacles:
     - {name: wall, type: segment, points: [[2.0, -1.0], [2.0, 1.0]]}

@@ -191,9 +191,25 @@ TEST(ScenarioLoader, RejectsUnknownKeysEverywhere) {
             std::string::npos);
 }
 
-TEST(ScenarioLoader, ReservedSectionMustBeEmpty) {
-  EXPECT_NE(error(std::string(kMinimal) + "avoidance: {c_f: 1}")
-                .find("avoidance.c_f: the 'avoidance' section is reserved"),
+TEST(ScenarioLoader, AvoidanceSection) {
+  const Scenario sc = parseScenario(
+      std::string(kMinimal) +
+          "avoidance: {c_f: 0.23, rho: 0.167, enabled: false, obstacles: {wall_length: 1.5}}",
+      "test.yaml");
+  EXPECT_EQ(sc.avoidance.c_f, 0.23);
+  EXPECT_EQ(sc.avoidance.rho, 0.167);
+  EXPECT_FALSE(sc.avoidance.enabled);
+  EXPECT_EQ(sc.avoidance.obstacles.wall_length, 1.5);
+  EXPECT_EQ(sc.closedLoopConfig().avoidance.c_f, 0.23);
+  EXPECT_NE(error(std::string(kMinimal) + "avoidance: {c_g: 1}").find("avoidance.c_g"),
+            std::string::npos);
+  EXPECT_NE(error(std::string(kMinimal) + "avoidance: {rho: 1.5}")
+                .find("avoidance.rho: 1.5 is out of range: allowed (0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error(std::string(kMinimal) + "avoidance: {d: 0.9}").find("greater than d"),
+            std::string::npos);
+  EXPECT_NE(error(std::string(kMinimal) + "avoidance: {obstacles: {cluster_gap: -1}}")
+                .find("avoidance.obstacles.cluster_gap"),
             std::string::npos);
   EXPECT_NE(error(std::string(kMinimal) + "world: [1]").find("world: must be a map"),
             std::string::npos);

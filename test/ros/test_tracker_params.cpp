@@ -29,9 +29,9 @@ TEST(TrackerYaml, EveryTableParameterIsThere) {
   }
 }
 
-// cfg/Controller.cfg and cfg/Safety.cfg are generated from the same tables.
+// cfg/Controller.cfg, cfg/Safety.cfg and cfg/Avoidance.cfg are generated from the same tables.
 TEST(TrackerYaml, DynamicReconfigureFilesAreCurrent) {
-  for (const char* which : {"Controller", "Safety"}) {
+  for (const char* which : {"Controller", "Safety", "Avoidance"}) {
     std::ifstream f(std::string(PT_SOURCE_DIR) + "/cfg/" + which + ".cfg");
     ASSERT_TRUE(f) << which;
     std::stringstream b;

@@ -6,6 +6,12 @@
 // controller computes a command from it, the command enters the simulator (acting after the
 // profile's latency), and the simulator advances one period (zero-order hold). Metrics use the
 // true state.
+//
+// With the laser on and the force field enabled, the loop runs the tracker's own core
+// (TrackerCore: scan validation, obstacles, the force field, the stop zone, the end of the run)
+// fed with the same odometry and scans the ROS simulator node publishes, so the runner and the
+// tracker node avoid alike. Samples during an avoidance (and the return after it) are excluded
+// from the tracking metrics (Remark 6).
 #pragma once
 
 #include <cstdint>
@@ -17,6 +23,7 @@
 #include "pioneer_tracking/core/metrics.hpp"
 #include "pioneer_tracking/core/profile.hpp"
 #include "pioneer_tracking/core/sim_robot.hpp"
+#include "pioneer_tracking/core/tracker.hpp"
 #include "pioneer_tracking/core/trajectory.hpp"
 #include "pioneer_tracking/core/world.hpp"
 
@@ -34,6 +41,8 @@ struct ClosedLoopConfig {
   World world;             ///< obstacles (empty: free space)
   bool laser = false;      ///< scan every sample (the nearest return is logged)
   LaserParams laser_params;
+  ForceFieldParams avoidance;  ///< used with the laser on and avoidance.enabled
+  TrackerParams tracker;       ///< the tracker core's settings in that case
 };
 
 struct ClosedLoopSample {
@@ -45,6 +54,8 @@ struct ClosedLoopSample {
   Command applied;                ///< the set-point driving the plant over [t, t + To]
   double error = 0.0;             ///< |x_ref(t) − (x, y)| [m]
   double min_range = kInf;        ///< nearest laser return at t [m] (+inf: none, or no laser)
+  ForceFieldOutput avoidance;     ///< the force field's decision (mode disabled when not run)
+  bool obstacle_ahead = false;    ///< the stop zone capped u
 };
 
 struct ClosedLoopResult {

@@ -10,6 +10,7 @@
 #include "pioneer_tracking/core/closed_loop.hpp"
 #include "pioneer_tracking/core/controller.hpp"
 #include "pioneer_tracking/core/dynamic_model.hpp"
+#include "pioneer_tracking/core/force_field.hpp"
 #include "pioneer_tracking/core/laser.hpp"
 #include "pioneer_tracking/core/metrics.hpp"
 #include "pioneer_tracking/core/profile.hpp"
@@ -42,8 +43,9 @@ struct Scenario {
 
   MetricsParams metrics;
 
-  World world;                ///< obstacles (empty: free space)
-  bool laser_enabled = true;  ///< simulate the LMS200 (scans every sample)
+  ForceFieldParams avoidance;  ///< the modified force field (runs with the laser on)
+  World world;                 ///< obstacles (empty: free space)
+  bool laser_enabled = true;   ///< simulate the LMS200 (scans every sample)
   LaserParams laser;
   SimRobotParams sim;                 ///< watchdog, acceleration limits, drift (substeps above)
   RobotGeometry geometry;             ///< from robot.urdf, or the defaults (= urdf/pioneer3dx.urdf)

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "pioneer_tracking/core/controller.hpp"
+#include "pioneer_tracking/core/force_field.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
 #include "pioneer_tracking/core/sim_robot.hpp"
 #include "pioneer_tracking/core/trajectory.hpp"
@@ -27,7 +28,8 @@ struct TrackerParams {
   double odom_timeout = 0.3;    ///< [s] odometry older than this (3 periods) is stale: stop
   double scan_timeout = 0.5;    ///< [s] a scan older than this is stale: blind, so stop
   bool require_scan = true;     ///< without scans the robot is blind: stop (never "blind = free")
-  double stop_distance = 0.3;   ///< [m] a return this close ahead of the footprint's front: u ≤ 0
+  double stop_distance = 0.1;   ///< [m] a return this close ahead of the footprint's front: u ≤ 0
+                                ///< (below the force field's d: a last resort, not the avoidance)
   double stop_margin = 0.05;    ///< [m] the stop zone's extra width on each side of the footprint
   double max_jump_speed = 2.2;  ///< [m/s] odometry implying a faster jump is rejected
   double decel_linear = 2.0;    ///< [m/s²] ramp of the command to zero on a fault (the robot's
@@ -36,6 +38,8 @@ struct TrackerParams {
   bool start_on_odometry = true;  ///< start the trajectory at the first valid odometry (with a
                                   ///< scan seen, when require_scan)
   bool anchor_at_robot = false;   ///< shift the trajectory so it starts at the controlled point
+  double finish_distance = 0.02;  ///< [m] after the trajectory's end, done once this close to it
+  double finish_timeout = 30.0;   ///< [s] … or this long after the end (an avoidance delayed it)
 
   static const ParamTable<TrackerParams>& params();
   ParamErrors validate() const;
@@ -62,6 +66,7 @@ struct TrackerStep {
   Vec2 reference = Vec2::Zero();    ///< x_ref(t)
   Vec2 point = Vec2::Zero();        ///< the controlled point (measured)
   double error = 0.0;               ///< |x_ref − point| [m]
+  ForceFieldOutput avoidance;       ///< the force field's decision (when tracking)
   ControllerOutput output;          ///< the law's intermediates (when tracking)
   Reject rejected = Reject::kNone;  ///< why the input was rejected, if it was
 };
@@ -70,7 +75,8 @@ class TrackerCore {
  public:
   /// Throws InvalidParameter (start-up only).
   TrackerCore(const ControllerParams& controller, const TrackerParams& params,
-              TrajectoryPtr trajectory, const RobotGeometry& geometry = {});
+              TrajectoryPtr trajectory, const RobotGeometry& geometry = {},
+              const ForceFieldParams& avoidance = {});
 
   /// One odometry message (base_link in the trajectory's frame): always returns a command.
   TrackerStep onOdometry(const OdometryInput& odom);
@@ -87,6 +93,7 @@ class TrackerCore {
   /// Live tuning (dynamic_reconfigure): applied when valid, else the errors and no change.
   ParamErrors setControllerParams(const ControllerParams& p) { return controller_.setParams(p); }
   ParamErrors setParams(const TrackerParams& p);
+  ParamErrors setAvoidanceParams(const ForceFieldParams& p);
 
   TrackerMode mode() const { return mode_; }
   const RejectCounters& rejectedOdometry() const { return odom_rejects_; }
@@ -97,6 +104,9 @@ class TrackerCore {
   bool haveScan() const { return have_scan_; }
   const ControllerParams& controllerParams() const { return controller_.params(); }
   const TrackerParams& params() const { return params_; }
+  const ForceFieldParams& avoidanceParams() const { return field_.params(); }
+  /// The obstacles of the latest scan placed in the odom frame (empty before the first).
+  const ObstacleSet& obstacles() const { return obstacles_.current(); }
   const Trajectory& trajectory() const { return *trajectory_; }
   /// The trajectory's offset when anchored at the robot (zero otherwise).
   const Vec2& anchorOffset() const { return anchor_; }
@@ -106,6 +116,8 @@ class TrackerCore {
   Command limited(const Command& c) const;
 
   LinearAlgebraController controller_;
+  ForceField field_;
+  ScanObstacles obstacles_;
   TrackerParams params_;
   TrajectoryPtr trajectory_;
   RobotGeometry geometry_;

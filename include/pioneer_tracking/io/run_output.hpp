@@ -15,7 +15,10 @@ std::string runCsvHeader();
 
 /// One row per sample: time, true state, measured state, reference, desired point, computed and
 /// applied commands, desired velocities, error, and the flags valid, saturated_u,
-/// saturated_omega, counted (after reaching and outside excluded intervals), excluded.
+/// saturated_omega, counted (after reaching and outside excluded intervals), excluded; then the
+/// nearest laser return, and the force field: avoidance (0 disabled, 1 free, 2 avoiding,
+/// 3 returning), x_alpha/y_alpha (the point the controller tracks), force |F| and alpha [rad],
+/// dist [m], escape (−1, 0, +1), obstacle_ahead (the stop zone capped u).
 void writeRunCsv(std::ostream& os, const ClosedLoopResult& result);
 
 /// The summary as JSON: the scenario's identity and settings, and the metrics of Remarks 5/6.

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "pioneer_tracking/AvoidanceConfig.h"
 #include "pioneer_tracking/ControllerConfig.h"
 #include "pioneer_tracking/SafetyConfig.h"
 #include "pioneer_tracking/core/tracker.hpp"
@@ -32,7 +33,8 @@ struct NodeParamDoc {
 const std::vector<NodeParamDoc>& trackerNodeParams();
 /// config/tracker.yaml as generated from the core tables and trackerNodeParams().
 std::string trackerParamsYaml();
-/// cfg/Controller.cfg ("Controller") or cfg/Safety.cfg ("Safety") for dynamic_reconfigure.
+/// cfg/Controller.cfg ("Controller"), cfg/Safety.cfg ("Safety") or cfg/Avoidance.cfg
+/// ("Avoidance") for dynamic_reconfigure.
 std::string dynamicReconfigureCfg(const std::string& which);
 
 class Tracker {
@@ -54,6 +56,7 @@ class Tracker {
   void publish(const TrackerStep& s);
   void onControllerConfig(pioneer_tracking::ControllerConfig& cfg);
   void onSafetyConfig(pioneer_tracking::SafetyConfig& cfg);
+  void onAvoidanceConfig(pioneer_tracking::AvoidanceConfig& cfg);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   ros::NodeHandle nh_, pnh_;
@@ -72,12 +75,15 @@ class Tracker {
   std::unique_ptr<dynamic_reconfigure::Server<pioneer_tracking::ControllerConfig>>
       controller_server_;
   std::unique_ptr<dynamic_reconfigure::Server<pioneer_tracking::SafetyConfig>> safety_server_;
+  std::unique_ptr<dynamic_reconfigure::Server<pioneer_tracking::AvoidanceConfig>> avoidance_server_;
   std::mutex mutex_;
   bool ok_ = false;
   // statistics for diagnostics
   std::uint64_t odom_count_ = 0, scan_count_ = 0, cmd_count_ = 0;
   double last_odom_stamp_ = -1.0, max_jitter_ = 0.0, last_jitter_ = 0.0;
   std::string last_fault_;
+  AvoidanceMode last_avoidance_ = AvoidanceMode::kFree;
+  std::uint64_t avoidances_ = 0;
   nav_msgs::Odometry::ConstPtr held_odom_;  ///< the first odometry, waiting for a scan
   bool have_urdf_ = false;
   std::string urdf_laser_frame_ = "laser";

@@ -1,0 +1,176 @@
+// The modified force field of the paper (Section 4, eqs. 16–19) for reactive avoidance of the
+// obstacles the laser sees, in front of the linear-algebra controller: while an obstacle is near
+// and in the way, the controller tracks a *modified* desired point instead of the reference; once
+// it is avoided, the robot goes back to the original, time-parameterised trajectory, which never
+// waited for it (Remarks 7, 8).
+//
+//   (16)  |F| = 0 if dist > D,  else c_f η / |d − dist|
+//   (17)  η = ρ u / u_max          (u the robot's real speed, 0 < ρ ≤ 1)
+//   (19)  α = |F| · s              (s the side to turn to; see below)
+//   (18)  xdα(k+1) = xdα(k) + σ R(α) (x_ref(k+1) − x_ref(k)),   0 < σ < 1 while avoiding
+//   distn escape (Fig. 10): another obstacle in the normal direction within D adds ±π/2 to α.
+//
+// How this project reads it (pinned in ../shared/design/algorithm.md; README, "Deviations"):
+//  * dist is measured from the robot's position as the paper's model defines it — the controlled
+//    point (x_k, y_k) of eq. (1), a = 0.2 m ahead of the axle, about the front of the footprint —
+//    to the nearest laser return of any obstacle. The paper's "obstacle radius" is zero for a laser
+//    return (it lies on the obstacle's surface). Measured from the axle instead, the robot comes
+//    0.2 m closer before the field acts, and the modified point (which the *controlled point*
+//    tracks) leads the body into the obstacle: tried first, it stalled against Table I's bin.
+//  * |F| is used as an angle [rad] as the paper does, bounded by alpha_max (π by default, where the
+//    printed formula passes π near 0.45 m: the modified point may turn back — with π/2 the robot
+//    slid into the V's arm because a right angle to the reference still pointed into it). At
+//    dist ≤ d the deflection is alpha_max — the printed formula would shrink again there — and
+//    over the guard band (d, d + guard_band] it is at least a linear ramp up to alpha_max: with
+//    eq. (17)'s real speed a robot turning in place has almost no field, and without the ramp α
+//    jumped between ~0 and alpha_max at every sample across d (seen in the V shape).
+//  * Sign (19): printed, α = |F| sign(sin β) turns the robot *toward* an obstacle at bearing β
+//    (counter-clockwise from the heading, REP 103). We turn *away*: s = −sign(sin β). An obstacle
+//    within tie_angle of dead ahead (or dead behind) keeps the side already chosen in this
+//    avoidance, and the first choice in that band is left (s = +1), as Fig. 6 turns left.
+//  * (18) rotates the reference's own displacement (not the feedback-corrected xd), starting from
+//    the robot's controlled point when avoidance begins. When the reference is at rest (it ended,
+//    or it waits) the displacement is replaced by one toward the look-ahead point at the
+//    reference's last speed (at least min_speed), so a robot slowed by σ cannot stall inside D for
+//    ever once the reference has ended (algorithm.md, trap 2).
+//  * Start and end (Section 4.4, the cosine test): triangle P_r (robot centre), P_d (desired
+//    point), P_o (a return), P_r the controlled point; cos φ at P_o < 0 ⇔ P_o lies inside the
+//    circle on P_r P_d (Thales): the obstacle is in the way. P_d is the reference t_look seconds
+//    ahead (clamped to the trajectory's end), not the next sample — a point a few cm ahead never
+//    has an obstacle "in the way" (trap 1). Avoidance starts when a return within D is in the way,
+//    and ends when no return within D + zone_hysteresis has cos φ < release_cos (the paper's cos φ
+//    > 0 by default), after at least min_hold seconds. While active, |F| uses the nearest return of
+//    any obstacle (no "ahead only" filter: dropping F once the obstacle is beside the robot would
+//    turn it back into it). A wall running alongside is never in the way (its nearest return is
+//    beside the robot), so it does not start avoidance.
+//  * distn (Fig. 10): the nearest return within D that does not belong to the principal return's
+//    own straight segment and lies within escape_cone of the normal to the principal direction,
+//    on the side the robot is turning to. When it is there (≤ D), the turn away from the principal
+//    obstacle would lead into the other one — a pocket — and π/2 is added *in the direction of
+//    the turn* (so |α| reaches up to π: the modified point heads back out). The paper's words
+//    ("another object on its right: +π/2") read with our away-sign and REP 103 would *cancel* the
+//    deflection instead: tried first, the robot drove into the V's vertex and stalled there.
+//    Once the escape has acted, the side is kept for the rest of that avoidance: inside a V the
+//    nearest return jumps from arm to arm, and a side following it chattered (±π/2 each step).
+//  * After the avoidance the robot is "returning" until its error to the original reference is
+//    below return_distance; the samples of avoiding and returning are the ones Remark 6 excludes
+//    from the tracking error.
+#pragma once
+
+#include "pioneer_tracking/core/controller.hpp"
+#include "pioneer_tracking/core/obstacles.hpp"
+#include "pioneer_tracking/core/parameters.hpp"
+#include "pioneer_tracking/core/types.hpp"
+
+namespace pioneer_tracking {
+
+struct ForceFieldParams {
+  bool enabled = true;      ///< run the force field (false: track the reference, stop zone only)
+  double d = 0.3;           ///< [m] minimum contact-free distance, eq. (16) (paper 0.3)
+  double D = 0.7;           ///< [m] the zone where the field acts, eq. (16) (paper 0.7)
+  double c_f = 0.99;        ///< coverage constant, eq. (16) (Table I row 1)
+  double rho = 0.467;       ///< ρ of eq. (17), (0, 1] (Table I row 1)
+  double sigma = 0.2;       ///< σ of eq. (18) while avoiding, (0, 1) (Table I)
+  double alpha_max = M_PI;  ///< [rad] bound of |F| used as the rotation angle
+  double guard_band = 0.1;  ///< [m] |F| ≥ alpha_max (d + guard_band − dist) / guard_band
+  bool escape = true;       ///< the distn ±π/2 escape from V shapes (Fig. 10)
+  double escape_cone = M_PI / 4.0;  ///< [rad] half-angle around the normal where distn looks
+  double t_look = 2.0;              ///< [s] P_d of the cosine test: the reference this far ahead
+  double release_cos = 0.0;         ///< avoidance ends when every near return has cos φ ≥ this
+  double zone_hysteresis = 0.1;     ///< [m] returns within D + this keep avoidance on
+  double min_hold = 0.5;            ///< [s] shortest avoidance
+  double tie_angle = 5.0 * M_PI / 180.0;  ///< [rad] "dead ahead" band of the side tie-break
+  double return_distance = 0.05;          ///< [m] returning ends when the error is below this
+  double min_speed = 0.1;    ///< [m/s] displacement of eq. (18) when the reference rests
+  ObstacleParams obstacles;  ///< scan → clusters → segments
+
+  static const ParamTable<ForceFieldParams>& params();
+  /// Also checks d < D.
+  ParamErrors validate() const;
+};
+
+enum class AvoidanceMode {
+  kDisabled,   ///< the force field is off
+  kFree,       ///< tracking the reference, nothing in the way
+  kAvoiding,   ///< tracking the modified desired point of eq. (18)
+  kReturning,  ///< avoided: back on the original reference, not yet on it
+};
+const char* toString(AvoidanceMode m);
+
+/// What one step of the force field decided (for the controller, the status and the markers).
+struct ForceFieldOutput {
+  ReferencePair reference;  ///< what the controller tracks now
+  AvoidanceMode mode = AvoidanceMode::kDisabled;
+  bool excluded = false;         ///< avoiding or returning: not a tracking sample (Remark 6)
+  bool have_obstacle = false;    ///< a return within D + zone_hysteresis
+  Vec2 obstacle = Vec2::Zero();  ///< the nearest return (the paper's (xb, yb)) [m]
+  double dist = kInf;            ///< dist_k [m]
+  double beta = 0.0;             ///< its bearing from the heading [rad]
+  double cos_phi = 1.0;          ///< the cosine test of the nearest return
+  double force = 0.0;            ///< |F| (16), bounded by alpha_max [rad]
+  double alpha = 0.0;            ///< α (19) plus the escape [rad]
+  int escape = 0;                ///< +1: +π/2 added (other obstacle right), −1: −π/2, 0: none
+  double distn = kInf;           ///< distn_k [m]
+  double sigma = 1.0;            ///< σ used (1 when not avoiding)
+  Vec2 look = Vec2::Zero();      ///< P_d of the cosine test [m]
+};
+
+/// The force field's state across steps. One instance per robot; never throws after construction.
+class ForceField {
+ public:
+  /// Throws InvalidParameter when `params` does not validate.
+  explicit ForceField(const ForceFieldParams& params);
+  const ForceFieldParams& params() const { return params_; }
+  /// Live tuning: applied when valid (the state is kept), else the errors and no change.
+  ParamErrors setParams(const ForceFieldParams& p);
+  /// Forgets the avoidance in progress (trajectory restart).
+  void reset();
+  AvoidanceMode mode() const { return mode_; }
+
+  /// One step at sample time `t` [s]: `x` the measured state of the controlled point, `ref` the
+  /// original references x_ref(k), x_ref(k+1), `look`
+  /// the reference t_look ahead, `obstacles` the latest scan's obstacles (odom frame), `u_max`
+  /// the controller's limit, `period` To.
+  ForceFieldOutput step(double t, const State& x, const ReferencePair& ref, const Vec2& look,
+                        const ObstacleSet& obstacles, double u_max, double period);
+
+ private:
+  ForceFieldParams params_;
+  AvoidanceMode mode_ = AvoidanceMode::kFree;
+  Vec2 xd_alpha_ = Vec2::Zero();
+  double t_enter_ = 0.0;
+  int side_ = 0;
+  bool pocket_ = false;     ///< the escape acted in this avoidance: side_ is kept
+  double last_step_ = 0.0;  ///< the reference's last displacement per period while it moved
+};
+
+/// Keeps the newest scan until the robot's pose at its stamp is known, then turns it into
+/// obstacles (pairing scans and odometry by stamp, whichever arrives first).
+class ScanObstacles {
+ public:
+  explicit ScanObstacles(const ObstacleParams& params = {}) : params_(params) {}
+  void setParams(const ObstacleParams& p) { params_ = p; }
+  /// A pose of base_link in odom with the twist at that stamp.
+  void addPose(double stamp, const Pose2& base, double u, double omega);
+  /// A validated scan (points in the laser frame, beam order) and the laser in base_link.
+  void addScan(double stamp, const std::vector<Vec2>& points_laser, double angle_increment,
+               const Pose2& laser_in_base);
+  /// Turns the pending scan into obstacles when the pose at its stamp is known; true when
+  /// current() changed. A scan older than the pose history is dropped.
+  bool update();
+  const ObstacleSet& current() const { return current_; }
+  bool haveObstacles() const { return have_current_; }
+  void reset();
+
+ private:
+  ObstacleParams params_;
+  PoseHistory history_;
+  bool pending_ = false;
+  double pending_stamp_ = 0.0, pending_increment_ = 0.0;
+  Pose2 pending_mount_;
+  std::vector<Vec2> pending_points_;
+  ObstacleSet current_;
+  bool have_current_ = false;
+};
+
+}  // namespace pioneer_tracking

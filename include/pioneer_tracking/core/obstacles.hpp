@@ -1,0 +1,96 @@
+// From a laser scan to obstacles (Section 4.3 of the paper, "obstacle detection"): the returns of
+// one scan, validated by checkScan (validators.hpp, REP 117) and put into the odom frame with the
+// robot's pose at the scan's stamp, are cut into clusters where consecutive returns jump apart,
+// and every cluster is fitted with straight segments (iterative end-point fit, "split"), so that a
+// wall is recognised as a wall: a cluster with a segment at least `wall_length` long.
+//
+// The force field (force_field.hpp) works on these points: the nearest return of any cluster is
+// the paper's obstacle position (xb, yb) and its distance the paper's dist_k; the segments tell
+// the principal obstacle from "another obstacle in the normal direction" (distn_k, the V-shape
+// escape). Eigen + std only.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "pioneer_tracking/core/geometry.hpp"
+#include "pioneer_tracking/core/parameters.hpp"
+
+namespace pioneer_tracking {
+
+struct ObstacleParams {
+  double cluster_gap = 0.15;     ///< [m] consecutive returns further apart start a new cluster
+  double gap_beams = 3.0;        ///< … or further than this many beam spacings at their range
+  double split_distance = 0.04;  ///< [m] a return further than this from its segment splits it
+  double wall_length = 0.8;      ///< [m] a cluster with a segment this long is a wall
+  double max_range = 4.0;        ///< [m] returns further from the laser are ignored (the field
+                                 ///< acts within D ≈ 0.7 m; this only bounds the work)
+
+  static const ParamTable<ObstacleParams>& params();
+  ParamErrors validate() const;
+};
+
+/// A straight piece of a cluster: returns [first, last] (indices into ObstacleSet::points).
+struct ObstacleSegment {
+  std::size_t first = 0, last = 0;
+  Vec2 a = Vec2::Zero(), b = Vec2::Zero();  ///< end points [m], odom frame
+  double length() const { return (b - a).norm(); }
+};
+
+/// One cluster: returns [begin, end) and segments [seg_begin, seg_end).
+struct ObstacleCluster {
+  std::size_t begin = 0, end = 0;
+  std::size_t seg_begin = 0, seg_end = 0;
+  Vec2 centre = Vec2::Zero();  ///< mean of the returns [m]
+  double radius = 0.0;         ///< largest distance of a return from the centre [m]
+  bool wall = false;           ///< has a segment at least ObstacleParams::wall_length long
+  std::size_t size() const { return end - begin; }
+};
+
+/// The obstacles of one scan, in the odom frame.
+struct ObstacleSet {
+  double stamp = 0.0;                ///< [s] the scan's stamp
+  Pose2 laser_pose;                  ///< the laser in odom at the stamp
+  std::vector<Vec2> points;          ///< every return used, in beam order [m]
+  std::vector<std::size_t> segment;  ///< per return: the index of its segment
+  std::vector<std::size_t> cluster;  ///< per return: the index of its cluster
+  std::vector<ObstacleSegment> segments;
+  std::vector<ObstacleCluster> clusters;
+
+  void clear();
+  bool empty() const { return points.empty(); }
+};
+
+/// Clusters and segments the returns `points_laser` (laser frame, beam order, as checkScan gives
+/// them; `angle_increment` the scan's) with the laser at `laser_in_odom`. Never throws.
+void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increment,
+                      const Pose2& laser_in_odom, const ObstacleParams& params, ObstacleSet& out);
+
+/// A short history of the robot's pose (base_link in odom) by stamp, to put a scan where the robot
+/// was when it was taken (the LMS200 stamps a scan half a scan before its receipt, odometry arrives
+/// at receipt): linear interpolation between the two poses around the stamp (the yaw along the
+/// shorter arc), extrapolation with the last twist for at most `max_extrapolation` seconds.
+class PoseHistory {
+ public:
+  explicit PoseHistory(double span = 2.0, double max_extrapolation = 0.15)
+      : span_(span), max_extrapolation_(max_extrapolation) {}
+  /// Adds a pose with its velocities (u [m/s], ω [rad/s]); stamps must increase (others ignored).
+  void add(double stamp, const Pose2& pose, double u, double omega);
+  /// The pose at `stamp`; false when the stamp lies outside the history (older than its first
+  /// pose, or newer than the last by more than max_extrapolation).
+  bool at(double stamp, Pose2& pose) const;
+  void clear() { entries_.clear(); }
+  bool empty() const { return entries_.empty(); }
+  double newest() const { return entries_.empty() ? 0.0 : entries_.back().stamp; }
+
+ private:
+  struct Entry {
+    double stamp;
+    Pose2 pose;
+    double u, omega;
+  };
+  double span_, max_extrapolation_;
+  std::vector<Entry> entries_;
+};
+
+}  // namespace pioneer_tracking

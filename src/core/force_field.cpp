@@ -1,0 +1,296 @@
+#include "pioneer_tracking/core/force_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pioneer_tracking/core/angles.hpp"
+
+namespace pioneer_tracking {
+
+const ParamTable<ForceFieldParams>& ForceFieldParams::params() {
+  using P = ForceFieldParams;
+  static const ParamTable<P> table = [] {
+    ParamTable<P> t = {
+        makeParam("enabled", &P::enabled, Range{}, "",
+                  "run the modified force field (false: the reference and the stop zone only)"),
+        makeParam("d", &P::d, Range::openClosed(0.0, 5.0), "m",
+                  "eq. (16) d: minimum contact-free distance, robot centre to a laser return"),
+        makeParam("D", &P::D, Range::openClosed(0.0, 10.0), "m",
+                  "eq. (16) D: the zone where the force field acts (> d)"),
+        makeParam("c_f", &P::c_f, Range::openClosed(0.0, 100.0), "",
+                  "eq. (16) c_f: coverage constant of the force field"),
+        makeParam("rho", &P::rho, Range::openClosed(0.0, 1.0), "", "eq. (17) rho, in (0, 1]"),
+        makeParam("sigma", &P::sigma, Range::open(0.0, 1.0), "",
+                  "eq. (18) sigma: speed scale of the modified desired point while avoiding"),
+        makeParam("alpha_max", &P::alpha_max, Range::openClosed(0.0, M_PI), "rad",
+                  "bound of |F| used as the rotation angle alpha (and its value at dist <= d)"),
+        makeParam("guard_band", &P::guard_band, Range::closed(0.0, 5.0), "m",
+                  "|F| rises linearly to alpha_max over the last guard_band before d, whatever "
+                  "the speed"),
+        makeParam("escape", &P::escape, Range{}, "",
+                  "the distn +-pi/2 escape from V-shaped obstacles (Fig. 10)"),
+        makeParam("escape_cone", &P::escape_cone, Range::openClosed(0.0, M_PI / 2.0), "rad",
+                  "half-angle around the normal direction in which distn looks"),
+        makeParam("t_look", &P::t_look, Range::closed(0.0, 60.0), "s",
+                  "cosine test: the desired point P_d is the reference this far ahead"),
+        makeParam("release_cos", &P::release_cos, Range::closed(-1.0, 1.0), "",
+                  "avoidance ends when every near return has cos(phi) >= this"),
+        makeParam("zone_hysteresis", &P::zone_hysteresis, Range::closed(0.0, 5.0), "m",
+                  "returns within D + this keep an avoidance going"),
+        makeParam("min_hold", &P::min_hold, Range::closed(0.0, 60.0), "s", "shortest avoidance"),
+        makeParam("tie_angle", &P::tie_angle, Range::closed(0.0, M_PI / 2.0), "rad",
+                  "an obstacle this close to dead ahead keeps the side chosen (first: left)"),
+        makeParam("return_distance", &P::return_distance, Range::openClosed(0.0, 10.0), "m",
+                  "after avoiding, back on the trajectory when the error is below this"),
+        makeParam("min_speed", &P::min_speed, Range::closed(0.0, 5.0), "m/s",
+                  "eq. (18): while the reference rests, P_d is approached at its last speed, "
+                  "at least this"),
+    };
+    for (auto& s : nestParams(ObstacleParams::params(), "obstacles/", &P::obstacles))
+      t.push_back(s);
+    return t;
+  }();
+  return table;
+}
+
+ParamErrors ForceFieldParams::validate() const {
+  ParamErrors e = validateTable(*this, params());
+  if (!(d < D))
+    e.push_back({"D", formatValue(D), "> d", "must be greater than d = " + formatValue(d)});
+  return e;
+}
+
+const char* toString(AvoidanceMode m) {
+  switch (m) {
+    case AvoidanceMode::kDisabled:
+      return "disabled";
+    case AvoidanceMode::kFree:
+      return "free";
+    case AvoidanceMode::kAvoiding:
+      return "avoiding";
+    case AvoidanceMode::kReturning:
+      return "returning";
+  }
+  return "?";
+}
+
+ForceField::ForceField(const ForceFieldParams& params) : params_(params) {
+  throwIfInvalid(params_.validate());
+  reset();
+}
+
+ParamErrors ForceField::setParams(const ForceFieldParams& p) {
+  ParamErrors e = p.validate();
+  if (e.empty()) {
+    params_ = p;
+    if (!p.enabled) mode_ = AvoidanceMode::kDisabled;
+    if (p.enabled && mode_ == AvoidanceMode::kDisabled) mode_ = AvoidanceMode::kFree;
+  }
+  return e;
+}
+
+void ForceField::reset() {
+  mode_ = params_.enabled ? AvoidanceMode::kFree : AvoidanceMode::kDisabled;
+  side_ = 0;
+  pocket_ = false;
+  t_enter_ = 0.0;
+  last_step_ = 0.0;
+  xd_alpha_ = Vec2::Zero();
+}
+
+namespace {
+
+// cos of the angle at P_o in the triangle P_r P_d P_o; −1 (in the way) when P_o coincides with
+// either corner.
+double cosPhi(const Vec2& pr, const Vec2& pd, const Vec2& po) {
+  const Vec2 a = pr - po, b = pd - po;
+  const double na = a.norm(), nb = b.norm();
+  if (na < 1e-9 || nb < 1e-9) return -1.0;
+  return a.dot(b) / (na * nb);
+}
+
+Vec2 rotate(const Vec2& v, double ang) {
+  const double c = std::cos(ang), s = std::sin(ang);
+  return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
+}
+
+}  // namespace
+
+ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair& ref,
+                                  const Vec2& look, const ObstacleSet& obs, double u_max,
+                                  double period) {
+  ForceFieldOutput out;
+  out.reference = ref;
+  out.look = look;
+  if (!params_.enabled) {
+    mode_ = AvoidanceMode::kDisabled;
+    out.mode = mode_;
+    return out;
+  }
+  if (mode_ == AvoidanceMode::kDisabled) mode_ = AvoidanceMode::kFree;
+  const ForceFieldParams& p = params_;
+  // The paper's robot position (x_k, y_k) is the controlled point of eq. (1).
+  const Vec2 pr = x.position();
+  const Vec2& centre = pr;
+  const bool sane = x.isFinite() && ref.now.allFinite() && ref.next.allFinite() &&
+                    look.allFinite() && std::isfinite(t);
+  if (!sane) {  // nothing to decide on: keep the state, pass the reference through
+    out.mode = mode_;
+    out.excluded = mode_ == AvoidanceMode::kAvoiding || mode_ == AvoidanceMode::kReturning;
+    return out;
+  }
+
+  // The nearest return, and the cosine test of every return near enough to matter.
+  const double zone_hold = p.D + p.zone_hysteresis;
+  std::size_t nearest = 0;
+  bool start = false, hold = false;
+  for (std::size_t i = 0; i < obs.points.size(); ++i) {
+    const Vec2& q = obs.points[i];
+    const double dist = (q - centre).norm();
+    if (dist < out.dist) {
+      out.dist = dist;
+      nearest = i;
+    }
+    if (dist > zone_hold) continue;
+    const double c = cosPhi(centre, look, q);
+    if (dist <= p.D && c < 0.0) start = true;
+    if (c < p.release_cos) hold = true;
+  }
+  out.have_obstacle = out.dist <= zone_hold;
+  if (out.have_obstacle) {
+    out.obstacle = obs.points[nearest];
+    out.cos_phi = cosPhi(centre, look, out.obstacle);
+    out.beta =
+        wrapToPi(std::atan2(out.obstacle.y() - centre.y(), out.obstacle.x() - centre.x()) - x.psi);
+  }
+
+  // Mode changes.
+  if (mode_ != AvoidanceMode::kAvoiding && start) {
+    mode_ = AvoidanceMode::kAvoiding;
+    xd_alpha_ = pr;
+    t_enter_ = t;
+    side_ = 0;
+    pocket_ = false;
+    last_step_ = 0.0;
+  } else if (mode_ == AvoidanceMode::kAvoiding && !hold && t - t_enter_ >= p.min_hold - 1e-9) {
+    mode_ = AvoidanceMode::kReturning;
+  }
+  if (mode_ == AvoidanceMode::kReturning && (ref.now - pr).norm() < p.return_distance)
+    mode_ = AvoidanceMode::kFree;
+  out.mode = mode_;
+  out.excluded = mode_ == AvoidanceMode::kAvoiding || mode_ == AvoidanceMode::kReturning;
+  if (mode_ != AvoidanceMode::kAvoiding) return out;
+
+  // (16), (17): the magnitude, bounded, used as an angle.
+  if (out.dist <= p.D) {
+    if (out.dist <= p.d) {
+      out.force = p.alpha_max;
+    } else {
+      const double eta = p.rho * std::min(std::abs(x.u), u_max) / u_max;
+      out.force = std::min(p.alpha_max, p.c_f * eta / (out.dist - p.d));
+      // The guard band: at dist → d the force reaches alpha_max whatever the speed (a slow robot
+      // has a weak field, eq. 17, and would otherwise jump between ~0 and alpha_max at d).
+      if (p.guard_band > 0.0)
+        out.force = std::max(
+            out.force,
+            p.alpha_max * std::clamp((p.d + p.guard_band - out.dist) / p.guard_band, 0.0, 1.0));
+    }
+  }
+  // (19) with the sign pinned to turn away, and the dead-ahead tie-break.
+  if (out.have_obstacle) {
+    const double sb = std::sin(out.beta);
+    if (pocket_) {
+      // In a pocket the nearest return jumps between its two sides: keep the side chosen.
+    } else if (std::abs(sb) >= std::sin(p.tie_angle) && p.tie_angle < M_PI / 2.0) {
+      side_ = sb > 0.0 ? -1 : +1;
+    } else if (side_ == 0) {
+      side_ = +1;
+    }
+  }
+  out.alpha = (side_ == 0 ? 1 : side_) * out.force;
+
+  // distn: another obstacle in the normal direction (not the principal return's own segment).
+  if (p.escape && out.have_obstacle && out.dist <= p.D) {
+    const Vec2 n = (out.obstacle - centre) / std::max(out.dist, 1e-9);
+    const Vec2 left(-n.y(), n.x());
+    const double cone = std::cos(p.escape_cone);
+    const std::size_t own = obs.segment.size() > nearest ? obs.segment[nearest] : 0;
+    double dl = kInf, dr = kInf;
+    for (std::size_t i = 0; i < obs.points.size(); ++i) {
+      if (i < obs.segment.size() && obs.segment[i] == own) continue;
+      const Vec2 v = obs.points[i] - centre;
+      const double r = v.norm();
+      if (r > p.D || r < 1e-9) continue;
+      const double lat = v.dot(left) / r;
+      if (lat >= cone) dl = std::min(dl, r);
+      if (-lat >= cone) dr = std::min(dr, r);
+    }
+    // Turning away from the principal obstacle (side_) leads into the other one: deepen the turn
+    // by π/2 in the same direction, so the modified point heads back out of the pocket.
+    const int s = side_ == 0 ? 1 : side_;
+    const double toward = s > 0 ? dl : dr;
+    if (toward <= p.D) {
+      out.escape = s;
+      out.distn = toward;
+      side_ = s;
+      pocket_ = true;
+    }
+    out.alpha = std::clamp(out.alpha + out.escape * M_PI / 2.0, -M_PI, M_PI);
+  }
+
+  // (18): the modified desired point.
+  out.sigma = p.sigma;
+  Vec2 b = ref.next - ref.now;
+  const double floor = p.min_speed * period;
+  if (b.norm() >= floor) {
+    last_step_ = std::max(last_step_, b.norm());  // the largest of this avoidance (the last
+                                                  // step of a trajectory is a partial one)
+  } else {
+    // The reference rests (it ended): keep going toward P_d at the reference's last speed.
+    const Vec2 to = look - xd_alpha_;
+    const double len = std::max(floor, last_step_);
+    b = to.norm() > len ? Vec2(to / to.norm() * len) : to;
+  }
+  const Vec2 next = xd_alpha_ + p.sigma * rotate(b, out.alpha);
+  out.reference = ReferencePair{xd_alpha_, next};
+  xd_alpha_ = next;
+  return out;
+}
+
+void ScanObstacles::addPose(double stamp, const Pose2& base, double u, double omega) {
+  history_.add(stamp, base, u, omega);
+}
+
+void ScanObstacles::addScan(double stamp, const std::vector<Vec2>& points_laser,
+                            double angle_increment, const Pose2& laser_in_base) {
+  pending_ = true;
+  pending_stamp_ = stamp;
+  pending_increment_ = angle_increment;
+  pending_mount_ = laser_in_base;
+  pending_points_ = points_laser;
+}
+
+bool ScanObstacles::update() {
+  if (!pending_) return false;
+  Pose2 base;
+  if (!history_.at(pending_stamp_, base)) {
+    // Older than the history: it will never be placed. Newer: wait for the next pose.
+    if (history_.empty() || pending_stamp_ < history_.newest()) pending_ = false;
+    return false;
+  }
+  extractObstacles(pending_points_, pending_increment_, base.compose(pending_mount_), params_,
+                   current_);
+  current_.stamp = pending_stamp_;
+  pending_ = false;
+  have_current_ = true;
+  return true;
+}
+
+void ScanObstacles::reset() {
+  history_.clear();
+  pending_ = false;
+  have_current_ = false;
+  current_.clear();
+}
+
+}  // namespace pioneer_tracking

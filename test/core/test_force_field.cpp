@@ -1,0 +1,394 @@
+// Scans to obstacles (clusters, segments, walls), the pose history, and the modified force field
+// (eqs. 16–19, the end-of-avoidance test, the distn escape) on synthetic input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "pioneer_tracking/core/closed_loop.hpp"
+#include "pioneer_tracking/core/force_field.hpp"
+#include "pioneer_tracking/core/laser.hpp"
+#include "pioneer_tracking/core/validators.hpp"
+
+using namespace pioneer_tracking;
+
+namespace {
+
+// An exact LMS200 scan (181 beams, 1°) of `shapes` from a laser at `pose`, as a ScanInput.
+ScanInput scanOf(const std::vector<Shape>& shapes, const Pose2& pose = {}) {
+  LaserParams lp;
+  LaserModel laser(lp);
+  std::vector<double> r;
+  laser.castExact(pose, shapes, r);
+  ScanInput s;
+  s.angle_min = lp.angle_min;
+  s.angle_max = lp.angle_max;
+  s.angle_increment = lp.angleIncrement();
+  s.range_min = lp.range_min;
+  s.range_max = lp.range_max;
+  s.ranges.assign(r.begin(), r.end());
+  return s;
+}
+
+ObstacleSet obstaclesOf(const ScanInput& s, const Pose2& pose = {}) {
+  std::vector<Vec2> pts;
+  EXPECT_EQ(checkScan(s, pts), Reject::kNone);
+  ObstacleSet out;
+  extractObstacles(pts, s.angle_increment, pose, ObstacleParams{}, out);
+  return out;
+}
+
+// Obstacle points given directly (odom frame), one cluster and one segment per call of add().
+struct Points {
+  ObstacleSet set;
+  void add(const std::vector<Vec2>& pts) {
+    ObstacleCluster c;
+    c.begin = set.points.size();
+    c.seg_begin = set.segments.size();
+    for (const auto& p : pts) {
+      set.points.push_back(p);
+      set.segment.push_back(set.segments.size());
+      set.cluster.push_back(set.clusters.size());
+    }
+    c.end = set.points.size();
+    ObstacleSegment sg;
+    sg.first = c.begin;
+    sg.last = c.end - 1;
+    sg.a = pts.front();
+    sg.b = pts.back();
+    set.segments.push_back(sg);
+    c.seg_end = set.segments.size();
+    set.clusters.push_back(c);
+  }
+};
+
+// Points every 2 cm along a segment.
+std::vector<Vec2> along(const Vec2& a, const Vec2& b) {
+  std::vector<Vec2> v;
+  const int n = std::max(1, static_cast<int>((b - a).norm() / 0.02));
+  for (int i = 0; i <= n; ++i) v.push_back(a + (b - a) * (static_cast<double>(i) / n));
+  return v;
+}
+
+// A robot at the origin heading +x on a line along +x at 0.4 m/s.
+struct Drive {
+  ForceField ff{ForceFieldParams{}};
+  double u = 0.4;
+  ForceFieldOutput step(double t, const ObstacleSet& obs, const Vec2& at = Vec2::Zero(),
+                        double psi = 0.0) {
+    const State x{at.x(), at.y(), psi, u, 0.0};
+    const ReferencePair ref{Vec2(0.4 * t, 0.0), Vec2(0.4 * (t + 0.1), 0.0)};
+    const Vec2 look(0.4 * (t + 2.0), 0.0);
+    return ff.step(t, x, ref, look, obs, 0.6, 0.1);
+  }
+};
+
+}  // namespace
+
+TEST(Obstacles, AWallIsOneStraightWallCluster) {
+  const ObstacleSet o = obstaclesOf(scanOf({Shape::segment(Vec2(1.5, -2.0), Vec2(1.5, 2.0))}));
+  ASSERT_EQ(o.clusters.size(), 1u);
+  EXPECT_TRUE(o.clusters[0].wall);
+  ASSERT_EQ(o.segments.size(), 1u);
+  // (ranges travel as float32, as in sensor_msgs/LaserScan: ~1e-7 m)
+  EXPECT_NEAR(o.segments[0].a.x(), 1.5, 1e-6);
+  EXPECT_NEAR(o.segments[0].b.x(), 1.5, 1e-6);
+  EXPECT_GT(o.segments[0].length(), 2.5);
+}
+
+TEST(Obstacles, TwoBoxesAreTwoCompactClusters) {
+  const ObstacleSet o = obstaclesOf(
+      scanOf({Shape::box(Vec2(1.5, 0.6), 0.3, 0.3), Shape::box(Vec2(1.5, -0.6), 0.3, 0.3)}));
+  ASSERT_EQ(o.clusters.size(), 2u);
+  for (const auto& c : o.clusters) {
+    EXPECT_FALSE(c.wall);
+    EXPECT_LT(c.radius, 0.3);
+    EXPECT_NEAR(std::abs(c.centre.y()), 0.6, 0.1);
+  }
+}
+
+TEST(Obstacles, AVIsOneClusterWithTwoSegments) {
+  // Vertex at (2, 0), arms back toward the laser at ±40°.
+  const Vec2 v(2.0, 0.0);
+  const Vec2 l = v + 1.2 * Vec2(std::cos(M_PI - 0.7), std::sin(M_PI - 0.7));
+  const Vec2 r = v + 1.2 * Vec2(std::cos(M_PI + 0.7), std::sin(M_PI + 0.7));
+  const ObstacleSet o = obstaclesOf(scanOf({Shape::segment(v, l), Shape::segment(v, r)}));
+  ASSERT_EQ(o.clusters.size(), 1u);
+  EXPECT_TRUE(o.clusters[0].wall);
+  ASSERT_EQ(o.segments.size(), 2u);
+  // The split is at the vertex.
+  EXPECT_LT((o.segments[0].b - v).norm(), 0.05);
+  EXPECT_LT((o.segments[1].a - v).norm(), 0.05);
+}
+
+TEST(Obstacles, AGapSplitsAWall) {
+  const ObstacleSet o = obstaclesOf(scanOf({Shape::segment(Vec2(1.5, -2.0), Vec2(1.5, -0.3)),
+                                            Shape::segment(Vec2(1.5, 0.3), Vec2(1.5, 2.0))}));
+  EXPECT_EQ(o.clusters.size(), 2u);
+}
+
+TEST(Obstacles, InvalidBeamsFollowRep117) {
+  ScanInput s = scanOf({Shape::segment(Vec2(1.5, -2.0), Vec2(1.5, 2.0))});
+  const std::size_t all = obstaclesOf(s).points.size();
+  s.ranges[80] = std::numeric_limits<float>::quiet_NaN();  // erroneous: dropped
+  s.ranges[90] = INFINITY;                                 // nothing there: dropped
+  s.ranges[100] = -INFINITY;                               // too close: a return at range_min
+  const ObstacleSet o = obstaclesOf(s);
+  // The wall is still one cluster on both sides of the too-close return, which is its own.
+  ASSERT_EQ(o.clusters.size(), 3u);
+  EXPECT_EQ(o.points.size(), all - 2);
+  int near = 0;
+  for (const auto& p : o.points) near += p.norm() < 1e-9;
+  EXPECT_EQ(near, 1);
+}
+
+TEST(Obstacles, ScansArePlacedWithTheLaserPose) {
+  const Pose2 pose{1.0, 2.0, M_PI / 2};
+  // The same wall seen from a laser at (1, 2) facing +y, 1.5 m ahead of it.
+  const ScanInput s = scanOf({Shape::segment(Vec2(-1.0, 3.5), Vec2(3.0, 3.5))}, pose);
+  const ObstacleSet o = obstaclesOf(s, pose);
+  ASSERT_FALSE(o.points.empty());
+  for (const auto& p : o.points) EXPECT_NEAR(p.y(), 3.5, 1e-6);
+}
+
+TEST(PoseHistory, InterpolatesAndBoundsExtrapolation) {
+  PoseHistory h(2.0, 0.15);
+  h.add(1.0, Pose2{0.0, 0.0, 3.0}, 0.5, 0.0);
+  h.add(1.1, Pose2{0.05, 0.0, -3.0}, 0.5, 0.0);
+  Pose2 p;
+  ASSERT_TRUE(h.at(1.05, p));
+  EXPECT_NEAR(p.x, 0.025, 1e-12);
+  // The yaw goes the short way across ±π.
+  EXPECT_NEAR(std::abs(std::remainder(p.yaw, 2 * M_PI)), M_PI, 1e-9);
+  ASSERT_TRUE(h.at(1.2, p));  // 0.1 s ahead: constant twist
+  EXPECT_NEAR(p.x, 0.05 + 0.05 * std::cos(-3.0), 1e-9);
+  EXPECT_FALSE(h.at(1.3, p));  // beyond max_extrapolation
+  EXPECT_FALSE(h.at(0.9, p));  // older than the history
+}
+
+TEST(ScanObstacles, ScanWaitsForThePoseAtItsStamp) {
+  ScanObstacles so;
+  so.addPose(0.0, Pose2{0.0, 0.0, 0.0}, 1.0, 0.0);
+  // A scan stamped 0.3 s later (no pose yet): not placed by a long extrapolation.
+  so.addScan(0.3, {Vec2(1.0, 0.0)}, 0.01, Pose2{});
+  EXPECT_FALSE(so.update());
+  so.addPose(0.2, Pose2{0.2, 0.0, 0.0}, 1.0, 0.0);
+  so.addPose(0.4, Pose2{0.4, 0.0, 0.0}, 1.0, 0.0);
+  ASSERT_TRUE(so.update());
+  ASSERT_EQ(so.current().points.size(), 1u);
+  EXPECT_NEAR(so.current().points[0].x(), 1.3, 1e-12);  // the pose at 0.3 s, interpolated
+}
+
+TEST(ForceField, NoForceOutsideD) {
+  Points p;
+  p.add({Vec2(0.75, 0.0)});  // dead ahead, beyond D = 0.7
+  Drive d;
+  const ForceFieldOutput o = d.step(0.0, p.set);
+  EXPECT_EQ(o.mode, AvoidanceMode::kFree);
+  EXPECT_EQ(o.force, 0.0);
+  EXPECT_EQ(o.alpha, 0.0);
+  EXPECT_FALSE(o.excluded);
+  EXPECT_NEAR(o.dist, 0.75, 1e-12);
+  // The reference passes through unchanged.
+  EXPECT_NEAR((o.reference.next - Vec2(0.04, 0.0)).norm(), 0.0, 1e-15);
+}
+
+TEST(ForceField, MagnitudeIsEq16WithEq17) {
+  Points p;
+  p.add({Vec2(0.6, 0.1)});
+  Drive d;
+  const ForceFieldOutput o = d.step(0.0, p.set);
+  ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
+  const ForceFieldParams fp;
+  const double dist = Vec2(0.6, 0.1).norm();
+  EXPECT_NEAR(o.force, fp.c_f * fp.rho * (0.4 / 0.6) / (dist - fp.d), 1e-12);
+  EXPECT_EQ(o.sigma, fp.sigma);
+  // (18): the reference's displacement, rotated by α and scaled by σ, from the robot.
+  const Vec2 step = o.reference.next - o.reference.now;
+  EXPECT_NEAR(step.norm(), fp.sigma * 0.04, 1e-12);
+  EXPECT_NEAR(std::atan2(step.y(), step.x()), o.alpha, 1e-12);
+  EXPECT_EQ(o.reference.now, Vec2::Zero());
+}
+
+TEST(ForceField, TurnsAwayFromTheObstacle) {
+  for (const double side : {+1.0, -1.0}) {
+    Points p;
+    p.add({Vec2(0.5, side * 0.2)});  // ahead, on the left (+) or the right (−)
+    Drive d;
+    const ForceFieldOutput o = d.step(0.0, p.set);
+    ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
+    EXPECT_GT(o.force, 0.0);
+    EXPECT_EQ(o.alpha > 0.0 ? +1.0 : -1.0, -side) << "obstacle on side " << side;
+    EXPECT_EQ(o.beta > 0.0 ? +1.0 : -1.0, side);
+  }
+}
+
+TEST(ForceField, DeadAheadTurnsLeftAndKeepsItsSide) {
+  Points p;
+  p.add({Vec2(0.5, 0.0)});
+  Drive d;
+  ForceFieldOutput o = d.step(0.0, p.set);
+  ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
+  EXPECT_GT(o.alpha, 0.0);
+  // Slightly to the left now, inside the dead-ahead band: still left (no flip-flop).
+  Points q;
+  q.add({Vec2(0.5, 0.02)});
+  o = d.step(0.1, q.set);
+  EXPECT_GT(o.alpha, 0.0);
+}
+
+TEST(ForceField, AlphaIsBoundedAndMaximalInsideD) {
+  ForceFieldParams fp;
+  fp.alpha_max = M_PI / 2;
+  for (double dist = 0.05; dist <= 0.7; dist += 0.01) {
+    Points p;
+    p.add({Vec2(dist, 0.05)});
+    ForceField ff(fp);
+    const State x{0.0, 0.0, 0.0, 0.6, 0.0};
+    const ForceFieldOutput o =
+        ff.step(0.0, x, {Vec2::Zero(), Vec2(0.06, 0.0)}, Vec2(1.2, 0.0), p.set, 0.6, 0.1);
+    ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding) << dist;
+    EXPECT_LE(std::abs(o.alpha), fp.alpha_max + 1e-12) << dist;
+    if (o.dist <= fp.d + 1e-12) {
+      EXPECT_EQ(o.force, fp.alpha_max) << dist;
+    }
+  }
+}
+
+TEST(ForceField, EndsWhenAvoidedThenReturns) {
+  Points p;
+  p.add({Vec2(0.5, 0.05)});
+  Drive d;
+  EXPECT_EQ(d.step(0.0, p.set).mode, AvoidanceMode::kAvoiding);
+  // Still in the way after a short while: kept.
+  EXPECT_EQ(d.step(0.3, p.set, Vec2(0.1, 0.1)).mode, AvoidanceMode::kAvoiding);
+  // Beside it (cos φ > 0) but before min_hold: kept (hysteresis in time).
+  const Vec2 beside(0.65, 0.45);
+  EXPECT_EQ(d.step(0.4, p.set, beside).mode, AvoidanceMode::kAvoiding);
+  // After min_hold, beside it: avoided, returning to the reference (which is elsewhere).
+  ForceFieldOutput o = d.step(0.6, p.set, beside);
+  EXPECT_EQ(o.mode, AvoidanceMode::kReturning);
+  EXPECT_TRUE(o.excluded);
+  EXPECT_NEAR((o.reference.now - Vec2(0.4 * 0.6, 0.0)).norm(), 0.0, 1e-15);  // the original
+  // Back on the reference: free, and counted again.
+  o = d.step(5.0, p.set, Vec2(2.0, 0.0));
+  EXPECT_EQ(o.mode, AvoidanceMode::kFree);
+  EXPECT_FALSE(o.excluded);
+}
+
+TEST(ForceField, AWallAlongsideNeverStartsAvoidance) {
+  // A wall parallel to the path, 0.5 m to the left, seen all along as the robot drives by.
+  Points p;
+  p.add(along(Vec2(-1.0, 0.5), Vec2(6.0, 0.5)));
+  Drive d;
+  for (int k = 0; k < 100; ++k) {
+    const double t = 0.1 * k;
+    const ForceFieldOutput o = d.step(t, p.set, Vec2(0.4 * t, 0.0));
+    EXPECT_EQ(o.mode, AvoidanceMode::kFree) << t;
+    EXPECT_TRUE(o.have_obstacle);
+  }
+}
+
+TEST(ForceField, EscapeDeepensTheTurnInAPocket) {
+  // The principal obstacle front-left (turn right, away); another on the right within D: the turn
+  // away leads into it, so −π/2 is added (further right), not +π/2 (which would cancel it).
+  Points p;
+  p.add(along(Vec2(0.45, 0.15), Vec2(0.45, 0.5)));   // principal: nearest, front-left
+  p.add(along(Vec2(0.0, -0.55), Vec2(0.3, -0.55)));  // the other: right
+  Drive d;
+  const ForceFieldOutput o = d.step(0.0, p.set);
+  ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
+  EXPECT_GT(o.beta, 0.0);
+  EXPECT_EQ(o.escape, -1);
+  EXPECT_LE(o.alpha, -M_PI / 2);
+  EXPECT_LT(o.distn, 0.7);
+  // Without the other obstacle: no escape.
+  Points q;
+  q.add(along(Vec2(0.45, 0.15), Vec2(0.45, 0.5)));
+  Drive e;
+  const ForceFieldOutput o2 = e.step(0.0, q.set);
+  EXPECT_EQ(o2.escape, 0);
+  EXPECT_LT(o2.alpha, 0.0);
+  EXPECT_EQ(o2.alpha, -o2.force);
+}
+
+TEST(ForceField, ParametersAreValidated) {
+  ForceFieldParams fp;
+  fp.d = 0.8;  // not below D
+  EXPECT_FALSE(fp.validate().empty());
+  EXPECT_THROW(ForceField{fp}, InvalidParameter);
+  ForceField ff{ForceFieldParams{}};
+  EXPECT_FALSE(ff.setParams(fp).empty());
+  EXPECT_EQ(ff.params().d, 0.3);
+  fp = ForceFieldParams{};
+  fp.rho = 0.0;
+  EXPECT_FALSE(fp.validate().empty());
+}
+
+TEST(ForceField, NonFiniteInputPassesTheReferenceThrough) {
+  Points p;
+  p.add({Vec2(0.5, 0.0)});
+  ForceField ff{ForceFieldParams{}};
+  const State x{std::nan(""), 0.0, 0.0, 0.4, 0.0};
+  const ReferencePair ref{Vec2::Zero(), Vec2(0.04, 0.0)};
+  const ForceFieldOutput o = ff.step(0.0, x, ref, Vec2(0.8, 0.0), p.set, 0.6, 0.1);
+  EXPECT_EQ(o.reference.next, ref.next);
+  EXPECT_EQ(o.mode, AvoidanceMode::kFree);
+}
+
+TEST(ForceFieldLoop, ADrivenWallAlongsideIsNeverAvoided) {
+  // The closed loop with the laser: a line 0.6 m from a wall, 15 m long.
+  LineSpec ls;
+  ls.start = Vec2(0.0, 0.0);
+  ls.end = Vec2(6.0, 0.0);
+  ls.speed = 0.4;
+  const TrajectoryPtr tr = makeLine(ls);
+  ClosedLoopConfig c;
+  c.laser = true;
+  c.world.obstacles.push_back(
+      {"wall", Shape::segment(Vec2(-2.0, 0.6), Vec2(10.0, 0.6)), false, {}});
+  LinearAlgebraController ctl(ControllerParams::defaults());
+  const ClosedLoopResult r = runClosedLoop(*tr, ctl, c);
+  int near = 0;
+  for (const auto& s : r.log) {
+    EXPECT_NE(s.avoidance.mode, AvoidanceMode::kAvoiding) << s.t;
+    near += s.avoidance.have_obstacle;
+  }
+  EXPECT_GT(near, 50);  // the wall was within the zone most of the time
+  EXPECT_TRUE(r.collisions.empty());
+  EXPECT_EQ(r.summary.excluded_time, 0.0);
+}
+
+TEST(ForceFieldLoop, AnObstacleOnTheLineIsAvoidedAndTheLineRegained) {
+  LineSpec ls;
+  ls.start = Vec2(0.0, 0.0);
+  ls.end = Vec2(20.0, 0.0);
+  ls.speed = 0.4;
+  const TrajectoryPtr tr = makeLine(ls);  // 50 s: σ = 0.2 leaves the robot ~5 m behind
+  ClosedLoopConfig c;
+  c.laser = true;
+  c.duration = 60.0;
+  c.world.obstacles.push_back({"bin", Shape::circle(Vec2(2.5, 0.05), 0.15), false, {}});
+  LinearAlgebraController ctl(ControllerParams::defaults());
+  const ClosedLoopResult r = runClosedLoop(*tr, ctl, c);
+  EXPECT_TRUE(r.collisions.empty());
+  EXPECT_GT(r.min_clearance, 0.05);
+  double max_lateral = 0.0;
+  std::size_t last_avoiding = 0;
+  for (std::size_t i = 0; i < r.log.size(); ++i) {
+    max_lateral = std::max(max_lateral, std::abs(r.log[i].state.y));
+    if (r.log[i].avoidance.mode == AvoidanceMode::kAvoiding) last_avoiding = i;
+  }
+  EXPECT_GT(max_lateral, 0.3);  // it left the line to pass the bin …
+  ASSERT_GT(last_avoiding, 0u);
+  // … caught up with the reference (which never waited) before the line's end, and tracked it
+  // from then on.
+  std::size_t back = last_avoiding;
+  while (back < r.log.size() && r.log[back].avoidance.mode != AvoidanceMode::kFree) ++back;
+  ASSERT_LT(back, r.log.size());
+  EXPECT_LT(r.log[back].t, tr->duration() - 2.0);
+  for (std::size_t i = back; i < r.log.size() && r.log[i].t <= tr->duration(); ++i)
+    EXPECT_LT(r.log[i].error, 0.06) << r.log[i].t;
+  EXPECT_GT(r.summary.excluded_time, 1.0);
+  EXPECT_LT((r.log.back().state.position() - ls.end).norm(), 0.1);
+}
