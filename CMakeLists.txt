@@ -212,7 +212,7 @@ if(CATKIN_ENABLE_TESTING)
   strict_warnings(test_tracker_node)
   add_dependencies(tests test_tracker_node)
   foreach(t tracker_loop tracker_loop_circle tracker_nodelet tracker_faults tracker_bad_param
-          tracker_reconfigure tracker_bag)
+          tracker_reconfigure tracker_bag avoidance_line avoidance_vshape)
     add_rostest(test/ros/${t}.test
       DEPENDENCIES test_tracker_node simulator_node tracker_node ${PROJECT_NAME}_nodelets)
   endforeach()

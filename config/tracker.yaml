@@ -40,7 +40,7 @@ anchor_at_robot: false
 # after the trajectory's end, finished once the controlled point is this close. [m] range (0, 10]
 finish_distance: 0.02
 # ... or this long after the end (when an avoidance delayed the robot). [s] range [0, 3600]
-finish_timeout: 30
+finish_timeout: 60
 
 controller:
   # paper or default: the base values the keys below override. (string)
@@ -105,6 +105,8 @@ avoidance:
   escape_cone: 0.7853981633974483
   # cosine test: the desired point P_d is the reference this far ahead. [s] range [0, 60]
   t_look: 2
+  # a return is in the way only this close to the straight path to P_d. [m] range (0, 10]
+  way_width: 0.45
   # avoidance ends when every near return has cos(phi) >= this. range [-1, 1]
   release_cos: 0
   # returns within D + this keep an avoidance going. [m] range [0, 5]
@@ -128,3 +130,7 @@ avoidance:
     wall_length: 0.8
     # laser returns further than this are not turned into obstacles. [m] range (0, 100]
     max_range: 4
+    # returns that left the laser's field of view are remembered this long. [s] range [0, 60]
+    memory_time: 3
+    # ... while they are within this distance of the laser. [m] range [0, 100]
+    memory_range: 1.5

@@ -8,7 +8,7 @@ pair of the paper's Table I), ideal profile, and again under the lab profile wit
 (default 10) for the collision count; writes
   DIR/<run>/log.csv, summary.json   every run
   DIR/avoidance.md                   the table
-  docs/img/avoid_{line,vshape,table1}.png and avoid_vshape_velocities.png   paper-style pictures
+  docs/images/avoid_{line,vshape,table1}.png and avoid_vshape_velocities.png   paper-style pictures
 and replaces the block between `<!-- avoidance:begin -->` and `<!-- avoidance:end -->` in
 README.md. Exit status 1 when a run fails.
 """
@@ -53,6 +53,9 @@ def jobs(seeds):
     for i, (cf_, rho, _, _) in enumerate(TABLE1):
         sets = ["--set", "avoidance.c_f=%g" % cf_, "--set", "avoidance.rho=%g" % rho]
         out.append((("table1-%d" % (i + 1), "ideal", 0), "table1", sets))
+        # The printed law alone: no guard band before d (see force_field.hpp).
+        out.append((("table1-%d-law" % (i + 1), "ideal", 0), "table1",
+                    sets + ["--set", "avoidance.guard_band=0"]))
         for s in range(1, seeds + 1):
             out.append((("table1-%d" % (i + 1), "lab", s), "table1",
                         sets + ["--profile", "lab", "--seed", str(s)]))
@@ -152,7 +155,7 @@ def main(argv=None):
         "pioneer_tracking_run"))
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "avoidance"))
-    ap.add_argument("--img", default=os.path.join(ROOT, "docs", "img"))
+    ap.add_argument("--img", default=os.path.join(ROOT, "docs", "images"))
     ap.add_argument("--no-readme", action="store_true")
     args = ap.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
@@ -172,8 +175,8 @@ def main(argv=None):
             except (RuntimeError, pt_results.InputError) as e:
                 failed += 1
                 print("FAILED %s: %s" % ("-".join(map(str, key)), e), file=sys.stderr)
-            print("\r%d/%d runs" % (n, len(todo)), end="", file=sys.stderr, flush=True)
-    print(file=sys.stderr)
+            if n % 10 == 0 or n == len(todo):
+                print("%d/%d runs" % (n, len(todo)), file=sys.stderr, flush=True)
     if failed:
         return 1
 
@@ -193,12 +196,13 @@ def main(argv=None):
     rows = []
     head = ("| run | c_f·ρ | cover distance [m] (paper) | collision (paper) | min clearance [m] | "
             "ends from the end [m] | avoiding [s] | lab, %d seeds: collisions / min clearance / "
-            "arrived |\n|---|---|---|---|---|---|---|---|" % args.seeds)
+            "arrived | printed law (guard band 0): cover / collision / min clearance |\n"
+            "|---|---|---|---|---|---|---|---|---|" % args.seeds)
     for name, paper in (("line", "turns left, returns to the line, no collision"),
                         ("vshape", "escapes the V, no collision")):
         s = summ((name, "ideal", 0))
         c, mc, arr = lab_stats(name)
-        rows.append("| %s | %.3f | %.2f (—) | %s (no: %s) | %.3f | %.2f | %.1f | %d / %.3f / %d |"
+        rows.append("| %s | %.3f | %.2f (—) | %s (no: %s) | %.3f | %.2f | %.1f | %d / %.3f / %d | — |"
                     % (name, 0.99 * 0.467, s["cover_distance_m"],
                        "yes" if s["collisions"] else "no", paper, s["min_clearance_m"],
                        s["final_distance_to_end_m"], s["avoiding_time_s"], c, mc, arr))
@@ -206,12 +210,14 @@ def main(argv=None):
         run_name = "table1-%d" % (i + 1)
         s = summ((run_name, "ideal", 0))
         c, mc, arr = lab_stats(run_name)
+        law = summ((run_name + "-law", "ideal", 0))
         rows.append("| Table I row %d (c_f %.2f, ρ %.3f) | %.3f | %.2f (%.3f) | %s (%s) | %.3f | "
-                    "%.2f | %.1f | %d / %.3f / %d |"
+                    "%.2f | %.1f | %d / %.3f / %d | %.2f / %s / %.3f |"
                     % (i + 1, cf_, rho, cf_ * rho, s["cover_distance_m"], cover,
                        "yes" if s["collisions"] else "no", "yes" if coll else "no",
                        s["min_clearance_m"], s["final_distance_to_end_m"], s["avoiding_time_s"],
-                       c, mc, arr))
+                       c, mc, arr, law["cover_distance_m"], "yes" if law["collisions"] else "no",
+                       law["min_clearance_m"]))
     table = head + "\n" + "\n".join(rows) + "\n"
     with open(os.path.join(args.out, "avoidance.md"), "w") as f:
         f.write(table)

@@ -33,6 +33,8 @@ const ParamTable<ForceFieldParams>& ForceFieldParams::params() {
                   "half-angle around the normal direction in which distn looks"),
         makeParam("t_look", &P::t_look, Range::closed(0.0, 60.0), "s",
                   "cosine test: the desired point P_d is the reference this far ahead"),
+        makeParam("way_width", &P::way_width, Range::openClosed(0.0, 10.0), "m",
+                  "a return is in the way only this close to the straight path to P_d"),
         makeParam("release_cos", &P::release_cos, Range::closed(-1.0, 1.0), "",
                   "avoidance ends when every near return has cos(phi) >= this"),
         makeParam("zone_hysteresis", &P::zone_hysteresis, Range::closed(0.0, 5.0), "m",
@@ -109,6 +111,14 @@ double cosPhi(const Vec2& pr, const Vec2& pd, const Vec2& po) {
   return a.dot(b) / (na * nb);
 }
 
+// Distance from q to the segment [a, b].
+double distanceToSegment(const Vec2& q, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double l2 = ab.squaredNorm();
+  const double s = l2 > 0.0 ? std::clamp((q - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+  return (q - (a + s * ab)).norm();
+}
+
 Vec2 rotate(const Vec2& v, double ang) {
   const double c = std::cos(ang), s = std::sin(ang);
   return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
@@ -153,8 +163,9 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
     }
     if (dist > zone_hold) continue;
     const double c = cosPhi(centre, look, q);
-    if (dist <= p.D && c < 0.0) start = true;
-    if (c < p.release_cos) hold = true;
+    const double lat = distanceToSegment(q, centre, look);
+    if (dist <= p.D && c < 0.0 && lat < p.way_width) start = true;
+    if (c < p.release_cos && lat < p.way_width + p.zone_hysteresis) hold = true;
   }
   out.have_obstacle = out.dist <= zone_hold;
   if (out.have_obstacle) {
@@ -261,9 +272,11 @@ void ScanObstacles::addPose(double stamp, const Pose2& base, double u, double om
   history_.add(stamp, base, u, omega);
 }
 
-void ScanObstacles::addScan(double stamp, const std::vector<Vec2>& points_laser,
-                            double angle_increment, const Pose2& laser_in_base) {
+void ScanObstacles::addScan(double stamp, const std::vector<Vec2>& points_laser, double angle_min,
+                            double angle_max, double angle_increment, const Pose2& laser_in_base) {
   pending_ = true;
+  fov_min_ = std::min(angle_min, angle_max);
+  fov_max_ = std::max(angle_min, angle_max);
   pending_stamp_ = stamp;
   pending_increment_ = angle_increment;
   pending_mount_ = laser_in_base;
@@ -278,9 +291,12 @@ bool ScanObstacles::update() {
     if (history_.empty() || pending_stamp_ < history_.newest()) pending_ = false;
     return false;
   }
+  std::swap(previous_, current_);
   extractObstacles(pending_points_, pending_increment_, base.compose(pending_mount_), params_,
                    current_);
   current_.stamp = pending_stamp_;
+  current_.seen.assign(current_.points.size(), pending_stamp_);
+  if (have_current_) rememberObstacles(previous_, fov_min_, fov_max_, params_, current_);
   pending_ = false;
   have_current_ = true;
   return true;
@@ -291,6 +307,7 @@ void ScanObstacles::reset() {
   pending_ = false;
   have_current_ = false;
   current_.clear();
+  previous_.clear();
 }
 
 }  // namespace pioneer_tracking

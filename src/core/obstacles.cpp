@@ -20,6 +20,10 @@ const ParamTable<ObstacleParams>& ObstacleParams::params() {
                 "a cluster with a fitted segment at least this long is a wall"),
       makeParam("max_range", &P::max_range, Range::openClosed(0.0, 100.0), "m",
                 "laser returns further than this are not turned into obstacles"),
+      makeParam("memory_time", &P::memory_time, Range::closed(0.0, 60.0), "s",
+                "returns that left the laser's field of view are remembered this long"),
+      makeParam("memory_range", &P::memory_range, Range::closed(0.0, 100.0), "m",
+                "... while they are within this distance of the laser"),
   };
   return table;
 }
@@ -30,8 +34,16 @@ void ObstacleSet::clear() {
   points.clear();
   segment.clear();
   cluster.clear();
+  seen.clear();
   segments.clear();
   clusters.clear();
+}
+
+void ObstacleSet::push(const Vec2& p, std::size_t seg, std::size_t clu, double when) {
+  points.push_back(p);
+  segment.push_back(seg);
+  cluster.push_back(clu);
+  seen.push_back(when);
 }
 
 namespace {
@@ -101,6 +113,7 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
   const std::size_t n = out.points.size();
   out.segment.assign(n, static_cast<std::size_t>(-1));
   out.cluster.assign(n, 0);
+  out.seen.assign(n, out.stamp);
   std::size_t begin = 0;
   for (std::size_t k = 1; k <= n; ++k) {
     bool cut = k == n;
@@ -127,6 +140,64 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
       c.wall = c.wall || out.segments[s].length() >= p.wall_length;
     out.clusters.push_back(c);
     begin = k;
+  }
+}
+
+void rememberObstacles(const ObstacleSet& before, double fov_min, double fov_max,
+                       const ObstacleParams& p, ObstacleSet& now) {
+  if (p.memory_time <= 0.0 || before.points.empty()) return;
+  const Pose2& L = now.laser_pose;
+  const Vec2 at = L.position();
+  // Old cluster/segment index -> new one (only those with a remembered return).
+  std::vector<std::size_t> seg_map(before.segments.size(), static_cast<std::size_t>(-1));
+  std::vector<std::size_t> clu_map(before.clusters.size(), static_cast<std::size_t>(-1));
+  for (std::size_t i = 0; i < before.points.size(); ++i) {
+    const Vec2& q = before.points[i];
+    const double age = now.stamp - (i < before.seen.size() ? before.seen[i] : before.stamp);
+    if (!(age <= p.memory_time) || (q - at).norm() > p.memory_range) continue;
+    const double bearing = wrapToPi(std::atan2(q.y() - at.y(), q.x() - at.x()) - L.yaw);
+    if (bearing >= fov_min && bearing <= fov_max) continue;  // in view: the new scan has it
+    const std::size_t oc = before.cluster[i], os = before.segment[i];
+    if (oc < clu_map.size() && clu_map[oc] == static_cast<std::size_t>(-1)) {
+      clu_map[oc] = now.clusters.size();
+      ObstacleCluster c;
+      c.begin = c.end = now.points.size();
+      c.seg_begin = c.seg_end = now.segments.size();
+      c.wall = before.clusters[oc].wall;
+      now.clusters.push_back(c);
+    }
+    if (os < seg_map.size() && seg_map[os] == static_cast<std::size_t>(-1)) {
+      seg_map[os] = now.segments.size();
+      ObstacleSegment sg;
+      sg.first = sg.last = now.points.size();
+      sg.a = sg.b = q;
+      now.segments.push_back(sg);
+    }
+    const std::size_t nc = oc < clu_map.size() ? clu_map[oc] : now.clusters.size() - 1;
+    const std::size_t ns = os < seg_map.size() ? seg_map[os] : now.segments.size() - 1;
+    ObstacleSegment& sg = now.segments[ns];
+    sg.last = now.points.size();
+    sg.b = q;
+    now.push(q, ns, nc, i < before.seen.size() ? before.seen[i] : before.stamp);
+    ObstacleCluster& c = now.clusters[nc];
+    c.end = now.points.size();
+    c.seg_end = std::max(c.seg_end, ns + 1);
+  }
+  // Centres and radii of the remembered clusters.
+  for (std::size_t k = 0; k < clu_map.size(); ++k) {
+    if (clu_map[k] == static_cast<std::size_t>(-1)) continue;
+    ObstacleCluster& c = now.clusters[clu_map[k]];
+    Vec2 sum = Vec2::Zero();
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < now.points.size(); ++i) {
+      if (now.cluster[i] != clu_map[k]) continue;
+      sum += now.points[i];
+      ++n;
+    }
+    c.centre = sum / static_cast<double>(std::max<std::size_t>(n, 1));
+    for (std::size_t i = 0; i < now.points.size(); ++i)
+      if (now.cluster[i] == clu_map[k])
+        c.radius = std::max(c.radius, (now.points[i] - c.centre).norm());
   }
 }
 

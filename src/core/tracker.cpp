@@ -220,7 +220,8 @@ Reject TrackerCore::onScan(const ScanInput& scan, const Pose2& laser_in_base) {
   have_scan_ = true;
   last_scan_stamp_ = scan.stamp;
   // Placed in odom at the next odometry, with the pose at the scan's own stamp.
-  obstacles_.addScan(scan.stamp, scratch_, scan.angle_increment, laser_in_base);
+  obstacles_.addScan(scan.stamp, scratch_, scan.angle_min, scan.angle_max, scan.angle_increment,
+                     laser_in_base);
   // The stop zone: ahead of the footprint's front edge, as wide as the footprint plus margins.
   double front = -1e9, half_width = 0.0;
   for (const auto& p : geometry_.footprint.points) {

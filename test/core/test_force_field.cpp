@@ -170,7 +170,7 @@ TEST(ScanObstacles, ScanWaitsForThePoseAtItsStamp) {
   ScanObstacles so;
   so.addPose(0.0, Pose2{0.0, 0.0, 0.0}, 1.0, 0.0);
   // A scan stamped 0.3 s later (no pose yet): not placed by a long extrapolation.
-  so.addScan(0.3, {Vec2(1.0, 0.0)}, 0.01, Pose2{});
+  so.addScan(0.3, {Vec2(1.0, 0.0)}, -M_PI / 2, M_PI / 2, 0.01, Pose2{});
   EXPECT_FALSE(so.update());
   so.addPose(0.2, Pose2{0.2, 0.0, 0.0}, 1.0, 0.0);
   so.addPose(0.4, Pose2{0.4, 0.0, 0.0}, 1.0, 0.0);

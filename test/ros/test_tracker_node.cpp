@@ -5,6 +5,8 @@
 //   TrackerFaults.* (tracker_faults.test): the test relays odometry and scans to the tracker and
 //                   injects faults — NaN odometry, scans stopping, odometry stopping.
 //   TrackerBadParam.* (tracker_bad_param.test): an invalid parameter: the tracker never comes up.
+//   TrackerAvoidance.* (avoidance_line.test, avoidance_vshape.test): the force field in the ROS
+//                   loop: no collision, an avoidance, back on the path, arrived at its end.
 // Wall time only guards against a hung run (a failure, never a pass).
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/Twist.h>
@@ -21,6 +23,7 @@
 
 #include <dynamic_reconfigure/client.h>
 
+#include "pioneer_tracking/CollisionEvent.h"
 #include "pioneer_tracking/ControllerConfig.h"
 #include "pioneer_tracking/TrackerStatus.h"
 #include "pioneer_tracking/core/closed_loop.hpp"
@@ -136,6 +139,81 @@ TEST(TrackerLoop, ReproducesTheHeadlessRunner) {
   RecordProperty("watchdog_commands_during_run", std::to_string(watchdog_during_run));
   EXPECT_GT(odom_msgs, last / 2);
   EXPECT_GT(cmds, last / 2);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The force field in the ROS loop (lockstep, sim time): a static obstacle on the line, the V.
+
+TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
+  ros::NodeHandle nh, pnh("~");
+  std::string scenario, profile;
+  int seed = 0;
+  pnh.getParam("scenario", scenario);
+  pnh.getParam("profile", profile);
+  pnh.getParam("seed", seed);
+  ASSERT_FALSE(scenario.empty());
+  ScenarioOverrides ov;
+  ov.profile = profile;
+  ov.has_seed = true;
+  ov.seed = static_cast<std::uint64_t>(seed);
+  const Scenario sc = loadScenario(scenario, ov);
+  ASSERT_GT(sc.duration, sc.trajectory->duration());
+  const double a = sc.controller.model.a;
+  std::map<long, Vec2> truth;
+  std::map<long, std::string> mode;  // the force field's mode by sample
+  long collisions = 0;
+  bool finished = false;
+  auto truth_sub = nh.subscribe<nav_msgs::Odometry>(
+      "base_pose_ground_truth", 100000, [&](const nav_msgs::Odometry::ConstPtr& m) {
+        const double yaw = 2.0 * std::atan2(m->pose.pose.orientation.z, m->pose.pose.orientation.w);
+        truth[index(m->header.stamp)] = Vec2(m->pose.pose.position.x + a * std::cos(yaw),
+                                             m->pose.pose.position.y + a * std::sin(yaw));
+      });
+  auto status_sub = nh.subscribe<pioneer_tracking::TrackerStatus>(
+      "tracker/status", 100000, [&](const pioneer_tracking::TrackerStatus::ConstPtr& s) {
+        mode[index(s->header.stamp)] = s->avoidance;
+        if (s->mode == "finished") finished = true;
+      });
+  auto coll_sub = nh.subscribe<pioneer_tracking::CollisionEvent>(
+      "collisions", 100, [&](const pioneer_tracking::CollisionEvent::ConstPtr&) { ++collisions; });
+  const long last = static_cast<long>(std::floor(sc.duration / 0.1 + 1e-9));
+  ASSERT_TRUE(spinUntil([&] { return finished || truth.count(last) > 0; }, 200.0))
+      << "the run did not finish";
+  EXPECT_EQ(collisions, 0);
+  // An avoidance happened, ended, and the robot caught up with the reference ("free" again).
+  long first_avoid = -1, last_avoid = -1, free_after = -1;
+  for (const auto& [k, m] : mode) {
+    if (m == "avoiding") {
+      if (first_avoid < 0) first_avoid = k;
+      last_avoid = k;
+    }
+  }
+  ASSERT_GE(first_avoid, 0) << "no avoidance";
+  for (const auto& [k, m] : mode) {
+    if (k > last_avoid && m == "free") {
+      free_after = k;
+      break;
+    }
+  }
+  EXPECT_GE(free_after, 0) << "never back on the trajectory after the avoidance";
+  ASSERT_FALSE(truth.empty());
+  const Vec2 end = sc.trajectory->position(sc.trajectory->duration());
+  const double to_end = (truth.rbegin()->second - end).norm();
+  EXPECT_LT(to_end, sc.avoidance.return_distance);
+  // The runner on the same scenario, for comparison (recorded; the path may branch differently
+  // after a mode change on a one-sample difference, so it is not asserted).
+  LinearAlgebraController c(sc.controller);
+  const ClosedLoopResult ref = runClosedLoop(*sc.trajectory, c, sc.closedLoopConfig());
+  double max_gap = 0.0;
+  for (const auto& s : ref.log) {
+    const auto it = truth.find(std::lround(s.t / 0.1));
+    if (it != truth.end()) max_gap = std::max(max_gap, (it->second - s.state.position()).norm());
+  }
+  EXPECT_TRUE(ref.collisions.empty());
+  RecordProperty("avoidance_start_s", std::to_string(0.1 * first_avoid));
+  RecordProperty("back_on_path_s", std::to_string(0.1 * free_after));
+  RecordProperty("distance_to_end_m", std::to_string(to_end));
+  RecordProperty("max_gap_to_runner_m", std::to_string(max_gap));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -76,6 +76,7 @@ struct ForceFieldParams {
   bool escape = true;       ///< the distn ±π/2 escape from V shapes (Fig. 10)
   double escape_cone = M_PI / 4.0;  ///< [rad] half-angle around the normal where distn looks
   double t_look = 2.0;              ///< [s] P_d of the cosine test: the reference this far ahead
+  double way_width = 0.45;          ///< [m] in the way: within this of the straight path to P_d
   double release_cos = 0.0;         ///< avoidance ends when every near return has cos φ ≥ this
   double zone_hysteresis = 0.1;     ///< [m] returns within D + this keep avoidance on
   double min_hold = 0.5;            ///< [s] shortest avoidance
@@ -153,10 +154,11 @@ class ScanObstacles {
   /// A pose of base_link in odom with the twist at that stamp.
   void addPose(double stamp, const Pose2& base, double u, double omega);
   /// A validated scan (points in the laser frame, beam order) and the laser in base_link.
-  void addScan(double stamp, const std::vector<Vec2>& points_laser, double angle_increment,
-               const Pose2& laser_in_base);
-  /// Turns the pending scan into obstacles when the pose at its stamp is known; true when
-  /// current() changed. A scan older than the pose history is dropped.
+  void addScan(double stamp, const std::vector<Vec2>& points_laser, double angle_min,
+               double angle_max, double angle_increment, const Pose2& laser_in_base);
+  /// Turns the pending scan into obstacles when the pose at its stamp is known, with the returns
+  /// remembered from before that are now outside the field of view (rememberObstacles); true
+  /// when current() changed. A scan older than the pose history is dropped.
   bool update();
   const ObstacleSet& current() const { return current_; }
   bool haveObstacles() const { return have_current_; }
@@ -166,10 +168,10 @@ class ScanObstacles {
   ObstacleParams params_;
   PoseHistory history_;
   bool pending_ = false;
-  double pending_stamp_ = 0.0, pending_increment_ = 0.0;
+  double pending_stamp_ = 0.0, pending_increment_ = 0.0, fov_min_ = 0.0, fov_max_ = 0.0;
   Pose2 pending_mount_;
   std::vector<Vec2> pending_points_;
-  ObstacleSet current_;
+  ObstacleSet current_, previous_;
   bool have_current_ = false;
 };
 

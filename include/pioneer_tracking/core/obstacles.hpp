@@ -25,6 +25,9 @@ struct ObstacleParams {
   double wall_length = 0.8;      ///< [m] a cluster with a segment this long is a wall
   double max_range = 4.0;        ///< [m] returns further from the laser are ignored (the field
                                  ///< acts within D ≈ 0.7 m; this only bounds the work)
+  double memory_time = 3.0;      ///< [s] returns that left the field of view are kept this long
+                                 ///< (0: forget at once) …
+  double memory_range = 1.5;     ///< [m] … while within this distance of the laser
 
   static const ParamTable<ObstacleParams>& params();
   ParamErrors validate() const;
@@ -54,17 +57,29 @@ struct ObstacleSet {
   std::vector<Vec2> points;          ///< every return used, in beam order [m]
   std::vector<std::size_t> segment;  ///< per return: the index of its segment
   std::vector<std::size_t> cluster;  ///< per return: the index of its cluster
+  std::vector<double> seen;          ///< per return: the stamp of the scan that measured it
   std::vector<ObstacleSegment> segments;
   std::vector<ObstacleCluster> clusters;
 
   void clear();
   bool empty() const { return points.empty(); }
+  /// Appends one return (its cluster and segment indices as given).
+  void push(const Vec2& p, std::size_t seg, std::size_t clu, double when);
 };
 
 /// Clusters and segments the returns `points_laser` (laser frame, beam order, as checkScan gives
 /// them; `angle_increment` the scan's) with the laser at `laser_in_odom`. Never throws.
 void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increment,
                       const Pose2& laser_in_odom, const ObstacleParams& params, ObstacleSet& out);
+
+/// Short-term memory for a laser that sees only forward (the LMS200's 180°): appends to `now` (the
+/// obstacles of the scan at now.stamp, field of view [fov_min, fov_max] in the laser frame) the
+/// returns of `before` that are now outside that field of view, at most memory_time old and
+/// within memory_range of the laser — an obstacle the robot turns away from is not forgotten
+/// while it is still beside it. Each remembered cluster keeps its segments. Static obstacles only:
+/// a moving one leaves a trace behind (for at most memory_time).
+void rememberObstacles(const ObstacleSet& before, double fov_min, double fov_max,
+                       const ObstacleParams& params, ObstacleSet& now);
 
 /// A short history of the robot's pose (base_link in odom) by stamp, to put a scan where the robot
 /// was when it was taken (the LMS200 stamps a scan half a scan before its receipt, odometry arrives

@@ -39,7 +39,7 @@ struct TrackerParams {
                                   ///< scan seen, when require_scan)
   bool anchor_at_robot = false;   ///< shift the trajectory so it starts at the controlled point
   double finish_distance = 0.02;  ///< [m] after the trajectory's end, done once this close to it
-  double finish_timeout = 30.0;   ///< [s] … or this long after the end (an avoidance delayed it)
+  double finish_timeout = 60.0;   ///< [s] … or this long after the end (an avoidance delayed it)
 
   static const ParamTable<TrackerParams>& params();
   ParamErrors validate() const;
