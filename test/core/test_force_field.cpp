@@ -392,3 +392,38 @@ TEST(ForceFieldLoop, AnObstacleOnTheLineIsAvoidedAndTheLineRegained) {
   EXPECT_GT(r.summary.excluded_time, 1.0);
   EXPECT_LT((r.log.back().state.position() - ls.end).norm(), 0.1);
 }
+
+TEST(Obstacles, ReturnsLeavingTheFieldOfViewAreRemembered) {
+  ObstacleParams p;
+  // Before: a box 0.8 m ahead of a laser at the origin facing +x.
+  ObstacleSet before = obstaclesOf(scanOf({Shape::box(Vec2(0.8, 0.0), 0.2, 0.2)}));
+  ASSERT_EQ(before.clusters.size(), 1u);
+  before.stamp = 0.0;
+  before.seen.assign(before.points.size(), 0.0);
+  // Now the laser has turned to face −y (the box is on its left, outside ±90°): nothing in view.
+  ObstacleSet now;
+  now.stamp = 1.0;
+  now.laser_pose = Pose2{0.0, 0.0, -M_PI};
+  rememberObstacles(before, -M_PI / 2, M_PI / 2, p, now);
+  EXPECT_EQ(now.points.size(), before.points.size());
+  ASSERT_EQ(now.clusters.size(), 1u);
+  EXPECT_NEAR(now.clusters[0].centre.x(), before.clusters[0].centre.x(), 1e-12);
+  EXPECT_EQ(now.seen.front(), 0.0);  // remembered with the stamp it was seen at
+  // In view again: the new scan has it, the memory adds nothing.
+  ObstacleSet again;
+  again.stamp = 1.0;
+  again.laser_pose = Pose2{};
+  rememberObstacles(before, -M_PI / 2, M_PI / 2, p, again);
+  EXPECT_TRUE(again.points.empty());
+  // Too old, or too far: forgotten.
+  ObstacleSet late;
+  late.stamp = p.memory_time + 0.1;
+  late.laser_pose = Pose2{0.0, 0.0, -M_PI};
+  rememberObstacles(before, -M_PI / 2, M_PI / 2, p, late);
+  EXPECT_TRUE(late.points.empty());
+  ObstacleSet far;
+  far.stamp = 1.0;
+  far.laser_pose = Pose2{-2.0, 0.0, -M_PI};
+  rememberObstacles(before, -M_PI / 2, M_PI / 2, p, far);
+  EXPECT_TRUE(far.points.empty());
+}
