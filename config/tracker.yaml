@@ -12,6 +12,8 @@ frame: odom
 base_frame: base_link
 # [Hz] the watchdog timer that catches stale odometry. (double)
 timer_rate: 20
+# [wall s] with a source that stamps scan and odometry alike (a simulator), an odometry whose same-stamp scan has not arrived yet waits this long for it (0: never). (double)
+pair_wait: 0.1
 # the URDF (footprint for the stop zone); the built-in Pioneer 3-DX when unset. (string)
 robot_description_param: robot_description
 # the trajectory when no scenario is given (docs/scenario_format.md, `trajectory`)

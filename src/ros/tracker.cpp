@@ -28,6 +28,9 @@ const std::vector<NodeParamDoc>& trackerNodeParams() {
       {"frame", "string", "odom", "frame of the trajectory (odometry is transformed via tf2)"},
       {"base_frame", "string", "base_link", "the robot's frame (its laser transform via tf2)"},
       {"timer_rate", "double", "20", "[Hz] the watchdog timer that catches stale odometry"},
+      {"pair_wait", "double", "0.1",
+       "[wall s] with a source that stamps scan and odometry alike (a simulator), an odometry "
+       "whose same-stamp scan has not arrived yet waits this long for it (0: never)"},
       {"robot_description_param", "string", "robot_description",
        "the URDF (footprint for the stop zone); the built-in Pioneer 3-DX when unset"},
   };
@@ -262,7 +265,12 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   r.get("frame", frame_);
   r.get("base_frame", base_frame_);
   r.get("timer_rate", timer_rate_);
+  r.get("pair_wait", pair_wait_);
   r.get("robot_description_param", description_param);
+  if (!(pair_wait_ >= 0.0) || !(pair_wait_ <= 1.0)) {
+    r.addError("parameter '" + r.resolved("pair_wait") + "' = " + formatValue(pair_wait_) +
+               " must be in [0, 1] (wall seconds)");
+  }
   if (!(timer_rate_ > 0.0) || !std::isfinite(timer_rate_)) {
     r.addError("parameter '" + r.resolved("timer_rate") + "' = " + formatValue(timer_rate_) +
                " must be > 0");
@@ -346,7 +354,9 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh_);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("RosAria/cmd_vel", 10);
-  status_pub_ = pnh_.advertise<pioneer_tracking::TrackerStatus>("status", 10);
+  // One status per control step; a lockstep simulation runs ~100x real time, and a recorder or a
+  // test must not lose steps: a queue of 1000 (about 0.3 MB) holds 1 s of them.
+  status_pub_ = pnh_.advertise<pioneer_tracking::TrackerStatus>("status", 1000);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1);
   markers_ = std::make_unique<TrackerMarkers>(frame_);
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
@@ -355,6 +365,10 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   start_srv_ = pnh_.advertiseService("start", &Tracker::onStart, this);
   stop_srv_ = pnh_.advertiseService("stop", &Tracker::onStop, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / timer_rate_), &Tracker::onTimer, this);
+  if (pair_wait_ > 0.0) {
+    pair_timer_ = nh_.createWallTimer(ros::WallDuration(pair_wait_), &Tracker::onPairTimeout, this,
+                                      /*oneshot=*/true, /*autostart=*/false);
+  }
   // Live tuning: the servers start from the effective values (which may come from a scenario),
   // then every update is validated by the core and refused when invalid.
   controller_server_ =
@@ -401,6 +415,19 @@ void Tracker::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
       held_odom_ = msg;
       return;
     }
+    // Afterwards, with a source that stamps scans and odometry alike (the simulator: the last
+    // kPairEvidence odometry messages each found their scan of the same stamp), an odometry whose
+    // scan has not arrived yet waits for it (at most ~pair_wait), so the step sees the obstacles
+    // of its own instant, as the headless runner does. A real robot's stamps never coincide: no
+    // wait there.
+    if (held_odom_) handleOdometry(releaseHeld());
+    if (pair_timer_.isValid() && paired_ >= kPairEvidence &&
+        core_->lastScanStamp() < msg->header.stamp.toSec() - 1e-9) {
+      held_odom_ = msg;
+      pair_timer_.stop();
+      pair_timer_.start();
+      return;
+    }
     handleOdometry(msg);
   } catch (const std::exception& e) {  // never out of a callback; send zero instead
     ROS_ERROR_THROTTLE(5.0, "tracker: odometry callback failed: %s", e.what());
@@ -408,9 +435,32 @@ void Tracker::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
   }
 }
 
+nav_msgs::Odometry::ConstPtr Tracker::releaseHeld() {
+  nav_msgs::Odometry::ConstPtr m = held_odom_;
+  held_odom_.reset();
+  if (pair_timer_.isValid()) pair_timer_.stop();
+  return m;
+}
+
+void Tracker::onPairTimeout(const ros::WallTimerEvent&) {
+  try {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!held_odom_ || core_->mode() == TrackerMode::kWaiting) return;
+    paired_ = 0;  // the scan did not come: stop waiting for pairs until they match again
+    ++pair_timeouts_;
+    handleOdometry(releaseHeld());
+  } catch (const std::exception& e) {
+    ROS_ERROR_THROTTLE(5.0, "tracker: pairing timer failed: %s", e.what());
+    publishZero();
+  }
+}
+
 void Tracker::handleOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
   {
     ++odom_count_;
+    const double st = msg->header.stamp.toSec();
+    if (core_->haveScan() && std::abs(core_->lastScanStamp() - st) < 1e-9)
+      paired_ = std::min(paired_ + 1, kPairEvidence);
     OdometryInput in;
     in.stamp = msg->header.stamp.toSec();
     in.x = msg->pose.pose.position.x;
@@ -494,10 +544,15 @@ void Tracker::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     if (r != Reject::kNone) {
       ROS_WARN_THROTTLE(5.0, "tracker: rejected scan (%s)", toString(r));
     }
-    if (held_odom_ && core_->haveScan()) {  // the first odometry waited for this scan
-      nav_msgs::Odometry::ConstPtr m = held_odom_;
-      held_odom_.reset();
-      handleOdometry(m);
+    // Evidence of a source that stamps scans and odometry alike, in either arrival order.
+    if (r == Reject::kNone && last_odom_stamp_ >= 0.0 &&
+        std::abs(in.stamp - last_odom_stamp_) < 1e-9)
+      paired_ = std::min(paired_ + 1, kPairEvidence);
+    // The held odometry waited for this scan (the first one, or its same-stamp pair).
+    if (held_odom_ && core_->haveScan() &&
+        (core_->mode() == TrackerMode::kWaiting ||
+         core_->lastScanStamp() >= held_odom_->header.stamp.toSec() - 1e-9)) {
+      handleOdometry(releaseHeld());
     }
   } catch (const std::exception& e) {
     ROS_ERROR_THROTTLE(5.0, "tracker: scan callback failed: %s", e.what());
@@ -633,6 +688,8 @@ void Tracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("odometry age [s]", core_->haveOdometry() ? now - core_->lastOdometryStamp() : -1.0);
   stat.add("scan age [s]", core_->haveScan() ? now - core_->lastScanStamp() : -1.0);
   stat.add("max period jitter [s]", max_jitter_);
+  stat.add("odometry paired with its scan", paired_ >= kPairEvidence ? "yes" : "no");
+  stat.add("pairing timeouts", pair_timeouts_);
   stat.add("avoidance", toString(last_avoidance_));
   stat.add("avoidances started", avoidances_);
   stat.add("obstacle clusters in the latest scan", core_->obstacles().clusters.size());

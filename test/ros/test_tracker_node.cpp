@@ -163,6 +163,7 @@ TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
   std::map<long, std::string> mode;  // the force field's mode by sample
   long collisions = 0;
   bool finished = false;
+  long finished_at = -1;
   auto truth_sub = nh.subscribe<nav_msgs::Odometry>(
       "base_pose_ground_truth", 100000, [&](const nav_msgs::Odometry::ConstPtr& m) {
         const double yaw = 2.0 * std::atan2(m->pose.pose.orientation.z, m->pose.pose.orientation.w);
@@ -172,13 +173,28 @@ TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
   auto status_sub = nh.subscribe<pioneer_tracking::TrackerStatus>(
       "tracker/status", 100000, [&](const pioneer_tracking::TrackerStatus::ConstPtr& s) {
         mode[index(s->header.stamp)] = s->avoidance;
-        if (s->mode == "finished") finished = true;
+        if (s->mode == "finished" && !finished) {
+          finished = true;
+          finished_at = index(s->header.stamp);
+        }
       });
   auto coll_sub = nh.subscribe<pioneer_tracking::CollisionEvent>(
       "collisions", 100, [&](const pioneer_tracking::CollisionEvent::ConstPtr&) { ++collisions; });
+  long pair_timeouts = -1;
+  auto diag_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 1000, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& d) {
+        for (const auto& st : d->status)
+          for (const auto& kv : st.values)
+            if (kv.key == "pairing timeouts") pair_timeouts = std::stol(kv.value);
+      });
   const long last = static_cast<long>(std::floor(sc.duration / 0.1 + 1e-9));
   ASSERT_TRUE(spinUntil([&] { return finished || truth.count(last) > 0; }, 200.0))
       << "the run did not finish";
+  // The ground truth travels on its own connection: let it catch up with the status.
+  if (finished) {
+    ASSERT_TRUE(spinUntil([&] { return truth.count(finished_at) > 0; }, 30.0));
+  }
+  ASSERT_TRUE(spinUntil([&] { return pair_timeouts >= 0; }, 30.0)) << "no diagnostics";
   EXPECT_EQ(collisions, 0);
   // An avoidance happened, ended, and the robot caught up with the reference ("free" again).
   long first_avoid = -1, last_avoid = -1, free_after = -1;
@@ -200,19 +216,33 @@ TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
   const Vec2 end = sc.trajectory->position(sc.trajectory->duration());
   const double to_end = (truth.rbegin()->second - end).norm();
   EXPECT_LT(to_end, sc.avoidance.return_distance);
-  // The runner on the same scenario, for comparison (recorded; the path may branch differently
-  // after a mode change on a one-sample difference, so it is not asserted).
+  // The runner on the same scenario. The tracker pairs each odometry with the scan of its stamp
+  // (~pair_wait), so the ROS loop takes the runner's decisions; what differs is round-off in the
+  // messages (quaternions, stamps in ns: ~1e-8 m), which the avoidance, a strongly non-linear
+  // map, can amplify into another branch later on. So: equal paths until 2 s into the first
+  // avoidance, and the same outcome.
   LinearAlgebraController c(sc.controller);
   const ClosedLoopResult ref = runClosedLoop(*sc.trajectory, c, sc.closedLoopConfig());
-  double max_gap = 0.0;
+  double gap_early = 0.0, max_gap = 0.0;
   for (const auto& s : ref.log) {
     const auto it = truth.find(std::lround(s.t / 0.1));
-    if (it != truth.end()) max_gap = std::max(max_gap, (it->second - s.state.position()).norm());
+    if (it == truth.end()) continue;
+    const double g = (it->second - s.state.position()).norm();
+    max_gap = std::max(max_gap, g);
+    if (s.t <= 0.1 * first_avoid + 2.0) gap_early = std::max(gap_early, g);
   }
   EXPECT_TRUE(ref.collisions.empty());
+  EXPECT_LT((ref.log.back().state.position() - end).norm(), sc.avoidance.return_distance);
+  if (pair_timeouts == 0) {
+    EXPECT_LT(gap_early, 0.001) << "the ROS loop left the runner's path";
+  }
+  RecordProperty("pairing_timeouts", std::to_string(pair_timeouts));
+  RecordProperty("gap_to_runner_until_2s_into_avoidance_m", std::to_string(gap_early));
   RecordProperty("avoidance_start_s", std::to_string(0.1 * first_avoid));
   RecordProperty("back_on_path_s", std::to_string(0.1 * free_after));
   RecordProperty("distance_to_end_m", std::to_string(to_end));
+  RecordProperty("finished_at_s", std::to_string(0.1 * finished_at));
+  RecordProperty("last_truth_s", std::to_string(0.1 * truth.rbegin()->first));
   RecordProperty("max_gap_to_runner_m", std::to_string(max_gap));
 }
 

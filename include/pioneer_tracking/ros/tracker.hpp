@@ -49,6 +49,8 @@ class Tracker {
  private:
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
   void handleOdometry(const nav_msgs::Odometry::ConstPtr& msg);  ///< with mutex_ held
+  nav_msgs::Odometry::ConstPtr releaseHeld();                    ///< with mutex_ held
+  void onPairTimeout(const ros::WallTimerEvent& e);
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
   void onTimer(const ros::TimerEvent& e);
   bool onStart(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
@@ -63,6 +65,11 @@ class Tracker {
   std::unique_ptr<TrackerCore> core_;
   std::string frame_ = "odom", base_frame_ = "base_link";
   double timer_rate_ = 20.0;
+  double pair_wait_ = 0.1;  ///< [wall s] see trackerNodeParams()
+  static constexpr int kPairEvidence = 3;
+  int paired_ = 0;  ///< consecutive odometry messages that found their same-stamp scan
+  std::uint64_t pair_timeouts_ = 0;
+  ros::WallTimer pair_timer_;
   ros::Subscriber odom_sub_, scan_sub_;
   ros::Publisher cmd_pub_, status_pub_, markers_pub_;
   std::unique_ptr<TrackerMarkers> markers_;
@@ -84,7 +91,7 @@ class Tracker {
   std::string last_fault_;
   AvoidanceMode last_avoidance_ = AvoidanceMode::kFree;
   std::uint64_t avoidances_ = 0;
-  nav_msgs::Odometry::ConstPtr held_odom_;  ///< the first odometry, waiting for a scan
+  nav_msgs::Odometry::ConstPtr held_odom_;  ///< an odometry waiting for its scan
   bool have_urdf_ = false;
   std::string urdf_laser_frame_ = "laser";
   Pose2 urdf_laser_mount_;
