@@ -190,9 +190,13 @@ TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
   const long last = static_cast<long>(std::floor(sc.duration / 0.1 + 1e-9));
   ASSERT_TRUE(spinUntil([&] { return finished || truth.count(last) > 0; }, 200.0))
       << "the run did not finish";
-  // The ground truth travels on its own connection: let it catch up with the status.
+  // Truth and status travel on their own connections: let each catch up with the other.
   if (finished) {
     ASSERT_TRUE(spinUntil([&] { return truth.count(finished_at) > 0; }, 30.0));
+  } else {
+    const long k_truth = truth.rbegin()->first;
+    ASSERT_TRUE(spinUntil([&] { return !mode.empty() && mode.rbegin()->first >= k_truth; }, 30.0))
+        << "the status did not catch up with the ground truth";
   }
   ASSERT_TRUE(spinUntil([&] { return pair_timeouts >= 0; }, 30.0)) << "no diagnostics";
   EXPECT_EQ(collisions, 0);
@@ -244,6 +248,9 @@ TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
   RecordProperty("finished_at_s", std::to_string(0.1 * finished_at));
   RecordProperty("last_truth_s", std::to_string(0.1 * truth.rbegin()->first));
   RecordProperty("max_gap_to_runner_m", std::to_string(max_gap));
+  RecordProperty("status_samples", std::to_string(mode.size()));
+  RecordProperty("status_first_s", std::to_string(0.1 * mode.begin()->first));
+  RecordProperty("status_last_s", std::to_string(0.1 * mode.rbegin()->first));
 }
 
 // ---------------------------------------------------------------------------------------------
