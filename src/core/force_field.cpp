@@ -44,12 +44,17 @@ const ParamTable<ForceFieldParams>& ForceFieldParams::params() {
                   "an obstacle this close to dead ahead keeps the side chosen (first: left)"),
         makeParam("return_distance", &P::return_distance, Range::openClosed(0.0, 10.0), "m",
                   "after avoiding, back on the trajectory when the error is below this"),
+        makeParam("dynamic", &P::dynamic, Range{}, "",
+                  "moving obstacles: predicted distance (eq. 21) and passing behind them"),
+        makeParam("predict_time", &P::predict_time, Range::closed(0.0, 10.0), "s",
+                  "Tp of eq. (21): how far ahead a moving obstacle's distance is predicted"),
         makeParam("min_speed", &P::min_speed, Range::closed(0.0, 5.0), "m/s",
                   "eq. (18): while the reference rests, P_d is approached at its last speed, "
                   "at least this"),
     };
     for (auto& s : nestParams(ObstacleParams::params(), "obstacles/", &P::obstacles))
       t.push_back(s);
+    for (auto& s : nestParams(TrackingParams::params(), "tracking/", &P::tracking)) t.push_back(s);
     return t;
   }();
   return table;
@@ -150,29 +155,45 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
     return out;
   }
 
-  // The nearest return, and the cosine test of every return near enough to matter.
+  // The nearest return (by the predicted distance of eq. 21 for a moving obstacle), and the
+  // cosine test of every return near enough to matter — for a mover also at its predicted place.
   const double zone_hold = p.D + p.zone_hysteresis;
+  const Vec2 vr = x.u * Vec2(std::cos(x.psi), std::sin(x.psi));  // (ux, uy) of eq. (21)
   std::size_t nearest = 0;
   bool start = false, hold = false;
+  auto inWay = [&](const Vec2& q, double cos_limit, double width) {
+    return cosPhi(centre, look, q) < cos_limit && distanceToSegment(q, centre, look) < width;
+  };
   for (std::size_t i = 0; i < obs.points.size(); ++i) {
     const Vec2& q = obs.points[i];
-    const double dist = (q - centre).norm();
+    const std::size_t ci = i < obs.cluster.size() ? obs.cluster[i] : obs.clusters.size();
+    const bool mover = p.dynamic && ci < obs.clusters.size() && obs.clusters[ci].moving;
+    const Vec2 vo = mover ? obs.clusters[ci].velocity : Vec2::Zero();
+    const double now_dist = (q - centre).norm();
+    const double dist =
+        mover ? ((q + vo * p.predict_time) - (centre + vr * p.predict_time)).norm() : now_dist;
     if (dist < out.dist) {
       out.dist = dist;
+      out.dist_now = now_dist;
       nearest = i;
     }
-    if (dist > zone_hold) continue;
-    const double c = cosPhi(centre, look, q);
-    const double lat = distanceToSegment(q, centre, look);
-    if (dist <= p.D && c < 0.0 && lat < p.way_width) start = true;
-    if (c < p.release_cos && lat < p.way_width + p.zone_hysteresis) hold = true;
+    if (std::min(dist, now_dist) > zone_hold) continue;
+    const Vec2 qp = q + vo * p.predict_time;
+    if (dist <= p.D && (inWay(q, 0.0, p.way_width) || (mover && inWay(qp, 0.0, p.way_width))))
+      start = true;
+    const double w = p.way_width + p.zone_hysteresis;
+    if (inWay(q, p.release_cos, w) || (mover && inWay(qp, p.release_cos, w))) hold = true;
   }
-  out.have_obstacle = out.dist <= zone_hold;
+  out.have_obstacle = std::min(out.dist, out.dist_now) <= zone_hold;
   if (out.have_obstacle) {
     out.obstacle = obs.points[nearest];
     out.cos_phi = cosPhi(centre, look, out.obstacle);
     out.beta =
         wrapToPi(std::atan2(out.obstacle.y() - centre.y(), out.obstacle.x() - centre.x()) - x.psi);
+    const std::size_t ci =
+        nearest < obs.cluster.size() ? obs.cluster[nearest] : obs.clusters.size();
+    out.moving = p.dynamic && ci < obs.clusters.size() && obs.clusters[ci].moving;
+    if (out.moving) out.obstacle_velocity = obs.clusters[ci].velocity;
   }
 
   // Mode changes.
@@ -192,9 +213,10 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
   out.excluded = mode_ == AvoidanceMode::kAvoiding || mode_ == AvoidanceMode::kReturning;
   if (mode_ != AvoidanceMode::kAvoiding) return out;
 
-  // (16), (17): the magnitude, bounded, used as an angle.
-  if (out.dist <= p.D) {
-    if (out.dist <= p.d) {
+  // (16), (17): the magnitude, bounded, used as an angle (dist: dpred for a mover, eq. 21; what
+  // is already within d now gets the full deflection whatever its prediction).
+  if (out.dist <= p.D || out.dist_now <= p.d) {
+    if (out.dist <= p.d || out.dist_now <= p.d) {
       out.force = p.alpha_max;
     } else {
       const double eta = p.rho * std::min(std::abs(x.u), u_max) / u_max;
@@ -207,8 +229,14 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
             p.alpha_max * std::clamp((p.d + p.guard_band - out.dist) / p.guard_band, 0.0, 1.0));
     }
   }
-  // (19) with the sign pinned to turn away, and the dead-ahead tie-break.
-  if (out.have_obstacle) {
+  // (19) with the sign pinned to turn away, and the dead-ahead tie-break; for a moving obstacle
+  // the side that passes behind it: toward where it comes from (Section 4.2, Fig. 6).
+  const Vec2 robot_left(-std::sin(x.psi), std::cos(x.psi));
+  const double crossing = out.obstacle_velocity.dot(robot_left);
+  if (out.have_obstacle && out.moving && !pocket_ &&
+      std::abs(crossing) > 0.5 * p.tracking.moving_speed) {
+    side_ = crossing > 0.0 ? -1 : +1;
+  } else if (out.have_obstacle) {
     const double sb = std::sin(out.beta);
     if (pocket_) {
       // In a pocket the nearest return jumps between its two sides: keep the side chosen.
@@ -293,9 +321,10 @@ bool ScanObstacles::update() {
   }
   std::swap(previous_, current_);
   extractObstacles(pending_points_, pending_increment_, base.compose(pending_mount_), params_,
-                   current_);
+                   current_, fov_min_, fov_max_);
   current_.stamp = pending_stamp_;
   current_.seen.assign(current_.points.size(), pending_stamp_);
+  tracker_.update(current_);
   if (have_current_) rememberObstacles(previous_, fov_min_, fov_max_, params_, current_);
   pending_ = false;
   have_current_ = true;
@@ -308,6 +337,7 @@ void ScanObstacles::reset() {
   have_current_ = false;
   current_.clear();
   previous_.clear();
+  tracker_.reset();
 }
 
 }  // namespace pioneer_tracking

@@ -97,19 +97,23 @@ void fitSegments(ObstacleSet& s, std::size_t first, std::size_t last, double tol
 }  // namespace
 
 void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increment,
-                      const Pose2& laser_in_odom, const ObstacleParams& p, ObstacleSet& out) {
+                      const Pose2& laser_in_odom, const ObstacleParams& p, ObstacleSet& out,
+                      double fov_min, double fov_max) {
   out.clear();
   out.laser_pose = laser_in_odom;
   const double inc = std::isfinite(angle_increment) ? std::abs(angle_increment) : 0.0;
   out.points.reserve(points_laser.size());
-  std::vector<double> range;
+  std::vector<double> range, bearing;
   range.reserve(points_laser.size());
+  bearing.reserve(points_laser.size());
   for (const Vec2& pl : points_laser) {
     const double r = pl.norm();
     if (!pl.allFinite() || r > p.max_range) continue;
     out.points.push_back(laser_in_odom.apply(pl));
     range.push_back(r);
+    bearing.push_back(std::atan2(pl.y(), pl.x()));
   }
+  const double edge = 2.0 * inc + 1e-9;
   const std::size_t n = out.points.size();
   out.segment.assign(n, static_cast<std::size_t>(-1));
   out.cluster.assign(n, 0);
@@ -120,7 +124,25 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
     if (!cut) {
       const double gap =
           std::max(p.cluster_gap, p.gap_beams * inc * std::max(range[k], range[k - 1]));
-      cut = (out.points[k] - out.points[k - 1]).norm() > gap;
+      const double step = (out.points[k] - out.points[k - 1]).norm();
+      cut = step > gap;
+      // A wall seen at grazing incidence: its returns are further apart than the gap, but each
+      // comes from the next beam and continues the straight run of the two before it (within
+      // split_distance): not a cut, up to wall_length apart. (A doorway leaves beams without a
+      // return, or with a far one, between its sides: still a cut.)
+      const bool next_beam = std::abs(bearing[k] - bearing[k - 1]) <= 1.5 * inc + 1e-9;
+      if (cut && next_beam && k >= begin + 2 && step <= p.wall_length) {
+        const Vec2& a = out.points[k - 2];
+        const Vec2& b = out.points[k - 1];
+        const Vec2 d = b - a;
+        const double len = d.norm();
+        if (len > 1e-6) {
+          const Vec2& q = out.points[k];
+          const double off = std::abs(d.x() * (q.y() - a.y()) - d.y() * (q.x() - a.x())) / len;
+          const bool ahead = (q - b).dot(d) > 0.0;
+          if (ahead && off <= p.split_distance) cut = false;
+        }
+      }
     }
     if (!cut) continue;
     ObstacleCluster c;
@@ -138,6 +160,8 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
     }
     for (std::size_t s = c.seg_begin; s < c.seg_end; ++s)
       c.wall = c.wall || out.segments[s].length() >= p.wall_length;
+    for (std::size_t i = begin; i < k; ++i)
+      c.truncated = c.truncated || bearing[i] <= fov_min + edge || bearing[i] >= fov_max - edge;
     out.clusters.push_back(c);
     begin = k;
   }
@@ -158,6 +182,7 @@ void rememberObstacles(const ObstacleSet& before, double fov_min, double fov_max
     const double bearing = wrapToPi(std::atan2(q.y() - at.y(), q.x() - at.x()) - L.yaw);
     if (bearing >= fov_min && bearing <= fov_max) continue;  // in view: the new scan has it
     const std::size_t oc = before.cluster[i], os = before.segment[i];
+    if (oc < before.clusters.size() && before.clusters[oc].moving) continue;  // it has moved on
     if (oc < clu_map.size() && clu_map[oc] == static_cast<std::size_t>(-1)) {
       clu_map[oc] = now.clusters.size();
       ObstacleCluster c;

@@ -59,7 +59,7 @@ TrackerCore::TrackerCore(const ControllerParams& controller, const TrackerParams
                          const ForceFieldParams& avoidance)
     : controller_(controller),
       field_(avoidance),
-      obstacles_(avoidance.obstacles),
+      obstacles_(avoidance.obstacles, avoidance.tracking),
       params_(params),
       trajectory_(std::move(trajectory)),
       geometry_(geometry),
@@ -80,7 +80,7 @@ ParamErrors TrackerCore::setParams(const TrackerParams& p) {
 
 ParamErrors TrackerCore::setAvoidanceParams(const ForceFieldParams& p) {
   ParamErrors e = field_.setParams(p);
-  if (e.empty()) obstacles_.setParams(p.obstacles);
+  if (e.empty()) obstacles_.setParams(p.obstacles, p.tracking);
   return e;
 }
 

@@ -58,7 +58,7 @@ std::string runCsvHeader() {
          "u_c,omega_c,u_applied,omega_applied,u_d,omega_d,error,valid,saturated_u,"
          "saturated_omega,counted,excluded,min_range,avoidance,x_alpha,y_alpha,force,alpha,dist,"
          "escape,"
-         "obstacle_ahead";
+         "obstacle_ahead,obstacle_moving,obstacle_vx,obstacle_vy";
 }
 
 void writeRunCsv(std::ostream& os, const ClosedLoopResult& r) {
@@ -78,7 +78,8 @@ void writeRunCsv(std::ostream& os, const ClosedLoopResult& r) {
        << o.saturated_u << ',' << o.saturated_omega << ',' << counted << ',' << a.excluded << ','
        << f(s.min_range) << ',' << static_cast<int>(a.mode) << ',' << f(a.reference.now.x()) << ','
        << f(a.reference.now.y()) << ',' << f(a.force) << ',' << f(a.alpha) << ',' << f(a.dist)
-       << ',' << a.escape << ',' << s.obstacle_ahead << '\n';
+       << ',' << a.escape << ',' << s.obstacle_ahead << ',' << a.moving << ','
+       << f(a.obstacle_velocity.x()) << ',' << f(a.obstacle_velocity.y()) << '\n';
   }
 }
 

@@ -58,6 +58,7 @@
 #pragma once
 
 #include "pioneer_tracking/core/controller.hpp"
+#include "pioneer_tracking/core/obstacle_tracking.hpp"
 #include "pioneer_tracking/core/obstacles.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
 #include "pioneer_tracking/core/types.hpp"
@@ -82,8 +83,11 @@ struct ForceFieldParams {
   double min_hold = 0.5;            ///< [s] shortest avoidance
   double tie_angle = 5.0 * M_PI / 180.0;  ///< [rad] "dead ahead" band of the side tie-break
   double return_distance = 0.05;          ///< [m] returning ends when the error is below this
-  double min_speed = 0.1;    ///< [m/s] displacement of eq. (18) when the reference rests
-  ObstacleParams obstacles;  ///< scan → clusters → segments
+  double min_speed = 0.1;     ///< [m/s] displacement of eq. (18) when the reference rests
+  bool dynamic = true;        ///< moving obstacles: dpred (eq. 21) and pass behind them
+  double predict_time = 1.0;  ///< [s] Tp of eq. (21)
+  ObstacleParams obstacles;   ///< scan → clusters → segments
+  TrackingParams tracking;    ///< clusters → tracks → velocities (eq. 20)
 
   static const ParamTable<ForceFieldParams>& params();
   /// Also checks d < D.
@@ -105,15 +109,18 @@ struct ForceFieldOutput {
   bool excluded = false;         ///< avoiding or returning: not a tracking sample (Remark 6)
   bool have_obstacle = false;    ///< a return within D + zone_hysteresis
   Vec2 obstacle = Vec2::Zero();  ///< the nearest return (the paper's (xb, yb)) [m]
-  double dist = kInf;            ///< dist_k [m]
-  double beta = 0.0;             ///< its bearing from the heading [rad]
-  double cos_phi = 1.0;          ///< the cosine test of the nearest return
-  double force = 0.0;            ///< |F| (16), bounded by alpha_max [rad]
-  double alpha = 0.0;            ///< α (19) plus the escape [rad]
-  int escape = 0;                ///< +1: +π/2 added (other obstacle right), −1: −π/2, 0: none
-  double distn = kInf;           ///< distn_k [m]
-  double sigma = 1.0;            ///< σ used (1 when not avoiding)
-  Vec2 look = Vec2::Zero();      ///< P_d of the cosine test [m]
+  double dist = kInf;            ///< dist_k [m]; dpred of eq. (21) for a moving obstacle
+  double dist_now = kInf;        ///< the nearest return's present distance [m]
+  bool moving = false;           ///< the principal obstacle is a moving one
+  Vec2 obstacle_velocity = Vec2::Zero();  ///< its velocity (eq. 20) [m/s]
+  double beta = 0.0;                      ///< its bearing from the heading [rad]
+  double cos_phi = 1.0;                   ///< the cosine test of the nearest return
+  double force = 0.0;                     ///< |F| (16), bounded by alpha_max [rad]
+  double alpha = 0.0;                     ///< α (19) plus the escape [rad]
+  int escape = 0;            ///< +1: +π/2 added (other obstacle right), −1: −π/2, 0: none
+  double distn = kInf;       ///< distn_k [m]
+  double sigma = 1.0;        ///< σ used (1 when not avoiding)
+  Vec2 look = Vec2::Zero();  ///< P_d of the cosine test [m]
 };
 
 /// The force field's state across steps. One instance per robot; never throws after construction.
@@ -149,8 +156,13 @@ class ForceField {
 /// obstacles (pairing scans and odometry by stamp, whichever arrives first).
 class ScanObstacles {
  public:
-  explicit ScanObstacles(const ObstacleParams& params = {}) : params_(params) {}
-  void setParams(const ObstacleParams& p) { params_ = p; }
+  explicit ScanObstacles(const ObstacleParams& params = {}, const TrackingParams& tracking = {})
+      : params_(params), tracker_(tracking) {}
+  void setParams(const ObstacleParams& p, const TrackingParams& t) {
+    params_ = p;
+    tracker_.setParams(t);
+  }
+  const ObstacleTracker& tracker() const { return tracker_; }
   /// A pose of base_link in odom with the twist at that stamp.
   void addPose(double stamp, const Pose2& base, double u, double omega);
   /// A validated scan (points in the laser frame, beam order) and the laser in base_link.
@@ -166,6 +178,7 @@ class ScanObstacles {
 
  private:
   ObstacleParams params_;
+  ObstacleTracker tracker_;
   PoseHistory history_;
   bool pending_ = false;
   double pending_stamp_ = 0.0, pending_increment_ = 0.0, fov_min_ = 0.0, fov_max_ = 0.0;

@@ -48,6 +48,10 @@ struct ObstacleCluster {
   double radius = 0.0;         ///< largest distance of a return from the centre [m]
   bool wall = false;           ///< has a segment at least ObstacleParams::wall_length long
   std::size_t size() const { return end - begin; }
+  int track = -1;                ///< its track (obstacle_tracking.hpp), −1: not tracked
+  Vec2 velocity = Vec2::Zero();  ///< the track's velocity [m/s] (zero unless moving)
+  bool moving = false;           ///< a confirmed moving obstacle
+  bool truncated = false;        ///< touches the edge of the field of view: only partly seen
 };
 
 /// The obstacles of one scan, in the odom frame.
@@ -69,15 +73,19 @@ struct ObstacleSet {
 
 /// Clusters and segments the returns `points_laser` (laser frame, beam order, as checkScan gives
 /// them; `angle_increment` the scan's) with the laser at `laser_in_odom`. Never throws.
+/// `fov_min`, `fov_max`: the scan's field of view in the laser frame; a cluster within two beams
+/// of its edge is `truncated` (only partly seen). Unknown (the defaults): none is.
 void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increment,
-                      const Pose2& laser_in_odom, const ObstacleParams& params, ObstacleSet& out);
+                      const Pose2& laser_in_odom, const ObstacleParams& params, ObstacleSet& out,
+                      double fov_min = -kInf, double fov_max = kInf);
 
 /// Short-term memory for a laser that sees only forward (the LMS200's 180°): appends to `now` (the
 /// obstacles of the scan at now.stamp, field of view [fov_min, fov_max] in the laser frame) the
 /// returns of `before` that are now outside that field of view, at most memory_time old and
 /// within memory_range of the laser — an obstacle the robot turns away from is not forgotten
 /// while it is still beside it. Each remembered cluster keeps its segments. Static obstacles only:
-/// a moving one leaves a trace behind (for at most memory_time).
+/// returns of clusters tracked as moving are not remembered (a mover not yet confirmed can leave
+/// a trace for at most memory_time).
 void rememberObstacles(const ObstacleSet& before, double fov_min, double fov_max,
                        const ObstacleParams& params, ObstacleSet& now);
 

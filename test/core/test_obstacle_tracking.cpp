@@ -1,0 +1,167 @@
+// Moving obstacles: tracking clusters across scans, eq. (20)'s velocity (smoothed), the static /
+// moving classification under laser noise, eq. (21)'s predicted distance and the pass-behind rule.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pioneer_tracking/core/force_field.hpp"
+#include "pioneer_tracking/core/laser.hpp"
+#include "pioneer_tracking/core/profile.hpp"
+#include "pioneer_tracking/core/validators.hpp"
+
+using namespace pioneer_tracking;
+
+namespace {
+
+// A noisy LMS200 scan (181 beams, σ 5 mm) of `shapes` from a laser at `pose`, as obstacles.
+ObstacleSet scanObstacles(const std::vector<Shape>& shapes, const Pose2& pose, double stamp,
+                          NoiseSource& noise) {
+  LaserParams lp;
+  LaserModel laser(lp);
+  std::vector<double> r;
+  laser.scan(pose, shapes, noise, r);
+  ScanInput s;
+  s.angle_min = lp.angle_min;
+  s.angle_max = lp.angle_max;
+  s.angle_increment = lp.angleIncrement();
+  s.range_min = lp.range_min;
+  s.range_max = lp.range_max;
+  s.ranges.assign(r.begin(), r.end());
+  std::vector<Vec2> pts;
+  EXPECT_EQ(checkScan(s, pts), Reject::kNone);
+  ObstacleSet out;
+  extractObstacles(pts, s.angle_increment, pose, ObstacleParams{}, out);
+  out.stamp = stamp;
+  out.seen.assign(out.points.size(), stamp);
+  return out;
+}
+
+}  // namespace
+
+TEST(ObstacleTracking, MovingCircleVelocityWithin7cmPerSecond) {
+  // A person (r 0.2 m) crossing 2 m ahead at 0.4 m/s, seen at 10 Hz by a laser driving at 0.3 m/s:
+  // the odom-frame velocity is the person's own (the robot's motion cancels). The stated error,
+  // 0.07 m/s (18 %): the centre of the visible arc, which the track follows, shifts with the
+  // viewing angle as the robot drives by (measured: 0.056 m/s at worst).
+  ObstacleTracker tr;
+  NoiseSource noise(7);
+  const Vec2 v(0.0, 0.4);
+  double worst = 0.0;
+  int moving = 0;
+  for (int k = 0; k < 30; ++k) {
+    const double t = 0.1 * k;
+    const Pose2 laser{0.3 * t, 0.0, 0.0};
+    ObstacleSet o = scanObstacles({Shape::circle(Vec2(2.5, -0.6) + v * t, 0.2)}, laser, t, noise);
+    tr.update(o);
+    ASSERT_EQ(o.clusters.size(), 1u);
+    if (k >= 10) {  // after the window has filled
+      EXPECT_TRUE(o.clusters[0].moving) << t;
+      worst = std::max(worst, (o.clusters[0].velocity - v).norm());
+      moving += o.clusters[0].moving;
+    }
+  }
+  EXPECT_LT(worst, 0.07);
+  RecordProperty("velocity_error_max_m_s", std::to_string(worst));
+  ASSERT_EQ(tr.tracks().size(), 1u);
+  EXPECT_NEAR(tr.tracks()[0].heading(), M_PI / 2, 0.05);  // eq. (20): atan2
+}
+
+TEST(ObstacleTracking, StaticBoxAndWallStayStaticUnderNoise) {
+  // Driving past a box and along a wall for 10 s, 20 seeds: never a moving cluster.
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    ObstacleTracker tr;
+    NoiseSource noise(seed);
+    for (int k = 0; k < 100; ++k) {
+      const double t = 0.1 * k;
+      const Pose2 laser{0.3 * t, 0.0, 0.05 * std::sin(t)};
+      ObstacleSet o = scanObstacles(
+          {Shape::box(Vec2(2.0, 0.8), 0.4, 0.4), Shape::segment(Vec2(-1.0, -0.7), Vec2(8.0, -0.7))},
+          laser, t, noise);
+      tr.update(o);
+      for (const auto& c : o.clusters) {
+        ASSERT_FALSE(c.moving) << "seed " << seed << " t " << t << " centre " << c.centre.x()
+                               << ", " << c.centre.y() << (c.wall ? " (wall)" : "");
+      }
+    }
+  }
+}
+
+TEST(ObstacleTracking, TracksDieAndAreBorn) {
+  ObstacleTracker tr;
+  NoiseSource noise(3);
+  ObstacleSet a = scanObstacles({Shape::circle(Vec2(2.0, 0.0), 0.2)}, Pose2{}, 0.0, noise);
+  tr.update(a);
+  ASSERT_EQ(tr.tracks().size(), 1u);
+  const int id = tr.tracks()[0].id;
+  ObstacleSet none = scanObstacles({}, Pose2{}, 1.0, noise);  // gone for 1 s > lost_time
+  tr.update(none);
+  EXPECT_TRUE(tr.tracks().empty());
+  ObstacleSet b = scanObstacles({Shape::circle(Vec2(2.0, 0.0), 0.2)}, Pose2{}, 1.1, noise);
+  tr.update(b);
+  ASSERT_EQ(tr.tracks().size(), 1u);
+  EXPECT_NE(tr.tracks()[0].id, id);
+}
+
+namespace {
+// One moving obstacle point (a cluster flagged moving with velocity v) for the force field.
+ObstacleSet mover(const Vec2& at, const Vec2& v) {
+  ObstacleSet s;
+  s.points = {at};
+  s.segment = {0};
+  s.cluster = {0};
+  s.seen = {0.0};
+  ObstacleSegment sg;
+  sg.a = sg.b = at;
+  s.segments = {sg};
+  ObstacleCluster c;
+  c.end = 1;
+  c.seg_end = 1;
+  c.centre = at;
+  c.moving = true;
+  c.velocity = v;
+  s.clusters = {c};
+  return s;
+}
+
+ForceFieldOutput stepWith(const ObstacleSet& o, double u = 0.4) {
+  ForceField ff{ForceFieldParams{}};
+  const State x{0.0, 0.0, 0.0, u, 0.0};
+  return ff.step(0.0, x, {Vec2::Zero(), Vec2(0.04, 0.0)}, Vec2(0.8, 0.0), o, 0.6, 0.1);
+}
+}  // namespace
+
+TEST(ForceFieldDynamic, PassesBehindACrossingObstacle) {
+  // Crossing from the right to the left (moving +y) ahead: pass behind it = turn right (α < 0),
+  // although it is on the left now (the static rule would turn right too: make it on the right).
+  const ForceFieldOutput r2l = stepWith(mover(Vec2(0.55, -0.15), Vec2(0.0, 0.3)));
+  ASSERT_EQ(r2l.mode, AvoidanceMode::kAvoiding);
+  EXPECT_TRUE(r2l.moving);
+  EXPECT_LT(r2l.alpha,
+            0.0);  // the static rule would turn left (away from an obstacle on the right)
+  // Left to right (moving −y), now on the left: pass behind = turn left (α > 0).
+  const ForceFieldOutput l2r = stepWith(mover(Vec2(0.55, 0.15), Vec2(0.0, -0.3)));
+  ASSERT_EQ(l2r.mode, AvoidanceMode::kAvoiding);
+  EXPECT_GT(l2r.alpha, 0.0);
+}
+
+TEST(ForceFieldDynamic, PredictedDistanceIsEq21) {
+  // An obstacle 1.0 m ahead coming straight at the robot at 0.3 m/s, robot at 0.4 m/s, Tp 1 s:
+  // dpred = |(1.0 − 0.3) − 0.4| = 0.3 m, inside D although it is beyond it now.
+  const ForceFieldOutput o = stepWith(mover(Vec2(1.0, 0.02), Vec2(-0.3, 0.0)));
+  EXPECT_NEAR(o.dist, std::hypot(1.0 - 0.3 - 0.4, 0.02), 1e-12);
+  EXPECT_NEAR(o.dist_now, std::hypot(1.0, 0.02), 1e-12);
+  EXPECT_EQ(o.mode, AvoidanceMode::kAvoiding);
+  // The same point, static: beyond D, no avoidance.
+  ObstacleSet s = mover(Vec2(1.0, 0.02), Vec2::Zero());
+  s.clusters[0].moving = false;
+  EXPECT_EQ(stepWith(s).mode, AvoidanceMode::kFree);
+  // With the dynamic rule off the mover is treated as static.
+  ForceFieldParams fp;
+  fp.dynamic = false;
+  ForceField ff(fp);
+  const State x{0.0, 0.0, 0.0, 0.4, 0.0};
+  const ForceFieldOutput off = ff.step(0.0, x, {Vec2::Zero(), Vec2(0.04, 0.0)}, Vec2(0.8, 0.0),
+                                       mover(Vec2(1.0, 0.02), Vec2(-0.3, 0.0)), 0.6, 0.1);
+  EXPECT_EQ(off.mode, AvoidanceMode::kFree);
+  EXPECT_FALSE(off.moving);
+}
