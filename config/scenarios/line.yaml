@@ -1,16 +1,18 @@
-# The paper's Fig. 6 set-up, static part: a straight line at u_ref 0.4 m/s with a box on it; the
-# robot turns left, goes round it and returns to the line (the paper's second, moving obstacle
-# comes with the moving-obstacle issue). Our choices (the paper gives no coordinates): the line
-# from (0, 0) to (8, 0) m, a 0.4 m box centred 5 cm right of it at x = 3 m.
+# The paper's Fig. 6 set-up: a straight line at u_ref 0.4 m/s with a box on it, then a person
+# crossing it: the robot turns left round the box, returns to the line, and passes *behind* the
+# person. Our choices (the paper gives no coordinates): the line from (0, 0) to (12, 0) m, a 0.4 m
+# box centred 5 cm right of it at x = 3 m, a person (0.4 m circle) crossing at x = 8 m from the
+# right at up to 0.3 m/s (a smooth back-and-forth over 6 m, in the middle of it when the robot,
+# slowed by the box, comes by).
 # Format reference: docs/scenario_format.md.
 name: line
-description: "Paper Fig. 6 (static part): line at 0.4 m/s, a box on it at x = 3 m"
+description: "Paper Fig. 6: line at 0.4 m/s, a box on it at x = 3 m, a person crossing at x = 8 m"
 trajectory:
   type: line
   start: [0.0, 0.0]
-  end: [8.0, 0.0]
+  end: [12.0, 0.0]
   speed: 0.4
-duration: 40.0                       # the line takes 20 s; the rest is for the detour
+duration: 60.0                       # the line takes 30 s; the rest is for the detours
 robot:
   theta: auto
   a: 0.2
@@ -27,3 +29,7 @@ world:
   name: line
   obstacles:
     - {name: box, type: box, center: [3.0, -0.05], size: [0.4, 0.4]}
+    - name: person
+      type: circle
+      radius: 0.2
+      path: {type: pingpong, points: [[8.0, -3.0], [8.0, 3.0]], speed: 0.3, phase: 4.804}
