@@ -9,6 +9,11 @@
 //        (visualization_msgs/MarkerArray), collisions (pioneer_tracking/CollisionEvent), /clock
 //   tf   map -> odom (from the ground truth and the odometry), odom -> base_link
 //   srv  ~reset (std_srvs/Empty), ~set_robot_pose, ~set_obstacle_pose (pioneer_tracking/SetPose)
+// With ~robots = [robot_0, robot_1, ...] every robot's topics are under its namespace
+// (robot_0/RosAria/cmd_vel, robot_0/scan, ...) and its frames carry the namespace as a prefix
+// (robot_0/odom, robot_0/base_link, robot_0/laser); one world, one core Simulator, one /clock,
+// and the lockstep pace waits for the commands of every robot (README "Several robots").
+#include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
@@ -18,6 +23,8 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -41,6 +48,33 @@ namespace {
 
 enum class Pace { kRealtime, kFactor, kFast, kLockstep };
 
+/// A robot name of ~robots: a relative ROS graph name of one segment (it becomes a namespace and a
+/// frame prefix).
+bool validRobotName(const std::string& n) {
+  if (n.empty() || !std::isalpha(static_cast<unsigned char>(n[0]))) return false;
+  for (char c : n) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  }
+  return true;
+}
+
+/// One simulated robot's ROS side: its names, publishers, counters and results.
+struct RobotIo {
+  std::string name;    ///< the core's robot name: "robot" (single robot) or its namespace
+  std::string prefix;  ///< "" (single robot) or "NAME/": topics and frames
+  std::string odom_frame, base_frame, laser_frame;
+  Scenario scenario;
+  ros::Subscriber cmd_sub;
+  ros::Publisher pose_pub, scan_pub, truth_pub, joints_pub, collision_pub;
+  std::uint64_t commands = 0;  ///< commands received (lockstep waits for each robot's next one)
+  std::uint64_t rejected = 0;
+  double wheel_left = 0.0, wheel_right = 0.0, last_joint_time = 0.0;
+  std::unique_ptr<TrackingMetrics> metrics;  ///< results_dir only
+  std::string results_dir;
+  std::string rows;
+  double min_clearance = kInf;
+};
+
 class SimulatorNode {
  public:
   SimulatorNode() : nh_(), pnh_("~") {}
@@ -52,6 +86,7 @@ class SimulatorNode {
     std::string scenario_file, world_file, pace = "lockstep", profile, plant;
     int seed = -1;
     std::vector<double> initial_pose;
+    std::vector<std::string> robot_names;
     r.get("scenario", scenario_file);
     r.get("world", world_file);
     r.get("pace", pace);
@@ -68,6 +103,31 @@ class SimulatorNode {
     r.get("laser_frame", laser_frame_);
     r.get("robot_description_param", description_param_);
     r.get("results_dir", results_dir_);
+    if (pnh_.hasParam("robots") && !pnh_.getParam("robots", robot_names)) {
+      r.addError("parameter '" + r.resolved("robots") + "' must be a list of robot namespaces");
+    }
+    for (size_t i = 0; i < robot_names.size(); ++i) {
+      const std::string& n = robot_names[i];
+      if (!validRobotName(n)) {
+        r.addError("parameter '" + r.resolved("robots") + "': '" + n +
+                   "' is not a namespace of one segment (a letter, then letters, digits, _)");
+      }
+      for (size_t j = 0; j < i; ++j) {
+        if (robot_names[j] == n) {
+          r.addError("parameter '" + r.resolved("robots") + "': '" + n + "' appears twice");
+        }
+      }
+    }
+    if (!r.ok()) {  // the names become parameter names below: stop before using bad ones
+      for (const auto& e : r.errors()) ROS_FATAL("simulator_node: %s", e.c_str());
+      return false;
+    }
+    const bool multi = !robot_names.empty();
+    if (multi && (!scenario_file.empty() || pnh_.hasParam("initial_pose"))) {
+      r.addError("parameters '" + r.resolved("scenario") + "' and '" + r.resolved("initial_pose") +
+                 "' are per robot when '" + r.resolved("robots") +
+                 "' is set: use ~ROBOT/scenario and ~ROBOT/initial_pose");
+    }
     if (pnh_.hasParam("wait_for") && !pnh_.getParam("wait_for", wait_for_)) {
       r.addError("parameter '" + r.resolved("wait_for") + "' must be a list of topic names");
     }
@@ -78,12 +138,6 @@ class SimulatorNode {
                    "' is not one of base_pose_ground_truth, scan, RosAria/pose, collisions, "
                    "obstacles");
       }
-    }
-    if (pnh_.hasParam("initial_pose") && !pnh_.getParam("initial_pose", initial_pose)) {
-      r.addError("parameter '" + r.resolved("initial_pose") + "' must be a list [x, y, yaw]");
-    }
-    if (!initial_pose.empty() && initial_pose.size() != 3) {
-      r.addError("parameter '" + r.resolved("initial_pose") + "' must have 3 numbers [x, y, yaw]");
     }
     if (pace == "realtime") {
       pace_ = Pace::kRealtime;
@@ -113,102 +167,207 @@ class SimulatorNode {
       r.addError("parameter '" + r.resolved("plant") + "' must be nominal, laser or loaded");
     }
 
-    // The scenario (or defaults) gives the plant, profile, laser, world and initial state.
-    Scenario sc;
-    sc.trajectory = nullptr;
-    try {
-      if (!scenario_file.empty()) {
-        ScenarioOverrides ov;
-        ov.profile = profile;
-        ov.plant = plant;
-        if (seed >= 0) {
-          ov.has_seed = true;
-          ov.seed = static_cast<std::uint64_t>(seed);
-        }
-        sc = loadScenario(scenario_file, ov);
-      } else {
-        if (!profile.empty()) sc.profile = ProfileParams::named(profile);
-        sc.profile_name = profile.empty() ? "ideal" : profile;
-        sc.plant_name = plant.empty() ? "auto" : plant;
-        if (seed >= 0) sc.seed = static_cast<std::uint64_t>(seed);
-        sc.resolvePlant();
+    // Per robot: its scenario (plant, laser, behaviour, initial state; the first robot's also
+    // gives the world, profile and seed), an optional initial pose, and its URDF.
+    struct Spec {
+      std::string name, prefix, scenario_file, description;
+      std::vector<double> initial_pose;
+    };
+    std::vector<Spec> specs;
+    if (!multi) {
+      specs.push_back({"robot", "", scenario_file, description_param_, {}});
+      if (pnh_.hasParam("initial_pose") && !pnh_.getParam("initial_pose", initial_pose)) {
+        r.addError("parameter '" + r.resolved("initial_pose") + "' must be a list [x, y, yaw]");
       }
-      if (!world_file.empty()) sc.world = loadWorld(world_file);
-    } catch (const ScenarioError& e) {
-      r.addError(e.what());
-    } catch (const InvalidParameter& e) {
-      r.addError(e.what());
+      specs.back().initial_pose = initial_pose;
+    } else {
+      for (const auto& n : robot_names) {
+        Spec sp{n, n + "/", "", n + "/" + description_param_, {}};
+        r.get(n + "/scenario", sp.scenario_file);
+        if (sp.scenario_file.empty()) {
+          r.addError("parameter '" + r.resolved(n + "/scenario") + "' (robot '" + n +
+                     "': its scenario file) is not set");
+        }
+        const std::string ip = n + "/initial_pose";
+        if (pnh_.hasParam(ip) && !pnh_.getParam(ip, sp.initial_pose)) {
+          r.addError("parameter '" + r.resolved(ip) + "' must be a list [x, y, yaw]");
+        }
+        specs.push_back(sp);
+      }
+    }
+    for (const auto& sp : specs) {
+      if (!sp.initial_pose.empty() && sp.initial_pose.size() != 3) {
+        r.addError("parameter '" +
+                   r.resolved(sp.prefix.empty() ? "initial_pose" : sp.prefix + "initial_pose") +
+                   "' must have 3 numbers [x, y, yaw]");
+      }
     }
 
-    // Geometry from robot_description: the URDF is the single source.
-    std::string urdf;
-    if (!nh_.getParam(description_param_, urdf)) {
-      r.addError("parameter '" + nh_.resolveName(description_param_) +
-                 "' (the robot's URDF) is not set: launch robot_state_publisher's description, "
-                 "e.g. launch/simulator.launch");
-    } else {
+    ScenarioOverrides ov;
+    ov.profile = profile;
+    ov.plant = plant;
+    if (seed >= 0) {
+      ov.has_seed = true;
+      ov.seed = static_cast<std::uint64_t>(seed);
+    }
+    for (const auto& sp : specs) {
+      auto io = std::make_unique<RobotIo>();
+      io->name = sp.name;
+      io->prefix = sp.prefix;
+      io->odom_frame = sp.prefix + odom_frame_;
+      io->base_frame = sp.prefix + base_frame_;
+      io->laser_frame = sp.prefix + laser_frame_;
+      Scenario& sc = io->scenario;
+      sc.trajectory = nullptr;
       try {
-        sc.geometry = parseRobotGeometry(urdf, nh_.resolveName(description_param_));
-      } catch (const RobotDescriptionError& e) {
+        if (!sp.scenario_file.empty()) {
+          sc = loadScenario(sp.scenario_file, ov);
+        } else {
+          if (!profile.empty()) sc.profile = ProfileParams::named(profile);
+          sc.profile_name = profile.empty() ? "ideal" : profile;
+          sc.plant_name = plant.empty() ? "auto" : plant;
+          if (seed >= 0) sc.seed = static_cast<std::uint64_t>(seed);
+          sc.resolvePlant();
+        }
+        if (!world_file.empty()) sc.world = loadWorld(world_file);
+      } catch (const ScenarioError& e) {
         r.addError(e.what());
+      } catch (const InvalidParameter& e) {
+        r.addError(e.what());
+      }
+      // Geometry from robot_description: the URDF is the single source.
+      std::string urdf;
+      if (!nh_.getParam(sp.description, urdf)) {
+        r.addError("parameter '" + nh_.resolveName(sp.description) +
+                   "' (the robot's URDF) is not set: launch robot_state_publisher's description, "
+                   "e.g. launch/simulator.launch");
+      } else {
+        try {
+          sc.geometry = parseRobotGeometry(urdf, nh_.resolveName(sp.description));
+        } catch (const RobotDescriptionError& e) {
+          r.addError(e.what());
+        }
+      }
+      robots_.push_back(std::move(io));
+    }
+    // One world, one noise profile and seed, one period: the first robot's scenario decides; the
+    // others must agree (a silent choice would hide a mistake in a scenario pair).
+    if (r.ok()) {
+      const Scenario& first = robots_.front()->scenario;
+      for (size_t i = 1; i < robots_.size(); ++i) {
+        const Scenario& sc = robots_[i]->scenario;
+        const std::string who =
+            "robot '" + robots_[i]->name + "' (" + specs[i].scenario_file + "): ";
+        if (world_file.empty() && !sc.world.obstacles.empty()) {
+          r.addError(who +
+                     "has a world; the world comes from ~world or the first robot's "
+                     "scenario ('" +
+                     robots_.front()->name + "')");
+        }
+        if (sc.profile_name != first.profile_name) {
+          r.addError(who + "profile '" + sc.profile_name + "' differs from '" + first.profile_name +
+                     "' of '" + robots_.front()->name +
+                     "': all robots share one profile (set ~profile to override all)");
+        }
+        if (sc.controller.period != first.controller.period) {
+          r.addError(who + "controller.period differs from the first robot's: one sim step");
+        }
       }
     }
     if (!r.ok()) {
       for (const auto& e : r.errors()) ROS_FATAL("simulator_node: %s", e.c_str());
       return false;
     }
-    for (const auto& w : sc.warnings) ROS_WARN("simulator_node: %s", w.c_str());
-
-    State initial = sc.initial;
-    if (initial_pose.size() == 3) {
-      const Vec2 cp = controlledPointFromAxle(Vec2(initial_pose[0], initial_pose[1]),
-                                              initial_pose[2], sc.controller.model.a);
-      initial = State{cp.x(), cp.y(), initial_pose[2], 0.0, 0.0};
+    const Scenario& first = robots_.front()->scenario;
+    for (const auto& io : robots_) {
+      for (const auto& w : io->scenario.warnings) ROS_WARN("simulator_node: %s", w.c_str());
+      io->scenario.seed = first.seed;  // the one noise stream's seed (the summaries report it)
     }
+
     SimulatorParams sp;
-    sp.period = sc.controller.period;
-    ModelParams plant_model;
-    plant_model.theta = sc.plant_theta;
-    plant_model.a = sc.controller.model.a;
-    SimRobotParams rp = sc.sim;
-    rp.substeps = sc.substeps;
+    sp.period = first.controller.period;
     try {
-      sim_ = std::make_unique<Simulator>(sc.world, sp, sc.profile, sc.seed);
-      sim_->addRobot("robot", plant_model, rp, sc.geometry, sc.laser, initial);
+      sim_ = std::make_unique<Simulator>(first.world, sp, first.profile, first.seed);
+      for (size_t i = 0; i < robots_.size(); ++i) {
+        const Scenario& sc = robots_[i]->scenario;
+        State initial = sc.initial;
+        const std::vector<double>& pose = specs[i].initial_pose;
+        if (pose.size() == 3) {
+          const Vec2 cp =
+              controlledPointFromAxle(Vec2(pose[0], pose[1]), pose[2], sc.controller.model.a);
+          initial = State{cp.x(), cp.y(), pose[2], 0.0, 0.0};
+        }
+        ModelParams plant_model;
+        plant_model.theta = sc.plant_theta;
+        plant_model.a = sc.controller.model.a;
+        SimRobotParams rp = sc.sim;
+        rp.substeps = sc.substeps;
+        sim_->addRobot(robots_[i]->name, plant_model, rp, sc.geometry, sc.laser, initial);
+      }
     } catch (const InvalidParameter& e) {
       ROS_FATAL("simulator_node: %s", e.what());
       return false;
     }
-    laser_ = sc.laser;
-    scenario_ = sc;
     if (duration_ == -1.0) {
-      duration_ =
-          sc.trajectory ? (sc.duration > 0.0 ? sc.duration : sc.trajectory->duration()) : 0.0;
+      duration_ = 0.0;  // the longest of the robots' scenarios
+      for (const auto& io : robots_) {
+        const Scenario& sc = io->scenario;
+        if (sc.trajectory) {
+          duration_ =
+              std::max(duration_, sc.duration > 0.0 ? sc.duration : sc.trajectory->duration());
+        }
+      }
     }
-    if (!results_dir_.empty() && !sc.trajectory) {
-      ROS_WARN("simulator_node: results_dir needs a scenario with a trajectory; no results");
-      results_dir_.clear();
+    for (auto& io : robots_) {
+      if (results_dir_.empty()) break;
+      if (!io->scenario.trajectory) {
+        ROS_WARN(
+            "simulator_node: results_dir needs a scenario with a trajectory; no results for %s",
+            io->name.c_str());
+        continue;
+      }
+      io->results_dir = multi ? results_dir_ + "/" + io->name : results_dir_;
+      io->metrics = std::make_unique<TrackingMetrics>(io->scenario.metrics);
     }
-    if (!results_dir_.empty()) metrics_ = std::make_unique<TrackingMetrics>(sc.metrics);
 
     ROS_INFO(
-        "simulator_node: world '%s' (%zu obstacles), plant %s, profile %s, seed %llu, pace %s, "
+        "simulator_node: world '%s' (%zu obstacles), %zu robot(s), profile %s, seed %llu, pace %s, "
         "period %.3f s",
-        sc.world.name.c_str(), sc.world.obstacles.size(),
-        (sc.plant_name == "auto" ? sc.profile.default_plant : sc.plant_name).c_str(),
-        sc.profile_name.c_str(), static_cast<unsigned long long>(sc.seed), pace.c_str(), sp.period);
+        first.world.name.c_str(), first.world.obstacles.size(), robots_.size(),
+        first.profile_name.c_str(), static_cast<unsigned long long>(first.seed), pace.c_str(),
+        sp.period);
+    for (size_t i = 0; i < robots_.size(); ++i) {
+      const RobotIo* io = robots_[i].get();
+      const Scenario& sc = io->scenario;
+      const Pose2 p = sim_->robot(i).truePose();
+      ROS_INFO(
+          "simulator_node: robot '%s': plant %s, base_link at (%.3f, %.3f, %.3f), frames %s %s %s",
+          io->name.c_str(),
+          (sc.plant_name == "auto" ? sc.profile.default_plant : sc.plant_name).c_str(), p.x, p.y,
+          p.yaw, io->odom_frame.c_str(), io->base_frame.c_str(), io->laser_frame.c_str());
+    }
     for (const auto& e : r.effective()) ROS_INFO("simulator_node: %s", e.c_str());
 
     ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-    cmd_sub_ = nh_.subscribe("RosAria/cmd_vel", 10, &SimulatorNode::onCommand, this, hints);
-    // Queues deep enough that a fast-paced run does not drop samples a recorder wants.
-    pose_pub_ = nh_.advertise<nav_msgs::Odometry>("RosAria/pose", 100);
-    scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 100);
-    truth_pub_ = nh_.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 100);
+    for (size_t i = 0; i < robots_.size(); ++i) {
+      RobotIo& io = *robots_[i];
+      io.cmd_sub = nh_.subscribe<geometry_msgs::Twist>(
+          io.prefix + "RosAria/cmd_vel", 10,
+          [this, i](const geometry_msgs::Twist::ConstPtr& m) { onCommand(i, m); },
+          ros::VoidConstPtr(), hints);
+      // Queues deep enough that a fast-paced run does not drop samples a recorder wants.
+      io.pose_pub = nh_.advertise<nav_msgs::Odometry>(io.prefix + "RosAria/pose", 100);
+      io.scan_pub = nh_.advertise<sensor_msgs::LaserScan>(io.prefix + "scan", 100);
+      io.truth_pub = nh_.advertise<nav_msgs::Odometry>(io.prefix + "base_pose_ground_truth", 100);
+      io.joints_pub = nh_.advertise<sensor_msgs::JointState>(io.prefix + "joint_states", 10);
+      if (multi) {
+        io.collision_pub =
+            nh_.advertise<pioneer_tracking::CollisionEvent>(io.prefix + "collisions", 100, true);
+      }
+    }
     markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("obstacles", 1, true);
     collision_pub_ = nh_.advertise<pioneer_tracking::CollisionEvent>("collisions", 100, true);
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
-    joints_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
     reset_srv_ = pnh_.advertiseService("reset", &SimulatorNode::onReset, this);
     robot_pose_srv_ = pnh_.advertiseService("set_robot_pose", &SimulatorNode::onSetRobotPose, this);
     obstacle_pose_srv_ =
@@ -221,8 +380,8 @@ class SimulatorNode {
     spinner.start();
     if (pace_ == Pace::kLockstep) waitForController();
     auto wall_start = std::chrono::steady_clock::now();  // wall time of sim time 0
+    std::vector<std::uint64_t> seen(robots_.size());
     while (ros::ok()) {
-      std::uint64_t seen;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         const bool resetting = reset_requested_;
@@ -234,13 +393,13 @@ class SimulatorNode {
         }
         publishObservation();
         record();
-        seen = commands_received_;
+        for (size_t i = 0; i < robots_.size(); ++i) seen[i] = robots_[i]->commands;
         if (resetting) {
           reset_requested_ = false;
           reset_done_.notify_all();
         }
       }
-      if (pace_ == Pace::kLockstep) waitForCommand(seen);
+      if (pace_ == Pace::kLockstep) waitForCommands(seen);
       double t;
       {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -265,31 +424,50 @@ class SimulatorNode {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
       ROS_INFO("simulator_node: ran %.1f s of sim time in %.3f s wall (%.0fx real time)",
                sim_->time(), wall, wall > 0.0 ? sim_->time() / wall : 0.0);
-      writeResults();
+      for (size_t i = 0; i < robots_.size(); ++i) writeResults(i);
     }
     spinner.stop();
   }
 
  private:
-  /// Lockstep: waits until the controller answered the observation just published (a command
-  /// arrived) or lockstep_timeout passed (wall time; a controller that stopped answering — the
-  /// watchdog then stops the robot — or none at all: the sim runs at one step per timeout, never
-  /// faster than the controller could follow).
-  void waitForCommand(std::uint64_t seen) {
+  /// Lockstep: waits until every robot's controller answered the observation just published (a
+  /// command arrived from each) or lockstep_timeout passed (wall time; a controller that stopped
+  /// answering — the watchdog then stops its robot — or none at all: the sim runs at one step per
+  /// timeout, never faster than the controllers could follow). Commands are applied at the step,
+  /// in robot order, so the order in which the answers arrive does not matter.
+  void waitForCommands(const std::vector<std::uint64_t>& seen) {
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::duration<double>(lockstep_timeout_);
     std::unique_lock<std::mutex> lock(mutex_);
-    while (commands_received_ == seen && ros::ok()) {
-      if (reset_requested_) return;
+    auto missing = [&] {
+      std::string m;
+      for (size_t i = 0; i < robots_.size(); ++i) {
+        if (robots_[i]->commands == seen[i]) m += (m.empty() ? "" : ", ") + robots_[i]->name;
+      }
+      return m;
+    };
+    while (ros::ok()) {
+      bool all = true;
+      for (size_t i = 0; i < robots_.size(); ++i) all = all && robots_[i]->commands != seen[i];
+      if (all || reset_requested_) return;
       if (std::chrono::steady_clock::now() >= deadline) {
         ROS_WARN_THROTTLE(5.0,
                           "simulator_node: lockstep: no command within %.2f s (wall) of "
-                          "the observation at t = %.2f s; stepping on",
-                          lockstep_timeout_, sim_->time());
+                          "the observation at t = %.2f s (%s); stepping on",
+                          lockstep_timeout_, sim_->time(), missing().c_str());
         return;
       }
       cv_.wait_for(lock, std::chrono::milliseconds(10));
     }
+  }
+
+  /// The publisher of a ~wait_for topic for robot i ("obstacles" is the world's).
+  const ros::Publisher& waitPublisher(const std::string& w, const RobotIo& io) const {
+    if (w == "base_pose_ground_truth") return io.truth_pub;
+    if (w == "scan") return io.scan_pub;
+    if (w == "RosAria/pose") return io.pose_pub;
+    if (w == "collisions") return io.collision_pub ? io.collision_pub : collision_pub_;
+    return markers_pub_;
   }
 
   void waitForController() {
@@ -299,74 +477,88 @@ class SimulatorNode {
     bool connected = false;
     auto grace_end = deadline;
     while (ros::ok() && std::chrono::steady_clock::now() < deadline) {
-      if (!connected && cmd_sub_.getNumPublishers() > 0 && pose_pub_.getNumSubscribers() > 0) {
-        // The controller is there; give its other subscriptions (scan) up to 2 s to connect too,
-        // so that the t = 0 scan reaches it.
+      bool all_connected = true, all_scans = true, listeners = true;
+      for (const auto& io : robots_) {
+        all_connected = all_connected && io->cmd_sub.getNumPublishers() > 0 &&
+                        io->pose_pub.getNumSubscribers() > 0;
+        all_scans = all_scans && io->scan_pub.getNumSubscribers() > 0;
+        // every topic of ~wait_for has a subscriber (a recorder, a test), for every robot
+        for (const auto& w : wait_for_) {
+          listeners = listeners && waitPublisher(w, *io).getNumSubscribers() > 0;
+        }
+      }
+      if (!connected && all_connected) {
+        // The controllers are there; give their other subscriptions (scan) up to 2 s to connect
+        // too, so that the t = 0 scan reaches them.
         connected = true;
         grace_end = std::chrono::steady_clock::now() + std::chrono::seconds(2);
       }
-      bool listeners = true;  // every topic of ~wait_for has a subscriber (a recorder, a test)
-      for (const auto& w : wait_for_) {
-        const ros::Publisher& p = w == "base_pose_ground_truth" ? truth_pub_
-                                  : w == "scan"                 ? scan_pub_
-                                  : w == "RosAria/pose"         ? pose_pub_
-                                  : w == "collisions"           ? collision_pub_
-                                                                : markers_pub_;
-        listeners = listeners && p.getNumSubscribers() > 0;
-      }
-      if (connected && listeners &&
-          (scan_pub_.getNumSubscribers() > 0 || std::chrono::steady_clock::now() > grace_end)) {
+      if (connected && listeners && (all_scans || std::chrono::steady_clock::now() > grace_end)) {
         return;
       }
-      // Sim time stays at 0 until the controller is connected, so every run starts alike.
+      // Sim time stays at 0 until the controllers are connected, so every run starts alike.
       std::lock_guard<std::mutex> lock(mutex_);
       publishClock();
       poll.sleep();
     }
     if (ros::ok()) {
+      std::string missing;
+      for (const auto& io : robots_) {
+        if (io->cmd_sub.getNumPublishers() == 0 || io->pose_pub.getNumSubscribers() == 0) {
+          missing += (missing.empty() ? "" : ", ") + io->cmd_sub.getTopic();
+        }
+      }
       ROS_WARN(
           "simulator_node: lockstep: no controller connected on %s after %.0f s (wall); "
           "running without one",
-          cmd_sub_.getTopic().c_str(), startup_timeout_);
+          missing.empty() ? "(waiting for ~wait_for)" : missing.c_str(), startup_timeout_);
     }
   }
 
-  /// Ground truth against the scenario's trajectory (started at t = 0, as the tracker does at its
-  /// first odometry in lockstep), for results_dir.
+  /// Ground truth against each robot's scenario trajectory (started at t = 0, as the tracker does
+  /// at its first odometry in lockstep), for results_dir.
   void record() {
-    if (!metrics_) return;
     const double t = sim_->time();
-    const SimRobot& r = sim_->robot(0);
-    const State& x = r.trueState();
-    const Vec2 ref = scenario_.trajectory->position(t);
-    if (t <= scenario_.trajectory->duration() + 1e-9) metrics_->add(t, ref, x.position());
-    std::vector<Shape> shapes;
-    sim_->shapesFor(0, shapes, nullptr);
-    const Shape fp = r.footprintNow();
-    for (const auto& sh : shapes) min_clearance_ = std::min(min_clearance_, clearance(fp, sh));
-    char line[512];
-    std::snprintf(
-        line, sizeof(line), "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", t, x.x,
-        x.y, x.psi, x.u, x.omega, ref.x(), ref.y(), (ref - x.position()).norm(), r.setpoint().u);
-    rows_ += line;
+    for (size_t i = 0; i < robots_.size(); ++i) {
+      RobotIo& io = *robots_[i];
+      if (!io.metrics) continue;
+      const SimRobot& r = sim_->robot(i);
+      const State& x = r.trueState();
+      const Vec2 ref = io.scenario.trajectory->position(t);
+      if (t <= io.scenario.trajectory->duration() + 1e-9) io.metrics->add(t, ref, x.position());
+      sim_->shapesFor(i, shapes_, nullptr);
+      const Shape fp = r.footprintNow();
+      for (const auto& sh : shapes_)
+        io.min_clearance = std::min(io.min_clearance, clearance(fp, sh));
+      char line[512];
+      std::snprintf(line, sizeof(line),
+                    "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", t, x.x, x.y,
+                    x.psi, x.u, x.omega, ref.x(), ref.y(), (ref - x.position()).norm(),
+                    r.setpoint().u);
+      io.rows += line;
+    }
   }
 
-  void writeResults() {
-    if (!metrics_) return;
-    if (std::system(("mkdir -p '" + results_dir_ + "'").c_str()) != 0) {
-      ROS_ERROR("simulator_node: cannot create %s", results_dir_.c_str());
+  void writeResults(size_t i) {
+    RobotIo& io = *robots_[i];
+    if (!io.metrics) return;
+    if (std::system(("mkdir -p '" + io.results_dir + "'").c_str()) != 0) {
+      ROS_ERROR("simulator_node: cannot create %s", io.results_dir.c_str());
       return;
     }
-    std::ofstream csv(results_dir_ + "/truth.csv");
-    csv << "t,x,y,psi,u,omega,x_ref,y_ref,error,u_setpoint\n" << rows_;
+    std::ofstream csv(io.results_dir + "/truth.csv");
+    csv << "t,x,y,psi,u,omega,x_ref,y_ref,error,u_setpoint\n" << io.rows;
     ClosedLoopResult res;
-    res.summary = metrics_->summary();
-    res.collisions = sim_->collisions();
-    res.min_clearance = min_clearance_;
-    std::ofstream js(results_dir_ + "/summary.json");
-    writeRunSummaryJson(js, scenario_, res);
-    ROS_INFO("simulator_node: %s -> %s/{truth.csv,summary.json}",
-             runSummaryLine(scenario_, res).c_str(), results_dir_.c_str());
+    res.summary = io.metrics->summary();
+    for (const auto& c : sim_->collisions()) {
+      if (c.robot == io.name) res.collisions.push_back(c);
+    }
+    res.min_clearance = io.min_clearance;
+    std::ofstream js(io.results_dir + "/summary.json");
+    writeRunSummaryJson(js, io.scenario, res);
+    ROS_INFO("simulator_node: %s%s -> %s/{truth.csv,summary.json}",
+             io.prefix.empty() ? "" : (io.name + ": ").c_str(),
+             runSummaryLine(io.scenario, res).c_str(), io.results_dir.c_str());
   }
 
   void publishClock() {
@@ -378,57 +570,63 @@ class SimulatorNode {
   void publishObservation() {
     publishClock();
     const double t = sim_->time();
+    for (size_t i = 0; i < robots_.size(); ++i) publishObservation(i, t);
+    if (markers_pub_.getNumSubscribers() > 0) publishMarkers(t);
+  }
+
+  void publishObservation(size_t i, double t) {
+    RobotIo& io = *robots_[i];
     const ros::Time stamp = toRosTime(t);
     // The scan first, then the odometry: a controller stepping on odometry then has the scan of
     // the same instant. Like the real driver, the laser publishes whether or not anybody listens
     // (and the noise stream stays the same either way).
-    sim_->scan(0, ranges_);
+    sim_->scan(i, ranges_);
     sensor_msgs::LaserScan scan;
-    fillScan(laser_, ranges_, laser_frame_, t, scan);
-    scan_pub_.publish(scan);
-    const Measurement m = sim_->measure(0);
+    fillScan(io.scenario.laser, ranges_, io.laser_frame, t, scan);
+    io.scan_pub.publish(scan);
+    const Measurement m = sim_->measure(i);
 
     auto odometry = [&](const std::string& frame, const Pose2& pose, const State& vel) {
       nav_msgs::Odometry o;
       o.header.stamp = stamp;
       o.header.frame_id = frame;
-      o.child_frame_id = base_frame_;
+      o.child_frame_id = io.base_frame;
       o.pose.pose = toPoseMsg(pose);
       o.twist.twist.linear.x = vel.u;
       o.twist.twist.angular.z = vel.omega;
       return o;
     };
-    const nav_msgs::Odometry odom = odometry(odom_frame_, m.odom_base, m.measured);
-    pose_pub_.publish(odom);
-    truth_pub_.publish(odometry(map_frame_, m.true_base, m.truth));
+    const nav_msgs::Odometry odom = odometry(io.odom_frame, m.odom_base, m.measured);
+    io.pose_pub.publish(odom);
+    io.truth_pub.publish(odometry(map_frame_, m.true_base, m.truth));
 
     geometry_msgs::TransformStamped tf_odom;
     tf_odom.header = odom.header;
-    tf_odom.child_frame_id = base_frame_;
+    tf_odom.child_frame_id = io.base_frame;
     tf_odom.transform = toTransformMsg(m.odom_base);
     // map -> odom such that map -> odom -> base_link is the ground truth (REP 105).
     geometry_msgs::TransformStamped tf_map;
     tf_map.header.stamp = stamp;
     tf_map.header.frame_id = map_frame_;
-    tf_map.child_frame_id = odom_frame_;
+    tf_map.child_frame_id = io.odom_frame;
     tf_map.transform = toTransformMsg(m.true_base.compose(inverse(m.odom_base)));
     tf_.sendTransform({tf_map, tf_odom});
 
-    if (markers_pub_.getNumSubscribers() > 0) publishMarkers(t);
     // Wheel angles for robot_state_publisher (RViz's robot model): integrated from the true
     // motion, v_wheel = u ∓ ω·separation/2.
-    const RobotGeometry& g = sim_->robot(0).geometry();
-    const double dt = t - last_joint_time_;
+    const RobotGeometry& g = sim_->robot(i).geometry();
+    const double dt = t - io.last_joint_time;
     if (dt > 0.0) {
-      wheel_left_ += (m.truth.u - 0.5 * g.wheel_separation * m.truth.omega) * dt / g.wheel_radius;
-      wheel_right_ += (m.truth.u + 0.5 * g.wheel_separation * m.truth.omega) * dt / g.wheel_radius;
+      io.wheel_left += (m.truth.u - 0.5 * g.wheel_separation * m.truth.omega) * dt / g.wheel_radius;
+      io.wheel_right +=
+          (m.truth.u + 0.5 * g.wheel_separation * m.truth.omega) * dt / g.wheel_radius;
     }
-    last_joint_time_ = t;
+    io.last_joint_time = t;
     sensor_msgs::JointState js;
     js.header.stamp = stamp;
     js.name = {g.left_wheel_joint, g.right_wheel_joint};
-    js.position = {wheel_left_, wheel_right_};
-    joints_pub_.publish(js);
+    js.position = {io.wheel_left, io.wheel_right};
+    io.joints_pub.publish(js);
   }
 
   void publishMarkers(double t) {
@@ -457,28 +655,34 @@ class SimulatorNode {
       msg.closing_speed = c.closing_speed;
       msg.robot_at_fault = c.robot_at_fault;
       collision_pub_.publish(msg);
+      for (const auto& io : robots_) {
+        if (io->collision_pub && io->name == c.robot) io->collision_pub.publish(msg);
+      }
       ROS_WARN(
-          "simulator_node: collision at t = %.2f s with '%s' at (%.2f, %.2f), closing %.3f m/s%s",
-          c.time, c.obstacle.c_str(), c.position.x(), c.position.y(), c.closing_speed,
+          "simulator_node: collision at t = %.2f s%s%s with '%s' at (%.2f, %.2f), closing "
+          "%.3f m/s%s",
+          c.time, robots_.size() > 1 ? " of " : "", robots_.size() > 1 ? c.robot.c_str() : "",
+          c.obstacle.c_str(), c.position.x(), c.position.y(), c.closing_speed,
           c.robot_at_fault ? " (robot at fault)" : "");
     }
   }
 
-  void onCommand(const geometry_msgs::Twist::ConstPtr& msg) {
+  void onCommand(size_t i, const geometry_msgs::Twist::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     // While a reset is pending, commands answer observations of the run being reset: dropped.
     if (reset_requested_) return;
+    RobotIo& io = *robots_[i];
     const Command c = toCommand(*msg);
-    if (!sim_->command(0, c)) {
-      ++rejected_;
-      if (rejected_ == 1) {
+    if (!sim_->command(i, c)) {
+      ++io.rejected;
+      if (io.rejected == 1) {
         ROS_WARN(
-            "simulator_node: ignoring a non-finite cmd_vel (%g, %g); counting them, the "
+            "simulator_node: ignoring a non-finite cmd_vel (%g, %g) on %s; counting them, the "
             "watchdog stops the robot",
-            c.u, c.omega);
+            c.u, c.omega, io.cmd_sub.getTopic().c_str());
       }
     }
-    ++commands_received_;
+    ++io.commands;
     cv_.notify_all();
   }
 
@@ -512,7 +716,8 @@ class SimulatorNode {
 
   ros::NodeHandle nh_, pnh_;
   std::unique_ptr<Simulator> sim_;
-  LaserParams laser_;
+  /// In the core's robot order; one entry named "robot" without a prefix when ~robots is unset.
+  std::vector<std::unique_ptr<RobotIo>> robots_;
   Pace pace_ = Pace::kLockstep;
   double rate_factor_ = 10.0;
   double lockstep_timeout_ = 1.0;
@@ -521,27 +726,19 @@ class SimulatorNode {
   std::string map_frame_ = "map", odom_frame_ = "odom", base_frame_ = "base_link",
               laser_frame_ = "laser", description_param_ = "robot_description";
 
-  ros::Subscriber cmd_sub_;
-  ros::Publisher pose_pub_, scan_pub_, truth_pub_, markers_pub_, collision_pub_, clock_pub_,
-      joints_pub_;
-  double wheel_left_ = 0.0, wheel_right_ = 0.0, last_joint_time_ = 0.0;
+  ros::Publisher markers_pub_, collision_pub_, clock_pub_;
   ros::ServiceServer reset_srv_, robot_pose_srv_, obstacle_pose_srv_;
   tf2_ros::TransformBroadcaster tf_;
 
   std::mutex mutex_;
   std::condition_variable cv_;
   std::condition_variable reset_done_;
-  std::uint64_t commands_received_ = 0;
-  std::uint64_t rejected_ = 0;
   size_t collisions_published_ = 0;
   bool reset_requested_ = false;
   std::vector<double> ranges_;
+  std::vector<Shape> shapes_;
   std::string results_dir_;
   std::vector<std::string> wait_for_;
-  Scenario scenario_;
-  std::unique_ptr<TrackingMetrics> metrics_;
-  std::string rows_;
-  double min_clearance_ = kInf;
 };
 
 }  // namespace
