@@ -9,6 +9,8 @@ scenario: ""
 frame: odom
 # the robot's frame (its laser transform via tf2). (string)
 base_frame: base_link
+# the scans' frame: until tf2 has its transform, the URDF's laser mount stands in for it. (string)
+laser_frame: laser
 # [Hz] the watchdog timer that catches stale odometry. (double)
 timer_rate: 20
 # the URDF (footprint for the stop zone); the built-in Pioneer 3-DX when unset. (string)

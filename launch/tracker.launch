@@ -4,6 +4,8 @@
   Parameters: config/tracker.yaml (every one, with default, range and meaning), then the optional
   `overlay` file, then scenario_file. nodelet:=true runs the same class as a nodelet in `manager`
   (started here unless start_manager:=false, e.g. to share a driver's manager).
+  tf_prefix:=robot_0 makes the tracker's frames robot_0/odom, robot_0/base_link, robot_0/laser
+  (several robots: include this file inside the robot's <group ns>; README "Several robots").
 -->
 <launch>
   <arg name="scenario_file" default=""/>
@@ -11,12 +13,16 @@
   <arg name="nodelet" default="false"/>
   <arg name="manager" default="tracker_manager"/>
   <arg name="start_manager" default="true"/>
+  <arg name="tf_prefix" default=""/>
 
   <node unless="$(arg nodelet)" pkg="pioneer_tracking" type="tracker_node" name="tracker"
         output="screen">
     <rosparam command="load" file="$(find pioneer_tracking)/config/tracker.yaml"/>
     <rosparam if="$(eval overlay != '')" command="load" file="$(arg overlay)"/>
     <param name="scenario" value="$(arg scenario_file)"/>
+    <param if="$(eval tf_prefix != '')" name="frame" value="$(arg tf_prefix)/odom"/>
+    <param if="$(eval tf_prefix != '')" name="base_frame" value="$(arg tf_prefix)/base_link"/>
+    <param if="$(eval tf_prefix != '')" name="laser_frame" value="$(arg tf_prefix)/laser"/>
   </node>
 
   <group if="$(arg nodelet)">
@@ -27,6 +33,9 @@
       <rosparam command="load" file="$(find pioneer_tracking)/config/tracker.yaml"/>
       <rosparam if="$(eval overlay != '')" command="load" file="$(arg overlay)"/>
       <param name="scenario" value="$(arg scenario_file)"/>
+      <param if="$(eval tf_prefix != '')" name="frame" value="$(arg tf_prefix)/odom"/>
+      <param if="$(eval tf_prefix != '')" name="base_frame" value="$(arg tf_prefix)/base_link"/>
+      <param if="$(eval tf_prefix != '')" name="laser_frame" value="$(arg tf_prefix)/laser"/>
     </node>
   </group>
 </launch>

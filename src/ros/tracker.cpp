@@ -27,6 +27,8 @@ const std::vector<NodeParamDoc>& trackerNodeParams() {
       {"controller/preset", "string", "default", "paper or default: the base of controller/*"},
       {"frame", "string", "odom", "frame of the trajectory (odometry is transformed via tf2)"},
       {"base_frame", "string", "base_link", "the robot's frame (its laser transform via tf2)"},
+      {"laser_frame", "string", "laser",
+       "the scans' frame: until tf2 has its transform, the URDF's laser mount stands in for it"},
       {"timer_rate", "double", "20", "[Hz] the watchdog timer that catches stale odometry"},
       {"robot_description_param", "string", "robot_description",
        "the URDF (footprint for the stop zone); the built-in Pioneer 3-DX when unset"},
@@ -222,6 +224,7 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   r.get("controller/preset", preset);
   r.get("frame", frame_);
   r.get("base_frame", base_frame_);
+  r.get("laser_frame", urdf_laser_frame_);
   r.get("timer_rate", timer_rate_);
   r.get("robot_description_param", description_param);
   if (!(timer_rate_ > 0.0) || !std::isfinite(timer_rate_)) {
