@@ -4,6 +4,11 @@
   `scenario` names config/scenarios/NAME.yaml (world, trajectory, profile, controller); the run
   ends when the trajectory does (duration:=-1) and, with results_dir set, the simulator writes the
   ground truth (truth.csv) and the tracking summary (summary.json) there.
+  Two robots in one world, each with its own tracker (launch/sim_multi.launch; README "Several
+  robots"):
+    roslaunch pioneer_tracking sim.launch scenario_set:=two_robots
+  `scenario_set` names config/scenarios/NAME/ with robot_0.yaml and robot_1.yaml; it replaces
+  `scenario` (rviz, dump and record are for the single robot).
 -->
 <launch>
   <arg name="scenario" default="circle"/>
@@ -31,10 +36,11 @@
   <!-- lockstep: wait for these subscribers before t = 0 (the recorder, when recording) -->
   <arg name="wait_for" default="$(eval '[base_pose_ground_truth]' if arg('record') else '[]')"/>
   <arg name="rviz_config" default="$(find pioneer_tracking)/config/pioneer_tracking.rviz"/>
+  <!-- several robots: a directory config/scenarios/NAME/ (robot_0.yaml, robot_1.yaml) -->
+  <arg name="scenario_set" default=""/>
 
-  <include file="$(find pioneer_tracking)/launch/simulator.launch">
-    <arg name="world_file" value=""/>
-    <arg name="scenario" value="$(arg scenario_file)"/>
+  <include if="$(eval scenario_set != '')" file="$(find pioneer_tracking)/launch/sim_multi.launch">
+    <arg name="scenario_set" value="$(arg scenario_set)"/>
     <arg name="pace" value="$(arg pace)"/>
     <arg name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
     <arg name="profile" value="$(arg profile)"/>
@@ -42,20 +48,37 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="duration" value="$(arg duration)"/>
     <arg name="results_dir" value="$(arg results_dir)"/>
-    <arg name="wait_for" value="$(arg wait_for)"/>
-  </include>
-  <include file="$(find pioneer_tracking)/launch/tracker.launch">
-    <arg name="scenario_file" value="$(arg scenario_file)"/>
     <arg name="nodelet" value="$(arg nodelet)"/>
     <arg name="overlay" value="$(arg overlay)"/>
+    <arg name="wait_for" value="$(arg wait_for)"/>
   </include>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
-  <node if="$(arg dump)" pkg="rviz" type="rviz" name="rviz_dump" args="-d $(arg rviz_config)"
-        launch-prefix="bash $(find pioneer_tracking)/scripts/rviz_headless.sh">
-    <env name="PT_DUMP_DIR" value="$(arg dump_dir)"/>
-    <env name="PT_DUMP_EVERY" value="$(arg dump_every)"/>
-  </node>
-  <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
-        args="-O $(arg bag) /clock /tf /tf_static /RosAria/pose /RosAria/cmd_vel /scan
-              /base_pose_ground_truth /tracker/status /collisions /obstacles /joint_states"/>
+
+  <group if="$(eval scenario_set == '')">
+    <include file="$(find pioneer_tracking)/launch/simulator.launch">
+      <arg name="world_file" value=""/>
+      <arg name="scenario" value="$(arg scenario_file)"/>
+      <arg name="pace" value="$(arg pace)"/>
+      <arg name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
+      <arg name="profile" value="$(arg profile)"/>
+      <arg name="plant" value="$(arg plant)"/>
+      <arg name="seed" value="$(arg seed)"/>
+      <arg name="duration" value="$(arg duration)"/>
+      <arg name="results_dir" value="$(arg results_dir)"/>
+      <arg name="wait_for" value="$(arg wait_for)"/>
+    </include>
+    <include file="$(find pioneer_tracking)/launch/tracker.launch">
+      <arg name="scenario_file" value="$(arg scenario_file)"/>
+      <arg name="nodelet" value="$(arg nodelet)"/>
+      <arg name="overlay" value="$(arg overlay)"/>
+    </include>
+    <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
+    <node if="$(arg dump)" pkg="rviz" type="rviz" name="rviz_dump" args="-d $(arg rviz_config)"
+          launch-prefix="bash $(find pioneer_tracking)/scripts/rviz_headless.sh">
+      <env name="PT_DUMP_DIR" value="$(arg dump_dir)"/>
+      <env name="PT_DUMP_EVERY" value="$(arg dump_every)"/>
+    </node>
+    <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
+          args="-O $(arg bag) /clock /tf /tf_static /RosAria/pose /RosAria/cmd_vel /scan
+                /base_pose_ground_truth /tracker/status /collisions /obstacles /joint_states"/>
+  </group>
 </launch>
