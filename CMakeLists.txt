@@ -191,6 +191,7 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch/simulator.launch)
   roslaunch_add_file_check(launch/tracker.launch)
   roslaunch_add_file_check(launch/sim.launch)
+  roslaunch_add_file_check(launch/sim_multi.launch)
   roslaunch_add_file_check(launch/robot.launch)
 
   # rostests: the ROS nodes on sim time (lockstep), with a gtest client.
@@ -214,6 +215,16 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/${t}.test
       DEPENDENCIES test_tracker_node simulator_node tracker_node ${PROJECT_NAME}_nodelets)
   endforeach()
+
+  # Two robots in one world, a tracker each (sim.launch scenario_set:=two_robots).
+  add_executable(test_two_robots EXCLUDE_FROM_ALL test/ros/test_two_robots.cpp)
+  target_include_directories(test_two_robots SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_two_robots ${PROJECT_NAME}_ros GTest::gtest)
+  add_dependencies(test_two_robots ${PROJECT_NAME}_generate_messages_cpp)
+  strict_warnings(test_two_robots)
+  add_dependencies(tests test_two_robots)
+  add_rostest(test/ros/two_robots.test
+    DEPENDENCIES test_two_robots simulator_node tracker_node)
 
   set(_check "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/junit_check.py")
   set(_results ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME})
