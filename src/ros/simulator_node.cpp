@@ -15,6 +15,7 @@
 // and the lockstep pace waits for the commands of every robot (README "Several robots").
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
+#include <ros/master.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
@@ -493,7 +494,12 @@ class SimulatorNode {
         connected = true;
         grace_end = std::chrono::steady_clock::now() + std::chrono::seconds(2);
       }
-      if (connected && listeners && (all_scans || std::chrono::steady_clock::now() > grace_end)) {
+      // Every subscriber the master knows of on a robot's odometry and scan is connected (a test
+      // or a recorder on the same topics must not stand in for a controller that is still
+      // connecting: the controller would miss the t = 0 observation and start a step late).
+      if (connected && listeners &&
+          ((all_scans && allRegisteredConnected()) ||
+           std::chrono::steady_clock::now() > grace_end)) {
         return;
       }
       // Sim time stays at 0 until the controllers are connected, so every run starts alike.
@@ -513,6 +519,33 @@ class SimulatorNode {
           "running without one",
           missing.empty() ? "(waiting for ~wait_for)" : missing.c_str(), startup_timeout_);
     }
+  }
+
+  /// True when, for every robot, the odometry and scan publishers are connected to as many
+  /// subscribers as the master has registered for them (polled from the master's system state).
+  bool allRegisteredConnected() {
+    XmlRpc::XmlRpcValue req, res, payload;
+    req[0] = ros::this_node::getName();
+    if (!ros::master::execute("getSystemState", req, res, payload, false)) return false;
+    if (payload.getType() != XmlRpc::XmlRpcValue::TypeArray || payload.size() < 2) return false;
+    XmlRpc::XmlRpcValue& subs = payload[1];  // [[topic, [node, ...]], ...]
+    auto registered = [&](const std::string& topic) {
+      for (int i = 0; i < subs.size(); ++i) {
+        if (subs[i].size() == 2 && static_cast<std::string>(subs[i][0]) == topic) {
+          return subs[i][1].size();
+        }
+      }
+      return 0;
+    };
+    for (const auto& io : robots_) {
+      if (static_cast<int>(io->pose_pub.getNumSubscribers()) <
+              registered(io->pose_pub.getTopic()) ||
+          static_cast<int>(io->scan_pub.getNumSubscribers()) <
+              registered(io->scan_pub.getTopic())) {
+        return false;
+      }
+    }
+    return true;
   }
 
   /// Ground truth against each robot's scenario trajectory (started at t = 0, as the tracker does
