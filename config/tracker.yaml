@@ -10,6 +10,8 @@ scenario: ""
 frame: odom
 # the robot's frame (its laser transform via tf2). (string)
 base_frame: base_link
+# the scans' frame: until tf2 has its transform, the URDF's laser mount stands in for it. (string)
+laser_frame: laser
 # [Hz] the watchdog timer that catches stale odometry. (double)
 timer_rate: 20
 # [wall s] with a source that stamps scan and odometry alike (a simulator), an odometry whose same-stamp scan has not arrived yet waits this long for it (0: never). (double)

@@ -27,6 +27,8 @@ const std::vector<NodeParamDoc>& trackerNodeParams() {
       {"controller/preset", "string", "default", "paper or default: the base of controller/*"},
       {"frame", "string", "odom", "frame of the trajectory (odometry is transformed via tf2)"},
       {"base_frame", "string", "base_link", "the robot's frame (its laser transform via tf2)"},
+      {"laser_frame", "string", "laser",
+       "the scans' frame: until tf2 has its transform, the URDF's laser mount stands in for it"},
       {"timer_rate", "double", "20", "[Hz] the watchdog timer that catches stale odometry"},
       {"pair_wait", "double", "0.1",
        "[wall s] with a source that stamps scan and odometry alike (a simulator), an odometry "
@@ -264,6 +266,7 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   r.get("controller/preset", preset);
   r.get("frame", frame_);
   r.get("base_frame", base_frame_);
+  r.get("laser_frame", urdf_laser_frame_);
   r.get("timer_rate", timer_rate_);
   r.get("pair_wait", pair_wait_);
   r.get("robot_description_param", description_param);
