@@ -121,6 +121,10 @@ avoidance:
   tie_angle: 0.08726646259971647
   # after avoiding, back on the trajectory when the error is below this. [m] range (0, 10]
   return_distance: 0.05
+  # moving obstacles: predicted distance (eq. 21) and passing behind them. bool
+  dynamic: true
+  # Tp of eq. (21): how far ahead a moving obstacle's distance is predicted. [s] range [0, 10]
+  predict_time: 1
   # eq. (18): while the reference rests, P_d is approached at its last speed, at least this. [m/s] range [0, 5]
   min_speed: 0.1
   obstacles:
