@@ -43,6 +43,12 @@ start_on_odometry: true
 anchor_at_robot: false
 # after the trajectory's end, finished once the controlled point is this close. [m] range (0, 10]
 finish_distance: 0.02
+# ... and at most this fast (a robot catching up must not coast past the end). [m/s] range (0, 10]
+finish_speed: 0.05
+# after the trajectory's end, u is capped at sqrt(2 arrival_decel error) (0: off). [m/s^2] range [0, 10]
+arrival_decel: 1
+# ... or, not reversing, stopped just past it with the end this close behind. [m] range [0, 10]
+finish_behind: 0.25
 # ... or this long after the end (when an avoidance delayed the robot). [s] range [0, 3600]
 finish_timeout: 60
 

@@ -30,6 +30,12 @@ const ParamTable<TrackerParams>& TrackerParams::params() {
                 "shift the trajectory so that it starts at the robot's controlled point"),
       makeParam("finish_distance", &P::finish_distance, Range::openClosed(0.0, 10.0), "m",
                 "after the trajectory's end, finished once the controlled point is this close"),
+      makeParam("finish_speed", &P::finish_speed, Range::openClosed(0.0, 10.0), "m/s",
+                "... and at most this fast (a robot catching up must not coast past the end)"),
+      makeParam("arrival_decel", &P::arrival_decel, Range::closed(0.0, 10.0), "m/s^2",
+                "after the trajectory's end, u is capped at sqrt(2 arrival_decel error) (0: off)"),
+      makeParam("finish_behind", &P::finish_behind, Range::closed(0.0, 10.0), "m",
+                "... or, not reversing, stopped just past it with the end this close behind"),
       makeParam("finish_timeout", &P::finish_timeout, Range::closed(0.0, 3600.0), "s",
                 "... or this long after the end (when an avoidance delayed the robot)"),
   };
@@ -93,6 +99,14 @@ void TrackerCore::stop() {
   start_requested_ = false;
   mode_ = TrackerMode::kStopped;
   last_cmd_ = Command{};
+}
+
+bool TrackerCore::passedEnd(const Vec2& end, const Vec2& point, double yaw) const {
+  // The end point lies behind the controlled point, close: a robot that does not reverse would
+  // have to turn round for the last centimetres (it stopped just past it).
+  const Vec2 d = end - point;
+  return !controller_.params().allow_reverse && d.norm() <= params_.finish_behind &&
+         d.x() * std::cos(yaw) + d.y() * std::sin(yaw) < 0.0;
 }
 
 Command TrackerCore::limited(const Command& c) const {
@@ -175,7 +189,9 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   s.error = (s.reference - cp).norm();
   const double t_end = trajectory_->duration();
   if (t >= t_end - 1e-9 &&
-      (s.error <= params_.finish_distance || t >= t_end + params_.finish_timeout - 1e-9)) {
+      ((std::abs(in.u) <= params_.finish_speed &&
+        (s.error <= params_.finish_distance || passedEnd(s.reference, cp, yaw))) ||
+       t >= t_end + params_.finish_timeout - 1e-9)) {
     mode_ = TrackerMode::kFinished;
     s.mode = mode_;
     last_cmd_ = s.command = Command{};
@@ -198,6 +214,10 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
       field_.step(t, x, ref, look, obstacles_.current(), controller_.params().u_max, period);
   s.output = controller_.step(x, s.avoidance.reference);
   Command c = s.output.command;
+  // After the trajectory's end the reference rests at its end point: brake into it (a robot
+  // catching up at u_max would otherwise shoot past and, not reversing, have to turn round).
+  if (t >= t_end - 1e-9 && params_.arrival_decel > 0.0)
+    c.u = std::min(c.u, std::sqrt(2.0 * params_.arrival_decel * s.error));
   if (obstacle_ahead_ && c.u > 0.0) {
     c.u = 0.0;
     s.obstacle_ahead = true;

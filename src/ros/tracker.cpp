@@ -360,7 +360,19 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   // One status per control step; a lockstep simulation runs ~100x real time, and a recorder or a
   // test must not lose steps: a queue of 1000 (about 0.3 MB) holds 1 s of them.
   status_pub_ = pnh_.advertise<pioneer_tracking::TrackerStatus>("status", 1000);
-  markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1);
+  // A viewer that connects late (RViz after a fast lockstep run) gets the markers of the last
+  // step at once: nothing else would draw them once the run has ended.
+  markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>(
+      "markers", 1,
+      [this](const ros::SingleSubscriberPublisher& sub) {
+        try {
+          std::lock_guard<std::mutex> lock(mutex_);
+          if (have_last_step_) sub.publish(markers_->build(*core_, last_step_));
+        } catch (const std::exception& e) {
+          ROS_ERROR_THROTTLE(5.0, "tracker: markers for a new viewer failed: %s", e.what());
+        }
+      },
+      ros::SubscriberStatusCallback());
   markers_ = std::make_unique<TrackerMarkers>(frame_);
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   scan_sub_ = nh_.subscribe("scan", 10, &Tracker::onScan, this, hints);
@@ -632,6 +644,8 @@ void Tracker::publish(const TrackerStep& s) {
     last_avoidance_ = s.avoidance.mode;
   }
   markers_->add(s);
+  last_step_ = s;
+  have_last_step_ = true;
   if (markers_pub_.getNumSubscribers() > 0) markers_pub_.publish(markers_->build(*core_, s));
   if (s.fault != last_fault_) {
     if (!s.fault.empty()) ROS_WARN("tracker: %s: decelerating to zero", s.fault.c_str());

@@ -219,7 +219,33 @@ TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
   ASSERT_FALSE(truth.empty());
   const Vec2 end = sc.trajectory->position(sc.trajectory->duration());
   const double to_end = (truth.rbegin()->second - end).norm();
-  EXPECT_LT(to_end, sc.avoidance.return_distance);
+  // Arrived: the tracker finished (stopped within finish_distance of the end, or just past it —
+  // a line's abrupt stop makes the law overshoot 6-9 cm even without any obstacle).
+  EXPECT_TRUE(finished) << "the tracker never finished";
+  EXPECT_LE(to_end, TrackerParams{}.finish_behind);
+  // Moving obstacles (pingpong paths across the robot's): wherever the robot crosses such a path,
+  // it passes *behind* the obstacle — at that instant the obstacle is ahead of the crossing
+  // point in its own direction of motion (Section 4.2).
+  int crossings = 0;
+  for (const Obstacle& ob : sc.world.obstacles) {
+    if (!ob.moving || ob.path.kind != MotionPath::Kind::kPingPong) continue;
+    const Vec2 A = ob.path.points[0], B = ob.path.points[1];
+    auto side = [&](const Vec2& q) {
+      const Vec2 d = B - A;
+      return d.x() * (q.y() - A.y()) - d.y() * (q.x() - A.x());
+    };
+    for (auto it = truth.begin(); std::next(it) != truth.end(); ++it) {
+      const auto nx = std::next(it);
+      if (nx->first != it->first + 1 || (side(it->second) > 0.0) == (side(nx->second) > 0.0))
+        continue;
+      const double t = 0.1 * nx->first;
+      const Vec2 po = ob.path.at(t).position(), vo = ob.path.velocity(t);
+      ++crossings;
+      EXPECT_LT((nx->second - po).dot(vo), 0.0)
+          << "crossed " << ob.name << "'s path in front of it at t = " << t;
+    }
+  }
+  RecordProperty("moving_path_crossings", std::to_string(crossings));
   // The runner on the same scenario. The tracker pairs each odometry with the scan of its stamp
   // (~pair_wait), so the ROS loop takes the runner's decisions; what differs is round-off in the
   // messages (quaternions, stamps in ns: ~1e-8 m), which the avoidance, a strongly non-linear
@@ -236,7 +262,7 @@ TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
     if (s.t <= 0.1 * first_avoid + 2.0) gap_early = std::max(gap_early, g);
   }
   EXPECT_TRUE(ref.collisions.empty());
-  EXPECT_LT((ref.log.back().state.position() - end).norm(), sc.avoidance.return_distance);
+  EXPECT_LE((ref.log.back().state.position() - end).norm(), TrackerParams{}.finish_behind);
   if (pair_timeouts == 0) {
     EXPECT_LT(gap_early, 0.001) << "the ROS loop left the runner's path";
   }

@@ -39,7 +39,10 @@ struct TrackerParams {
                                   ///< scan seen, when require_scan)
   bool anchor_at_robot = false;   ///< shift the trajectory so it starts at the controlled point
   double finish_distance = 0.02;  ///< [m] after the trajectory's end, done once this close to it
-  double finish_timeout = 60.0;   ///< [s] … or this long after the end (an avoidance delayed it)
+  double finish_speed = 0.05;     ///< [m/s] … and at most this fast (no coasting past the end)
+  double arrival_decel = 1.0;    ///< [m/s²] after the end: u ≤ √(2 · this · error) (braking)
+  double finish_behind = 0.25;   ///< [m] … or stopped with the end this close behind it
+  double finish_timeout = 60.0;  ///< [s] … or this long after the end (an avoidance delayed it)
 
   static const ParamTable<TrackerParams>& params();
   ParamErrors validate() const;
@@ -114,6 +117,7 @@ class TrackerCore {
  private:
   Command decelerate(double dt) const;
   Command limited(const Command& c) const;
+  bool passedEnd(const Vec2& end, const Vec2& point, double yaw) const;
 
   LinearAlgebraController controller_;
   ForceField field_;

@@ -73,6 +73,8 @@ class Tracker {
   ros::Subscriber odom_sub_, scan_sub_;
   ros::Publisher cmd_pub_, status_pub_, markers_pub_;
   std::unique_ptr<TrackerMarkers> markers_;
+  TrackerStep last_step_;  ///< the last step published (markers for a late viewer)
+  bool have_last_step_ = false;
   ros::ServiceServer start_srv_, stop_srv_;
   ros::Timer timer_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
