@@ -28,6 +28,12 @@ import pt_results  # noqa: E402  (read_run, load_obstacles, draw_obstacles)
 TABLE1 = [(0.99, 0.467, 8.630, False), (0.99, 0.167, 8.484, False), (0.85, 0.167, 8.078, False),
           (0.85, 0.937, 8.243, False), (0.23, 0.167, 7.716, True)]
 AVOIDING = 2  # the CSV's avoidance code (run_output.hpp)
+# The moving-obstacle scenarios (issue 9) and the paper's figure of merit for each.
+MOVING = ["bigcircle", "corridor_010", "corridor_020", "corridor_030", "crossing_left",
+          "crossing_right"]
+PAPER_MOVING = {"bigcircle": "no collision, small error", "corridor_010": "36 mm",
+                "corridor_020": "52 mm", "corridor_030": "87 mm",
+                "crossing_left": "passes behind", "crossing_right": "passes behind"}
 
 
 def scenario_path(name):
@@ -47,6 +53,10 @@ def jobs(seeds):
     """(key, scenario, extra args) of every run."""
     out = []
     for name in ("line", "vshape"):
+        out.append(((name, "ideal", 0), name, []))
+        for s in range(1, seeds + 1):
+            out.append(((name, "lab", s), name, ["--profile", "lab", "--seed", str(s)]))
+    for name in MOVING:
         out.append(((name, "ideal", 0), name, []))
         for s in range(1, seeds + 1):
             out.append(((name, "lab", s), name, ["--profile", "lab", "--seed", str(s)]))
@@ -219,11 +229,45 @@ def main(argv=None):
                        c, mc, arr, law["cover_distance_m"], "yes" if law["collisions"] else "no",
                        law["min_clearance_m"]))
     table = head + "\n" + "\n".join(rows) + "\n"
+    mrows = ["", "Moving obstacles (lab profile, %d seeds; ideal in brackets): max error outside "
+             "avoidance, median over seeds, and the share of time outside avoidance that it is "
+             "measured on." % args.seeds, "",
+             "| scenario | max error outside avoidance [mm] (paper) | time outside avoidance | "
+             "collisions: at fault / other | min clearance [m] | arrived |",
+             "|---|---|---|---|---|---|"]
+    for name in MOVING:
+        labs = [summ((name, "lab", s)) for s in range(1, args.seeds + 1)]
+        ide = summ((name, "ideal", 0))
+        errs = sorted(1000.0 * x["max_error_m"] for x in labs if x["max_error_m"] is not None)
+        share = sorted(1.0 - x["excluded_time_s"] / x["duration_s"] for x in labs)
+        fault = sum(x["collisions_robot_at_fault"] for x in labs)
+        other = sum(x["collisions"] - x["collisions_robot_at_fault"] for x in labs)
+        clear = min(x["min_clearance_m"] for x in labs)
+        arrived = sum(1 for x in labs if x["final_distance_to_end_m"] <= 0.25)
+        mrows.append("| %s | %s (%s) [%s] | %.0f %% | %d / %d | %.3f | %d/%d |"
+                     % (name, "%.1f" % errs[len(errs) // 2] if errs else "—",
+                        PAPER_MOVING[name],
+                        "%.1f" % (1000.0 * ide["max_error_m"]) if ide["max_error_m"] is not None
+                        else "—", 100.0 * share[len(share) // 2], fault, other, clear, arrived,
+                        len(labs)))
+    table += "\n".join(mrows) + "\n"
     with open(os.path.join(args.out, "avoidance.md"), "w") as f:
         f.write(table)
     print(table)
 
-    obstacles = {n: pt_results.load_obstacles(scenario_path(n)) for n in ("line", "vshape", "table1")}
+    obstacles = {n: pt_results.load_obstacles(scenario_path(n))
+                 for n in ["line", "vshape", "table1"] + MOVING}
+    picture("bigcircle", [("real", cols(("bigcircle", "ideal", 0)))], obstacles["bigcircle"],
+            os.path.join(args.img, "avoid_bigcircle.png"),
+            "bigcircle (Fig. 11): r = 7 m, 2 boxes, 4 people walking across")
+    picture("corridor", [("real", cols(("corridor_020", "ideal", 0)))], obstacles["corridor_020"],
+            os.path.join(args.img, "avoid_corridor.png"),
+            "corridor (Figs. 13-15, our map): u_ref 0.2 m/s")
+    picture("crossing", [("from the left", cols(("crossing_left", "ideal", 0))),
+                         ("from the right", cols(("crossing_right", "ideal", 0)))],
+            obstacles["crossing_left"] + obstacles["crossing_right"],
+            os.path.join(args.img, "avoid_crossing.png"),
+            "a person crossing from the left / the right: the robot passes behind")
     picture("line", [("real", cols(("line", "ideal", 0)))], obstacles["line"],
             os.path.join(args.img, "avoid_line.png"),
             "line (Fig. 6, static part): u_ref 0.4 m/s, c_f 0.99, rho 0.467, sigma 0.2")

@@ -8,17 +8,17 @@ worlds:
   line      open space, a 10 m straight line at u_ref; the obstacle crosses it at an angle of
             30-150 degrees to the line;
   corridor  a straight corridor 2.5 m wide (the paper's halls are at least that wide), the line
-            along its middle; the obstacle comes along the corridor (head-on or overtaken) at up
-            to 25 degrees off its axis, kept between the walls.
+            along its middle; the obstacle comes along the corridor in a lane 0.45-0.7 m off its
+            middle, oncoming or (slower than the robot) ahead of it.
 The obstacle is a person (circle, r 0.2 m) or a Pioneer (box 0.51 x 0.43 m) on a smooth pingpong
-path whose middle (where it moves at its peak speed) is the crossing point, reached at a random
-time around the robot's nominal arrival there (+-4 s). Avoidable by construction: its peak speed
+path 30 m long (it passes once) whose middle (where it moves at its peak speed) is the crossing
+point, reached at a random time around the robot's nominal arrival there (+-4 s). Avoidable by construction: its peak speed
 is at most 80 % of u_max (assumption A3), it starts at least 2 m from the robot, and it never
 comes at the robot from behind (a crossing obstacle reaches the line ahead of where the robot
 would be; in the corridor only oncoming obstacles, or slower ones ahead of the robot).
 Collisions are counted separately as "robot at fault" (the robot was driving into the obstacle:
 closing speed > 0.05 m/s) and "hit while stopped or retreating". Success: no collision at fault,
-and within 0.1 m of the line's end when the run ends.
+and arrived (within 0.25 m of the line's end, where the tracker finishes, when the run ends).
 
 Writes DIR/episodes.csv (one row per episode), DIR/episodes.md (the table) and replaces the
 block between `<!-- episodes:begin -->` and `<!-- episodes:end -->` in README.md.
@@ -35,6 +35,9 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 U_MAX = 0.6
+# Arrived: as the tracker judges it (TrackerParams finish_behind): stopped at the line's end or just
+# past it — the law overshoots a line's abrupt stop by 6-14 cm even with no obstacle at all.
+ARRIVED = 0.25
 
 HEADER = """name: {name}
 description: "generated episode {name} ({world})"
@@ -67,24 +70,20 @@ def episode(i, base_seed):
     xc = rng.uniform(3.0, 7.0)  # crossing point on the line
     arrive = xc / u_ref
     tc = max(2.0, arrive + rng.uniform(-4.0, 4.0))
-    L = 8.0  # length of the pingpong path
+    # A long pingpong path (30 m): the obstacle passes once and does not come back in the episode.
+    L = 30.0
     if world == "line":
         ang = math.radians(rng.uniform(30.0, 150.0)) * rng.choice([1, -1])
         centre = (xc, 0.0)
     else:
-        # Along the corridor: oncoming (from +x, heading -x) or, slower than the robot, ahead of it.
+        # Along the corridor, in a lane 0.45-0.7 m off its middle (room on the other side for the
+        # robot to pass): oncoming (heading -x), or ahead of the robot and slower than it.
         oncoming = rng.random() < 0.7 or v >= u_ref
-        ang = math.pi + math.radians(rng.uniform(-25.0, 25.0)) if oncoming \
-            else math.radians(rng.uniform(-25.0, 25.0))
-        L = 6.0
-        centre = (xc, rng.uniform(-0.4, 0.4))
+        ang = math.pi if oncoming else 0.0
+        centre = (xc, rng.choice([1, -1]) * rng.uniform(0.45, 0.7))
     d = (math.cos(ang), math.sin(ang))
     a = (centre[0] - 0.5 * L * d[0], centre[1] - 0.5 * L * d[1])
     b = (centre[0] + 0.5 * L * d[0], centre[1] + 0.5 * L * d[1])
-    if world == "corridor":  # keep the path between the walls (y in [-1.25, 1.25] minus a margin)
-        def clampy(p):
-            return (p[0], max(-0.85, min(0.85, p[1])))
-        a, b = clampy(a), clampy(b)
     # pingpong: s(t) = L/2 (1 - cos(2 v t / L + phase)); the middle at t = tc
     Lab = math.hypot(b[0] - a[0], b[1] - a[1])
     phase = math.pi / 2.0 - 2.0 * v * tc / Lab
@@ -99,7 +98,8 @@ def episode(i, base_seed):
                          duration=round(10.0 / u_ref + 40.0, 1), seed=base_seed * 1000 + i)
     if world == "corridor":
         text += ("    - {name: wall_south, type: segment, points: [[-2.0, -1.25], [13.0, -1.25]]}\n"
-                 "    - {name: wall_north, type: segment, points: [[-2.0, 1.25], [13.0, 1.25]]}\n")
+                 "    - {name: wall_north, type: segment, points: [[-2.0, 1.25], [13.0, 1.25]]}\n"
+                 "    - {name: wall_west, type: segment, points: [[-2.0, -1.25], [-2.0, 1.25]]}\n")
     shape = ("type: circle, radius: 0.2" if person
              else "type: box, center: [-0.0455, 0.0], size: [0.511, 0.425]")
     text += ("    - {name: mover, %s, path: {type: pingpong, points: [[%.4f, %.4f], [%.4f, %.4f]], "
@@ -159,7 +159,7 @@ def main(argv=None):
                        min_clearance_m=s["min_clearance_m"],
                        end_m=round(s["final_distance_to_end_m"], 3),
                        avoiding_s=s["avoiding_time_s"],
-                       success=int(at_fault == 0 and s["final_distance_to_end_m"] < 0.1))
+                       success=int(at_fault == 0 and s["final_distance_to_end_m"] <= ARRIVED))
             rows.append(row)
             if k % 20 == 0 or k == len(todo):
                 print("%d/%d episodes" % (k, len(todo)), file=sys.stderr, flush=True)
@@ -184,7 +184,7 @@ def main(argv=None):
 
     lines = ["%d generated episodes (seed %d; `python3 scripts/episodes.py`), lab profile: "
              "robot-at-fault collisions (aim 0), hits while stopped or retreating, success (no "
-             "collision at fault and at the line's end), minimum footprint clearance."
+             "collision at fault, and arrived at the line's end), minimum footprint clearance."
              % (len(rows), args.seed), "",
              "| world | episodes | robot at fault | hit while stopped / retreating | success | "
              "min clearance, min [m] | median [m] |", "|---|---|---|---|---|---|---|"]

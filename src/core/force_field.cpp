@@ -100,6 +100,7 @@ void ForceField::reset() {
   mode_ = params_.enabled ? AvoidanceMode::kFree : AvoidanceMode::kDisabled;
   side_ = 0;
   pocket_ = false;
+  last_error_ = kInf;
   t_enter_ = 0.0;
   last_step_ = 0.0;
   xd_alpha_ = Vec2::Zero();
@@ -207,8 +208,12 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
   } else if (mode_ == AvoidanceMode::kAvoiding && !hold && t - t_enter_ >= p.min_hold - 1e-9) {
     mode_ = AvoidanceMode::kReturning;
   }
-  if (mode_ == AvoidanceMode::kReturning && (ref.now - pr).norm() < p.return_distance)
+  // Back on the trajectory: close to the reference, and no longer closing in on it (the error has
+  // stopped decreasing — "reached" as the metrics define it, so the counted error starts settled).
+  const double err = (ref.now - pr).norm();
+  if (mode_ == AvoidanceMode::kReturning && err < p.return_distance && err >= last_error_ - 1e-4)
     mode_ = AvoidanceMode::kFree;
+  last_error_ = err;
   out.mode = mode_;
   out.excluded = mode_ == AvoidanceMode::kAvoiding || mode_ == AvoidanceMode::kReturning;
   if (mode_ != AvoidanceMode::kAvoiding) return out;

@@ -270,8 +270,11 @@ TEST(ForceField, EndsWhenAvoidedThenReturns) {
   EXPECT_EQ(o.mode, AvoidanceMode::kReturning);
   EXPECT_TRUE(o.excluded);
   EXPECT_NEAR((o.reference.now - Vec2(0.4 * 0.6, 0.0)).norm(), 0.0, 1e-15);  // the original
-  // Back on the reference: free, and counted again.
+  // Back on the reference: still closing in (the error just fell) — returning; on it and no
+  // longer closing in — free, and counted again.
   o = d.step(5.0, p.set, Vec2(2.0, 0.0));
+  EXPECT_EQ(o.mode, AvoidanceMode::kReturning);
+  o = d.step(5.1, p.set, Vec2(2.04, 0.0));
   EXPECT_EQ(o.mode, AvoidanceMode::kFree);
   EXPECT_FALSE(o.excluded);
 }

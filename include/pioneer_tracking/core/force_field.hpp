@@ -53,8 +53,8 @@
 //    Once the escape has acted, the side is kept for the rest of that avoidance: inside a V the
 //    nearest return jumps from arm to arm, and a side following it chattered (±π/2 each step).
 //  * After the avoidance the robot is "returning" until its error to the original reference is
-//    below return_distance; the samples of avoiding and returning are the ones Remark 6 excludes
-//    from the tracking error.
+//    below return_distance and has stopped decreasing; the samples of avoiding and returning are
+//    the ones Remark 6 excludes from the tracking error.
 #pragma once
 
 #include "pioneer_tracking/core/controller.hpp"
@@ -148,8 +148,9 @@ class ForceField {
   Vec2 xd_alpha_ = Vec2::Zero();
   double t_enter_ = 0.0;
   int side_ = 0;
-  bool pocket_ = false;     ///< the escape acted in this avoidance: side_ is kept
-  double last_step_ = 0.0;  ///< the reference's last displacement per period while it moved
+  bool pocket_ = false;       ///< the escape acted in this avoidance: side_ is kept
+  double last_error_ = kInf;  ///< |x_ref − point| at the previous step
+  double last_step_ = 0.0;    ///< the reference's last displacement per period while it moved
 };
 
 /// Keeps the newest scan until the robot's pose at its stamp is known, then turns it into
