@@ -23,6 +23,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import pt_results  # noqa: E402  (read_run, load_obstacles, draw_obstacles)
+import readme_block  # noqa: E402
 
 # Table I of the paper: (c_f, rho, cover distance [m], collision)
 TABLE1 = [(0.99, 0.467, 8.630, False), (0.99, 0.167, 8.484, False), (0.85, 0.167, 8.078, False),
@@ -281,16 +282,7 @@ def main(argv=None):
             os.path.join(args.img, "avoid_table1.png"), "table1 (Fig. 9): the five (c_f, rho) pairs")
 
     if not args.no_readme:
-        readme = os.path.join(ROOT, "README.md")
-        with open(readme) as f:
-            text = f.read()
-        b, e = "<!-- avoidance:begin -->", "<!-- avoidance:end -->"
-        if b in text and e in text:
-            text = text[:text.index(b) + len(b)] + "\n" + table + text[text.index(e):]
-            with open(readme, "w") as f:
-                f.write(text)
-        else:
-            print("README.md has no %s ... %s block: not updated" % (b, e), file=sys.stderr)
+        readme_block.replace("avoidance", table)
     return 0
 
 

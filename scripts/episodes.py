@@ -34,6 +34,9 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import readme_block  # noqa: E402
+
 U_MAX = 0.6
 # Arrived: as the tracker judges it (TrackerParams finish_behind): stopped at the line's end or just
 # past it — the law overshoots a line's abrupt stop by 6-14 cm even with no obstacle at all.
@@ -201,14 +204,7 @@ def main(argv=None):
         f.write(table)
     print(table)
     if not args.no_readme:
-        readme = os.path.join(ROOT, "README.md")
-        with open(readme) as f:
-            text = f.read()
-        b, e = "<!-- episodes:begin -->", "<!-- episodes:end -->"
-        if b in text and e in text:
-            text = text[:text.index(b) + len(b)] + "\n" + table + text[text.index(e):]
-            with open(readme, "w") as f:
-                f.write(text)
+        readme_block.replace("episodes", table)
     return 0
 
 

@@ -23,6 +23,8 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import readme_block  # noqa: E402
 SCENARIOS = ["circle", "eight"]
 PRESETS = ["paper", "default"]
 PROFILES = ["ideal", "lab"]
@@ -115,16 +117,8 @@ def main():
         f.write(table)
     print(table)
     if not args.no_readme:
-        readme = os.path.join(ROOT, "README.md")
-        text = open(readme).read()
-        begin, end = "<!-- results:begin -->\n", "<!-- results:end -->"
-        if begin not in text or end not in text:
-            print("results_table: README.md has no results markers; table not inserted")
+        if not readme_block.replace("results", table):
             return 1
-        head, rest = text.split(begin, 1)
-        _, tail = rest.split(end, 1)
-        with open(readme, "w") as f:
-            f.write(head + begin + table + end + tail)
         print("README.md updated; raw runs: %s" % os.path.join(args.out, "runs.csv"))
     return 0
 

@@ -9,33 +9,16 @@
 #include "pioneer_tracking/core/force_field.hpp"
 #include "pioneer_tracking/core/laser.hpp"
 #include "pioneer_tracking/core/validators.hpp"
+#include "scan_fixtures.hpp"
 
 using namespace pioneer_tracking;
 
 namespace {
 
-// An exact LMS200 scan (181 beams, 1°) of `shapes` from a laser at `pose`, as a ScanInput.
+using test::lms200Scan;
+using test::obstaclesOf;
 ScanInput scanOf(const std::vector<Shape>& shapes, const Pose2& pose = {}) {
-  LaserParams lp;
-  LaserModel laser(lp);
-  std::vector<double> r;
-  laser.castExact(pose, shapes, r);
-  ScanInput s;
-  s.angle_min = lp.angle_min;
-  s.angle_max = lp.angle_max;
-  s.angle_increment = lp.angleIncrement();
-  s.range_min = lp.range_min;
-  s.range_max = lp.range_max;
-  s.ranges.assign(r.begin(), r.end());
-  return s;
-}
-
-ObstacleSet obstaclesOf(const ScanInput& s, const Pose2& pose = {}) {
-  std::vector<Vec2> pts;
-  EXPECT_EQ(checkScan(s, pts), Reject::kNone);
-  ObstacleSet out;
-  extractObstacles(pts, s.angle_increment, pose, ObstacleParams{}, out);
-  return out;
+  return lms200Scan(shapes, pose);
 }
 
 // Obstacle points given directly (odom frame), one cluster and one segment per call of add().

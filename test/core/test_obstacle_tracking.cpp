@@ -8,32 +8,16 @@
 #include "pioneer_tracking/core/laser.hpp"
 #include "pioneer_tracking/core/profile.hpp"
 #include "pioneer_tracking/core/validators.hpp"
+#include "scan_fixtures.hpp"
 
 using namespace pioneer_tracking;
 
 namespace {
 
-// A noisy LMS200 scan (181 beams, σ 5 mm) of `shapes` from a laser at `pose`, as obstacles.
+// A noisy LMS200 scan of `shapes` from a laser at `pose`, as obstacles.
 ObstacleSet scanObstacles(const std::vector<Shape>& shapes, const Pose2& pose, double stamp,
                           NoiseSource& noise) {
-  LaserParams lp;
-  LaserModel laser(lp);
-  std::vector<double> r;
-  laser.scan(pose, shapes, noise, r);
-  ScanInput s;
-  s.angle_min = lp.angle_min;
-  s.angle_max = lp.angle_max;
-  s.angle_increment = lp.angleIncrement();
-  s.range_min = lp.range_min;
-  s.range_max = lp.range_max;
-  s.ranges.assign(r.begin(), r.end());
-  std::vector<Vec2> pts;
-  EXPECT_EQ(checkScan(s, pts), Reject::kNone);
-  ObstacleSet out;
-  extractObstacles(pts, s.angle_increment, pose, ObstacleParams{}, out);
-  out.stamp = stamp;
-  out.seen.assign(out.points.size(), stamp);
-  return out;
+  return test::obstaclesOf(test::lms200Scan(shapes, pose, &noise), pose, stamp);
 }
 
 }  // namespace

@@ -42,24 +42,32 @@ struct CmdRecord {
   double u, omega;
 };
 
+// The scenario of this test (~scenario) with the ~profile and ~seed of the launch file.
+bool testScenario(Scenario& sc) {
+  ros::NodeHandle pnh("~");
+  std::string scenario, profile;
+  int seed = 0;
+  pnh.getParam("scenario", scenario);
+  pnh.getParam("profile", profile);
+  pnh.getParam("seed", seed);
+  if (scenario.empty()) return false;
+  ScenarioOverrides ov;
+  ov.profile = profile;
+  ov.has_seed = true;
+  ov.seed = static_cast<std::uint64_t>(seed);
+  sc = loadScenario(scenario, ov);
+  return true;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
 // The loop: ground truth recorded from base_pose_ground_truth, commands and odometry counted.
 
 TEST(TrackerLoop, ReproducesTheHeadlessRunner) {
-  ros::NodeHandle nh, pnh("~");
-  std::string scenario, profile;
-  int seed = 0;
-  pnh.getParam("scenario", scenario);
-  pnh.getParam("profile", profile);
-  pnh.getParam("seed", seed);
-  ASSERT_FALSE(scenario.empty());
-  ScenarioOverrides ov;
-  ov.profile = profile;
-  ov.has_seed = true;
-  ov.seed = static_cast<std::uint64_t>(seed);
-  const Scenario sc = loadScenario(scenario, ov);
+  ros::NodeHandle nh;
+  Scenario sc;
+  ASSERT_TRUE(testScenario(sc)) << "~scenario is not set";
   const double T = sc.trajectory->duration();
 
   std::map<long, Vec2> truth;  // controlled point by sample index
@@ -145,18 +153,9 @@ TEST(TrackerLoop, ReproducesTheHeadlessRunner) {
 // The force field in the ROS loop (lockstep, sim time): a static obstacle on the line, the V.
 
 TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
-  ros::NodeHandle nh, pnh("~");
-  std::string scenario, profile;
-  int seed = 0;
-  pnh.getParam("scenario", scenario);
-  pnh.getParam("profile", profile);
-  pnh.getParam("seed", seed);
-  ASSERT_FALSE(scenario.empty());
-  ScenarioOverrides ov;
-  ov.profile = profile;
-  ov.has_seed = true;
-  ov.seed = static_cast<std::uint64_t>(seed);
-  const Scenario sc = loadScenario(scenario, ov);
+  ros::NodeHandle nh;
+  Scenario sc;
+  ASSERT_TRUE(testScenario(sc)) << "~scenario is not set";
   ASSERT_GT(sc.duration, sc.trajectory->duration());
   const double a = sc.controller.model.a;
   std::map<long, Vec2> truth;
