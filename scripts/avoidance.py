@@ -30,11 +30,12 @@ TABLE1 = [(0.99, 0.467, 8.630, False), (0.99, 0.167, 8.484, False), (0.85, 0.167
           (0.85, 0.937, 8.243, False), (0.23, 0.167, 7.716, True)]
 AVOIDING = 2  # the CSV's avoidance code (run_output.hpp)
 # The moving-obstacle scenarios (issue 9) and the paper's figure of merit for each.
-MOVING = ["bigcircle", "corridor_010", "corridor_020", "corridor_030", "crossing_left",
+MOVING = ["bigcircle", "corridor_010", "corridor_020", "corridor_030", "office", "crossing_left",
           "crossing_right"]
 PAPER_MOVING = {"bigcircle": "no collision, small error", "corridor_010": "36 mm",
                 "corridor_020": "52 mm", "corridor_030": "87 mm",
-                "crossing_left": "passes behind", "crossing_right": "passes behind"}
+                "office": "no collision", "crossing_left": "passes behind",
+                "crossing_right": "passes behind"}
 
 
 def scenario_path(name):
@@ -264,6 +265,9 @@ def main(argv=None):
     picture("corridor", [("real", cols(("corridor_020", "ideal", 0)))], obstacles["corridor_020"],
             os.path.join(args.img, "avoid_corridor.png"),
             "corridor (Figs. 13-15, our map): u_ref 0.2 m/s")
+    picture("office", [("real", cols(("office", "ideal", 0)))], obstacles["office"],
+            os.path.join(args.img, "avoid_office.png"),
+            "office (Figs. 16-17, our office): u_max 0.4, u_ref 0.32 m/s, three people")
     picture("crossing", [("from the left", cols(("crossing_left", "ideal", 0))),
                          ("from the right", cols(("crossing_right", "ideal", 0)))],
             obstacles["crossing_left"] + obstacles["crossing_right"],
