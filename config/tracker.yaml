@@ -75,6 +75,8 @@ controller:
   allow_reverse: false
   # skip the dynamic compensation of eq. (7) (kinematic baseline). bool
   kinematic_only: false
+  # actuation latency to compensate: the law runs on the state predicted this far ahead (Smith predictor; 0: the paper's law). [s] range [0, 1]
+  latency: 0
   model:
     # distance of the controlled point ahead of the wheel-axle centre. [m] range (0, 1]
     a: 0.2

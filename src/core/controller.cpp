@@ -47,6 +47,9 @@ const ParamTable<ControllerParams>& ControllerParams::params() {
                   "allow negative linear commands (the LMS200 sees only forward)"),
         makeParam("kinematic_only", &P::kinematic_only, Range{}, "",
                   "skip the dynamic compensation of eq. (7) (kinematic baseline)"),
+        makeParam("latency", &P::latency, Range::closed(0.0, 1.0), "s",
+                  "actuation latency to compensate: the law runs on the state predicted this far "
+                  "ahead (Smith predictor; 0: the paper's law)"),
     };
     for (auto& s : nestParams(ModelParams::params(), "model/", &P::model)) t.push_back(s);
     return t;
@@ -69,6 +72,32 @@ ParamErrors LinearAlgebraController::setParams(const ControllerParams& params) {
 void LinearAlgebraController::reset() {
   has_psi_ez_ = false;
   psi_ez_ = 0.0;
+  sent_.clear();
+}
+
+State LinearAlgebraController::predict(const State& x) const {
+  const double To = params_.period, L = params_.latency;
+  if (!(L > 0.0)) return x;
+  // L = n To + f: the command sent n+1 samples ago acts for the first f, then those sent n … 1
+  // samples ago for To each (commands before the first step: zero, the robot at rest).
+  const int n = static_cast<int>(std::floor(L / To + 1e-9));
+  const double f = L - n * To;
+  auto sentAgo = [&](int j) {  // the command sent j samples ago (j ≥ 1)
+    const int i = static_cast<int>(sent_.size()) - j;
+    return i >= 0 ? sent_[static_cast<std::size_t>(i)] : Command{};
+  };
+  const DynamicModel model(params_.model);
+  State s = x;
+  constexpr int kSub = 10;  // the plant's default RK4 sub-steps per period
+  if (f > 1e-12)
+    s = model.rk4Step(s, sentAgo(n + 1), f,
+                      std::max(1, static_cast<int>(std::ceil(kSub * f / To - 1e-9))));
+  for (int j = n; j >= 1; --j) s = model.rk4Step(s, sentAgo(j), To, kSub);
+  return s;
+}
+
+void LinearAlgebraController::sent(const Command& c) {
+  if (!sent_.empty() && c.isFinite()) sent_.back() = c;
 }
 
 namespace {
@@ -85,9 +114,22 @@ double clampTo(double v, double lo, double hi, bool& saturated) {
 }
 }  // namespace
 
-ControllerOutput LinearAlgebraController::step(const State& x, const ReferencePair& ref) {
+ControllerOutput LinearAlgebraController::step(const State& measured, const ReferencePair& ref) {
   ControllerOutput out;
-  if (!x.isFinite() || !ref.now.allFinite() || !ref.next.allFinite()) return out;
+  if (!measured.isFinite() || !ref.now.allFinite() || !ref.next.allFinite()) return out;
+  out = law(predict(measured), ref);
+  out.predicted = predict(measured);
+  // The predictor's memory: what this step sends (zero when the law could not run).
+  sent_.push_back(out.command);
+  const std::size_t keep =
+      static_cast<std::size_t>(std::ceil(params_.latency / params_.period + 1e-9)) + 1;
+  while (sent_.size() > keep) sent_.pop_front();
+  return out;
+}
+
+ControllerOutput LinearAlgebraController::law(const State& x, const ReferencePair& ref) {
+  ControllerOutput out;
+  if (!x.isFinite()) return out;
 
   const ControllerParams& p = params_;
   const double To = p.period;
@@ -138,7 +180,8 @@ ControllerOutput LinearAlgebraController::step(const State& x, const ReferencePa
 }
 
 ControllerOutput LinearAlgebraController::step(const State& x, const Trajectory& traj, double t) {
-  return step(x, ReferencePair{traj.position(t), traj.position(t + params_.period)});
+  const double tl = t + params_.latency;
+  return step(x, ReferencePair{traj.position(tl), traj.position(tl + params_.period)});
 }
 
 }  // namespace pioneer_tracking

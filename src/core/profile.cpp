@@ -17,12 +17,26 @@ ProfileParams ProfileParams::lab() {
   return p;
 }
 
-std::vector<std::string> ProfileParams::names() { return {"ideal", "lab"}; }
+ProfileParams ProfileParams::labJitter() {
+  ProfileParams p = lab();
+  p.latency_jitter = 0.02;
+  return p;
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  return out;
+}
+
+std::vector<std::string> ProfileParams::names() { return {"ideal", "lab", "lab_jitter"}; }
 
 ProfileParams ProfileParams::named(const std::string& name) {
   if (name == "ideal") return ideal();
   if (name == "lab") return lab();
-  throw InvalidParameter({{"profile", "'" + name + "'", "one of ideal, lab", "unknown profile"}});
+  if (name == "lab_jitter") return labJitter();
+  throw InvalidParameter(
+      {{"profile", "'" + name + "'", "one of ideal, lab, lab_jitter", "unknown profile"}});
 }
 
 const ParamTable<ProfileParams>& ProfileParams::params() {
@@ -38,6 +52,8 @@ const ParamTable<ProfileParams>& ProfileParams::params() {
                 "rad/s", "standard deviation of the measured angular velocity"),
       makeParam("latency_samples", &P::latency_samples, Range::closed(0, 50), "samples",
                 "actuation latency: a command computed at k acts from k + latency_samples"),
+      makeParam("latency_jitter", &P::latency_jitter, Range::closed(0.0, 1.0), "s",
+                "each command's latency varies uniformly by +- this (in order)"),
   };
   return table;
 }
@@ -46,7 +62,7 @@ ParamErrors ProfileParams::validate() const { return validateTable(*this, params
 
 bool ProfileParams::isIdeal() const {
   return position_noise == 0.0 && heading_noise == 0.0 && velocity_noise == 0.0 &&
-         angular_velocity_noise == 0.0 && latency_samples == 0;
+         angular_velocity_noise == 0.0 && latency_samples == 0 && latency_jitter == 0.0;
 }
 
 NoiseSource::NoiseSource(std::uint64_t seed) : gen_(seed) {}

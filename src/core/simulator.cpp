@@ -31,7 +31,8 @@ Simulator::Simulator(World world, const SimulatorParams& params, const ProfilePa
       profile_(profile),
       seed_(seed),
       odom_noise_(seed),
-      laser_noise_(deriveSeed(seed, 1)) {
+      laser_noise_(deriveSeed(seed, 1)),
+      latency_noise_(deriveSeed(seed, 2)) {
   throwIfInvalid(params_.validate());
   throwIfInvalid(profile_.validate());
   initial_world_ = world_;
@@ -61,7 +62,12 @@ int Simulator::findRobot(const std::string& name) const {
 bool Simulator::command(std::size_t i, const Command& c) {
   Entry& e = robots_.at(i);
   if (!c.isFinite()) return e.robot->command(c, time_);  // counted and ignored by the robot
-  e.queue.emplace_back(time_ + profile_.latency_samples * params_.period, c);
+  double due = time_ + profile_.latency_samples * params_.period;
+  if (profile_.latency_jitter > 0.0) {
+    due = std::max(time_, due + profile_.latency_jitter * latency_noise_.uniform());
+    if (!e.queue.empty()) due = std::max(due, e.queue.back().first);  // in order
+  }
+  e.queue.emplace_back(due, c);
   return true;
 }
 
@@ -88,10 +94,23 @@ void Simulator::step() {
       e.queue.pop_front();
     }
   }
-  // Every robot moves against the world and the others as they were at the step's start.
+  // Every robot moves against the world and the others as they were at the step's start; a
+  // command due inside the period (a jittering latency) switches the set-point there.
   for (size_t i = 0; i < robots_.size(); ++i) {
     shapesFor(i, scratch_shapes_, &scratch_names_);
-    robots_[i].robot->step(time_, params_.period, scratch_shapes_, scratch_names_, collisions_);
+    Entry& e = robots_[i];
+    double t = time_;
+    const double t_end = time_ + params_.period;
+    while (!e.queue.empty() && e.queue.front().first < t_end - eps) {
+      const double at = e.queue.front().first;
+      if (at > t + eps) {
+        e.robot->step(t, at - t, scratch_shapes_, scratch_names_, collisions_);
+        t = at;
+      }
+      e.robot->command(e.queue.front().second, at);
+      e.queue.pop_front();
+    }
+    e.robot->step(t, t_end - t, scratch_shapes_, scratch_names_, collisions_);
   }
   time_ += params_.period;
 }
@@ -138,6 +157,7 @@ void Simulator::reset() {
   collisions_.clear();
   odom_noise_ = NoiseSource(seed_);
   laser_noise_ = NoiseSource(deriveSeed(seed_, 1));
+  latency_noise_ = NoiseSource(deriveSeed(seed_, 2));
   for (auto& e : robots_) {
     e.queue.clear();
     e.robot->resetState(e.initial);

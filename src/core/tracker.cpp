@@ -208,7 +208,11 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
     return s;
   }
   mode_ = TrackerMode::kTracking;
-  const ReferencePair ref{s.reference, trajectory_->position(t + period) + anchor_};
+  // With latency compensation the law runs on the state predicted `latency` ahead, so it is given
+  // the reference of that instant (controller.hpp).
+  const double tl = t + controller_.params().latency;
+  const ReferencePair ref{trajectory_->position(tl) + anchor_,
+                          trajectory_->position(tl + period) + anchor_};
   const Vec2 look = trajectory_->position(std::min(t + field_.params().t_look, t_end)) + anchor_;
   s.avoidance =
       field_.step(t, x, ref, look, obstacles_.current(), controller_.params().u_max, period);
@@ -224,6 +228,7 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   }
   s.mode = mode_;
   last_cmd_ = s.command = limited(c);
+  controller_.sent(s.command);  // the predictor must know what the robot was told
   return s;
 }
 

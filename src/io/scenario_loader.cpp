@@ -124,7 +124,7 @@ std::vector<ScenarioKey> buildKeys() {
                "initial state of the controlled point (eq. 1), as the paper gives x0"});
 
   k.push_back({"profile", "map", "{name: ideal}", "", "", "realism: noise and latency"});
-  k.push_back({"profile.name", "string", "ideal", "ideal, lab", "",
+  k.push_back({"profile.name", "string", "ideal", joinNames(ProfileParams::names()), "",
                "the base profile; the keys below override its values (--profile replaces all)"});
   addTableKeys(k, "profile", ProfileParams::params(), ProfileParams::ideal(), nullptr,
                " (lab: see README)");

@@ -161,8 +161,9 @@ class SimulatorNode {
       r.addError("parameter '" + r.resolved("duration") +
                  "' must be >= 0 (or -1: the scenario's duration)");
     }
-    if (profile != "" && profile != "ideal" && profile != "lab") {
-      r.addError("parameter '" + r.resolved("profile") + "' must be ideal or lab");
+    const auto profiles = ProfileParams::names();
+    if (profile != "" && std::find(profiles.begin(), profiles.end(), profile) == profiles.end()) {
+      r.addError("parameter '" + r.resolved("profile") + "' must be one of " + joinNames(profiles));
     }
     if (plant != "" && plant != "nominal" && plant != "laser" && plant != "loaded") {
       r.addError("parameter '" + r.resolved("plant") + "' must be nominal, laser or loaded");

@@ -1,6 +1,7 @@
 // pioneer_tracking_run: run a scenario headless, at full speed, without ROS.
 //
-//   pioneer_tracking_run SCENARIO.yaml [--profile ideal|lab] [--plant nominal|laser|loaded]
+//   pioneer_tracking_run SCENARIO.yaml [--profile ideal|lab|lab_jitter] [--plant
+//   nominal|laser|loaded]
 //                        [--preset paper|default] [--seed N] [--set KEY=VALUE]...
 //                        [--out DIR] [--quiet]
 // --set merges a value into the scenario before it is checked (e.g. --set controller.k_x=0.8).
@@ -11,6 +12,7 @@
 // arguments or a malformed scenario (one line on stderr: FILE:LINE: KEY: PROBLEM), 1 when the
 // output cannot be written.
 #include <sys/stat.h>
+#include <algorithm>
 
 #include <cerrno>
 #include <cstdlib>
@@ -29,7 +31,7 @@ using namespace pioneer_tracking;
 namespace {
 
 const char* kUsage =
-    "usage: pioneer_tracking_run SCENARIO.yaml [--profile ideal|lab] "
+    "usage: pioneer_tracking_run SCENARIO.yaml [--profile ideal|lab|lab_jitter] "
     "[--plant nominal|laser|loaded] [--preset paper|default] [--seed N] [--set KEY=VALUE]... "
     "[--out DIR] [--quiet]\n"
     "       pioneer_tracking_run --format\n";
@@ -76,8 +78,9 @@ int main(int argc, char** argv) {
       if (!v) return bad(arg + " needs a value");
       const std::string s = v;
       if (arg == "--profile") {
-        if (s != "ideal" && s != "lab")
-          return bad("--profile must be ideal or lab, not '" + s + "'");
+        const auto names = ProfileParams::names();
+        if (std::find(names.begin(), names.end(), s) == names.end())
+          return bad("--profile must be one of " + joinNames(names) + ", not '" + s + "'");
         ov.profile = s;
       } else if (arg == "--plant") {
         if (s != "nominal" && s != "laser" && s != "loaded") {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <deque>
 #include <random>
 
 #include "pioneer_tracking/core/angles.hpp"
@@ -299,4 +300,78 @@ TEST(LinearAlgebraController, DynamicBeatsKinematicOnLoadedEight) {
   EXPECT_LT(sd, 0.5 * sk);  // clearly, not marginally, better
   RecordProperty("dynamic_max_error_after_10s_mm", std::to_string(sd * 1000.0));
   RecordProperty("kinematic_max_error_after_10s_mm", std::to_string(sk * 1000.0));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Latency compensation (beyond the paper): the Smith predictor of LinearAlgebraController.
+
+namespace {
+// The paper's circle under the controller's own model as the plant, with `plant_latency` whole
+// samples of actuation latency; returns the max error after 20 s.
+double circleWithLatency(int plant_latency, double compensate, State* predicted_vs_true = nullptr) {
+  ControllerParams cp = ControllerParams::paperPreset();
+  cp.latency = compensate;
+  LinearAlgebraController c(cp);
+  const DynamicModel plant(cp.model);
+  CircleSpec cs;
+  cs.duration = 60.0;
+  const TrajectoryPtr traj = makeCircle(cs);
+  State x{0.1, -0.05, 0.3, 0.0, 0.0};
+  std::deque<Command> queue(static_cast<std::size_t>(plant_latency), Command{});
+  double worst = 0.0, worst_prediction = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    const double t = 0.1 * k;
+    if (t > 20.0) worst = std::max(worst, (traj->position(t) - x.position()).norm());
+    const ControllerOutput o = c.step(x, *traj, t);
+    queue.push_back(o.command);
+    // The true state `plant_latency` samples ahead, under the commands already in the queue.
+    State ahead = x;
+    for (const Command& q : queue) {
+      if (&q == &queue.back()) break;
+      ahead = plant.rk4Step(ahead, q, 0.1, 10);
+    }
+    if (plant_latency > 0 && std::abs(compensate - 0.1 * plant_latency) < 1e-12) {
+      worst_prediction =
+          std::max(worst_prediction, (o.predicted.position() - ahead.position()).norm());
+    }
+    x = plant.rk4Step(x, queue.front(), 0.1, 10);
+    queue.pop_front();
+  }
+  if (predicted_vs_true) predicted_vs_true->x = worst_prediction;
+  return worst;
+}
+}  // namespace
+
+TEST(LatencyCompensation, PredictorReproducesThePlantExactly) {
+  for (int n = 1; n <= 3; ++n) {
+    State err;
+    circleWithLatency(n, 0.1 * n, &err);
+    EXPECT_LT(err.x, 1e-12) << n << " samples";
+  }
+}
+
+TEST(LatencyCompensation, RestoresTheTrackingOfNoLatency) {
+  const double none = circleWithLatency(0, 0.0);
+  for (int n = 2; n <= 3; ++n) {
+    const double uncompensated = circleWithLatency(n, 0.0);
+    const double compensated = circleWithLatency(n, 0.1 * n);
+    EXPECT_GT(uncompensated, none + 0.001) << n;  // the latency hurts …
+    EXPECT_NEAR(compensated, none, 1e-6) << n;    // … and the predictor undoes it exactly
+  }
+  // Off by default: the paper's law.
+  EXPECT_EQ(ControllerParams::paperPreset().latency, 0.0);
+  EXPECT_EQ(ControllerParams::defaults().latency, 0.0);
+}
+
+TEST(LatencyCompensation, SentCommandReplacesTheLast) {
+  ControllerParams cp = ControllerParams::paperPreset();
+  cp.latency = 0.1;
+  LinearAlgebraController c(cp);
+  const State x{0.0, 0.0, 0.0, 0.0, 0.0};
+  c.step(x, ReferencePair{Vec2(0.05, 0.0), Vec2(0.1, 0.0)});
+  // The caller stopped the robot instead: the prediction must be the model under zero.
+  c.sent(Command{});
+  const State p = c.predict(x);
+  EXPECT_NEAR(p.x, 0.0, 1e-12);
+  EXPECT_NEAR(p.u, 0.0, 1e-12);
 }

@@ -33,6 +33,8 @@
 //    `valid == false`, and leaves the controller's memory (ψez) untouched.
 #pragma once
 
+#include <deque>
+
 #include "pioneer_tracking/core/dynamic_model.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
 #include "pioneer_tracking/core/trajectory.hpp"
@@ -53,6 +55,7 @@ struct ControllerParams {
   double omega_max = 60.0 * M_PI / 180.0;  ///< [rad/s] limit on |ω| (A2); the paper: 60 °/s
   bool allow_reverse = false;              ///< allow uc < 0 (the LMS200 sees only forward)
   bool kinematic_only = false;             ///< skip eq. (7): send (ud, ωd) directly (a baseline)
+  double latency = 0.0;  ///< [s] actuation latency to compensate (Smith predictor); 0: none
 
   /// The "paper" preset: k_x = k_y = 0.9, k_ψ = 0, k_u = k_ω = 1, u_max 0.6 m/s, ω_max 60 °/s,
   /// and |u| ≤ u_max as (A2) prints it (reversing allowed).
@@ -84,6 +87,7 @@ struct ControllerOutput {
   Command raw;                   ///< (uc, ωc) from eq. (7) (or ud, ωd) before the final clamp
   bool saturated_u = false;      ///< a limit acted on the linear channel
   bool saturated_omega = false;  ///< a limit acted on the angular channel
+  State predicted;               ///< the state the law was run on (x_k, or x̂(t + latency))
 };
 
 class LinearAlgebraController {
@@ -101,19 +105,33 @@ class LinearAlgebraController {
   void reset();
 
   /// One control step at sample k for measured state `x` (controlled point) and references.
-  /// Never throws.
+  /// With `latency` L > 0 (beyond the paper: the law assumes its command acts at once) the law is
+  /// run on the state predicted L ahead — the controller's own model (eq. 1, RK4) driven by the
+  /// commands already sent that will act during [t, t + L] — and `ref` must then be the reference
+  /// at t + L and t + L + To (the Trajectory overload shifts it). Never throws.
   ControllerOutput step(const State& x, const ReferencePair& ref);
 
-  /// Same, with x_ref(k) = traj(t) and x_ref(k+1) = traj(t + To).
+  /// Same, with x_ref(k) = traj(t + L) and x_ref(k+1) = traj(t + L + To) (L = latency, 0 by
+  /// default: the paper's law).
   ControllerOutput step(const State& x, const Trajectory& traj, double t);
+
+  /// The state `latency` seconds ahead of `x` under the commands sent before (the Smith predictor
+  /// of step()); `x` itself when latency is 0.
+  State predict(const State& x) const;
+
+  /// The command actually sent for the last step, when the caller changed it after step() (a cap,
+  /// a stop): the predictor must know what the robot will do. Never throws.
+  void sent(const Command& c);
 
   /// The limits of the linear channel: [0 or −u_max, u_max] [m/s].
   double uMin() const { return params_.allow_reverse ? -params_.u_max : 0.0; }
 
  private:
+  ControllerOutput law(const State& x, const ReferencePair& ref);  ///< eqs. (7), (13)–(15)
   ControllerParams params_;
   bool has_psi_ez_ = false;
-  double psi_ez_ = 0.0;  ///< ψez(k), stored from the previous step
+  double psi_ez_ = 0.0;       ///< ψez(k), stored from the previous step
+  std::deque<Command> sent_;  ///< the last commands sent, newest last (the predictor's input)
 };
 
 }  // namespace pioneer_tracking

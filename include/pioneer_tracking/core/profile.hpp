@@ -26,6 +26,8 @@ struct ProfileParams {
   double velocity_noise = 0.0;          ///< [m/s] σ of the measured u
   double angular_velocity_noise = 0.0;  ///< [rad/s] σ of the measured ω
   int latency_samples = 0;              ///< whole samples between a command and its action
+  double latency_jitter = 0.0;          ///< [s] each command's latency varies uniformly by ± this
+                                        ///< (in order: a command never overtakes the one before)
 
   /// The θ set the plant uses when the scenario does not name one ("nominal" for ideal, i.e. the
   /// controller's default model; "laser" for lab). Not a numeric parameter, so not in params().
@@ -33,7 +35,9 @@ struct ProfileParams {
 
   static ProfileParams ideal();
   static ProfileParams lab();
-  /// "ideal" or "lab"; throws InvalidParameter otherwise.
+  /// lab with the latency jittering between 80 and 120 ms (±20 ms round lab's 100 ms).
+  static ProfileParams labJitter();
+  /// "ideal", "lab" or "lab_jitter"; throws InvalidParameter otherwise.
   static ProfileParams named(const std::string& name);
   static std::vector<std::string> names();
 
@@ -42,6 +46,9 @@ struct ProfileParams {
   /// True when the profile adds no noise and no latency.
   bool isIdeal() const;
 };
+
+/// "a, b, c" (for messages and documentation).
+std::string joinNames(const std::vector<std::string>& names);
 
 /// Deterministic Gaussian noise: the same seed gives the same sequence on every run of the same
 /// build. The generator (std::mt19937_64) is fully specified by the C++ standard; the Gaussian
@@ -54,12 +61,13 @@ class NoiseSource {
   double normal();
   /// A normal sample with standard deviation `sigma` (0 gives exactly 0 and draws nothing).
   double normal(double sigma) { return sigma > 0.0 ? sigma * normal() : 0.0; }
+  /// A uniform sample in (-1, 1).
+  double uniform();
 
  private:
   std::mt19937_64 gen_;
   bool have_spare_ = false;
   double spare_ = 0.0;
-  double uniform();  ///< in (-1, 1)
 };
 
 }  // namespace pioneer_tracking

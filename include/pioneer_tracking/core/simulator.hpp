@@ -105,6 +105,8 @@ class Simulator {
   std::uint64_t seed_;
   NoiseSource odom_noise_;
   NoiseSource laser_noise_;
+  NoiseSource
+      latency_noise_;  ///< the latency jitter (a third stream: adding it changes nothing else)
   double time_ = 0.0;
   std::vector<Entry> robots_;
   std::vector<Collision> collisions_;

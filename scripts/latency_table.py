@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""Latency compensation (issue 12, part 1): the paper preset with and without the Smith
+predictor, on the circle and the eight, 20 seeds, under `lab_jitter` (the true latency jitters
+between 80 and 120 ms; the controller assumes 100 ms) with the laser and the loaded plant — and,
+to show where the predictor matters, with 3 samples (300 +- 20 ms) of latency.
+
+Usage: latency_table.py [--runner PATH] [--seeds N] [--out DIR] [--no-readme]
+Writes DIR/latency.csv, DIR/latency.md and the README block between `<!-- latency:begin -->` and
+`<!-- latency:end -->`. Online identification of theta (the issue's other half) is not built yet:
+its columns are not in the table.
+"""
+import argparse
+import concurrent.futures as cf
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import readme_block  # noqa: E402
+
+CASES = [  # (label, extra runner args, latency the controller compensates [s])
+    ("lab_jitter (100 +- 20 ms)", (), 0.1),
+    ("3 samples (300 +- 20 ms)", ("--set", "profile.latency_samples=3"), 0.3),
+]
+
+
+def run(runner, scenario, plant, extra, comp, seed, out):
+    # The profile through --set (a --profile would replace the whole section, extra keys too).
+    cmd = [runner, os.path.join(ROOT, "config", "scenarios", scenario + ".yaml"), "--set",
+           "profile.name=lab_jitter", "--plant", plant, "--preset", "paper", "--seed", str(seed), "--set",
+           "controller.latency=%g" % comp, "--set", "robot.laser.enabled=false", "--out", out,
+           "--quiet"] + list(extra)
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True)
+    if p.returncode != 0:
+        raise RuntimeError(" ".join(cmd) + ": " + p.stderr.strip())
+    with open(os.path.join(out, "summary.json")) as f:
+        return json.load(f)
+
+
+def pct(v, q):
+    v = sorted(v)
+    return v[min(len(v) - 1, max(0, int(math.ceil(q * len(v))) - 1))]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--runner", default=os.path.join(
+        os.environ.get("PT_WS", os.path.join(ROOT, ".ws")), "devel", "lib", "pioneer_tracking",
+        "pioneer_tracking_run"))
+    ap.add_argument("--seeds", type=int, default=20)
+    ap.add_argument("--out", default=os.path.join(ROOT, "results", "latency"))
+    ap.add_argument("--no-readme", action="store_true")
+    args = ap.parse_args(argv)
+    os.makedirs(args.out, exist_ok=True)
+    jobs = []
+    for label, extra, lat in CASES:
+        for scenario in ("circle", "eight"):
+            for plant in ("laser", "loaded"):
+                for comp in (0.0, lat):
+                    for seed in range(1, args.seeds + 1):
+                        jobs.append((label, extra, scenario, plant, comp, seed))
+    results = {}
+    with cf.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
+        futs = {}
+        for j in jobs:
+            label, extra, scenario, plant, comp, seed = j
+            out = os.path.join(args.out, "%s-%s-%s-%g-%d" % (
+                "3s" if extra else "jit", scenario, plant, comp, seed))
+            futs[pool.submit(run, args.runner, scenario, plant, extra, comp, seed, out)] = j
+        for n, fut in enumerate(cf.as_completed(futs), 1):
+            results[futs[fut]] = fut.result()
+            if n % 40 == 0 or n == len(jobs):
+                print("%d/%d runs" % (n, len(jobs)), file=sys.stderr, flush=True)
+    rows = [["latency", "scenario", "plant", "compensation", "max median [mm]", "max p95 [mm]",
+             "reached"]]
+    for label, extra, lat in CASES:
+        for scenario in ("circle", "eight"):
+            for plant in ("laser", "loaded"):
+                for comp in (0.0, lat):
+                    s = [results[(label, extra, scenario, plant, comp, k)]
+                         for k in range(1, args.seeds + 1)]
+                    errs = [1000.0 * x["max_error_m"] for x in s if x["reached"]]
+                    rows.append([label, scenario, plant,
+                                 "predictor %g s" % comp if comp > 0 else "none (paper)",
+                                 "%.1f" % pct(errs, 0.5) if errs else "—",
+                                 "%.1f" % pct(errs, 0.95) if errs else "—",
+                                 "%d/%d" % (len(errs), len(s))])
+    with open(os.path.join(args.out, "latency.csv"), "w", newline="") as f:
+        csv.writer(f).writerows(rows)
+    md = ["Paper preset, max error after reaching the path, %d seeds (`python3 "
+          "scripts/latency_table.py`). Aim of issue 12 (lab + loaded, with online theta too): "
+          "p95 <= 10 mm circle, <= 15 mm eight." % args.seeds, "",
+          "| " + " | ".join(rows[0]) + " |", "|" + "---|" * len(rows[0])]
+    md += ["| " + " | ".join(r) + " |" for r in rows[1:]]
+    table = "\n".join(md) + "\n"
+    with open(os.path.join(args.out, "latency.md"), "w") as f:
+        f.write(table)
+    print(table)
+    if not args.no_readme:
+        readme_block.replace("latency", table)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
