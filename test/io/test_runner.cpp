@@ -101,7 +101,8 @@ TEST(Runner, MalformedScenarioExitsTwoWithOneLine) {
   EXPECT_EQ(err, dir + "/bad.yaml:2: controller.k_x: 1.5 is out of range: allowed (0, 1)\n");
   EXPECT_EQ(runBinary(dir + "/missing.yaml", dir + "/miss.err"), 2);
   EXPECT_EQ(runBinary(scenarioPath("circle") + " --profile field", dir + "/arg.err"), 2);
-  EXPECT_NE(readFile(dir + "/arg.err").find("--profile must be ideal or lab"), std::string::npos);
+  EXPECT_NE(readFile(dir + "/arg.err").find("--profile must be one of ideal, lab, lab_jitter"),
+            std::string::npos);
   EXPECT_EQ(runBinary(scenarioPath("circle") + " --seed -3", dir + "/seed.err"), 2);
 }
 

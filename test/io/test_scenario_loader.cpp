@@ -393,7 +393,7 @@ TEST(ScenarioLoader, RejectsUnknownChoicesAndMissingKeys) {
   EXPECT_EQ(error("trajectory: {type: spiral}"),
             "s.yaml:1: trajectory.type: 'spiral' is not one of circle, eight, line, polyline, csv");
   EXPECT_EQ(error(std::string(kMinimal) + "profile: {name: field}"),
-            "s.yaml:2: profile.name: 'field' is not one of ideal, lab");
+            "s.yaml:2: profile.name: 'field' is not one of ideal, lab, lab_jitter");
   EXPECT_EQ(error(std::string(kMinimal) + "controller: {preset: fast}"),
             "s.yaml:2: controller.preset: 'fast' is not one of paper, default");
   EXPECT_EQ(error(std::string(kMinimal) + "robot: {theta: heavy}"),
