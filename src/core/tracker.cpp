@@ -163,6 +163,7 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   const Vec2 cp = controlledPointFromAxle(Vec2(in.x, in.y), yaw, a);
   const State x{cp.x(), cp.y(), yaw, in.u, in.omega};
   s.point = cp;
+  s.has_point = true;
   obstacles_.addPose(in.stamp, Pose2{in.x, in.y, yaw}, in.u, in.omega);
   obstacles_.update();
 

@@ -35,7 +35,9 @@ void circle(visualization_msgs::Marker& m, const Vec2& c, double r) {
 
 void TrackerMarkers::add(const TrackerStep& s) {
   if (s.mode != TrackerMode::kTracking && s.mode != TrackerMode::kStopping) return;
-  if (s.rejected != Reject::kNone) return;  // no measured point
+  // Only steps that measured the robot: a watchdog timer step carries no point (it used to add
+  // the origin to the travelled path: straight strokes to (0, 0) in RViz).
+  if (s.rejected != Reject::kNone || !s.has_point) return;
   if (!s.point.allFinite()) return;
   const bool avoiding = s.avoidance.mode == AvoidanceMode::kAvoiding;
   if (avoiding && !was_avoiding_) modified_.clear();

@@ -186,6 +186,9 @@ TEST(TrackerCore, StaleOdometryDeceleratesToZero) {
     last = s.command.u;
   }
   EXPECT_EQ(last, 0.0);  // zero within 0.5 s of the last odometry
+  // A timer step measured nothing: no point for the travelled path (it once drew strokes to 0, 0).
+  EXPECT_FALSE(tr.onTimer(0.9).has_point);
+  EXPECT_TRUE(tr.onOdometry(odom(1.0, 0, 0, 0)).has_point);
   EXPECT_EQ(tr.mode(), TrackerMode::kStopping);
 }
 

@@ -68,6 +68,7 @@ struct TrackerStep {
   double t_trajectory = 0.0;        ///< [s] stamp − start
   Vec2 reference = Vec2::Zero();    ///< x_ref(t)
   Vec2 point = Vec2::Zero();        ///< the controlled point (measured)
+  bool has_point = false;           ///< `point` is a measurement (not a watchdog timer step)
   double error = 0.0;               ///< |x_ref − point| [m]
   ForceFieldOutput avoidance;       ///< the force field's decision (when tracking)
   ControllerOutput output;          ///< the law's intermediates (when tracking)
