@@ -75,6 +75,8 @@ controller:
   allow_reverse: false
   # skip the dynamic compensation of eq. (7) (kinematic baseline). bool
   kinematic_only: false
+  # identify theta online (instrumental-variable RLS); the law uses the estimate while it is trusted, the configured theta otherwise. bool
+  adaptive: false
   # actuation latency to compensate: the law runs on the state predicted this far ahead (Smith predictor; 0: the paper's law). [s] range [0, 1]
   latency: 0
   model:

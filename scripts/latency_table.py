@@ -1,13 +1,12 @@
 #!/usr/bin/env python3
-"""Latency compensation (issue 12, part 1): the paper preset with and without the Smith
-predictor, on the circle and the eight, 20 seeds, under `lab_jitter` (the true latency jitters
+"""Latency compensation and online θ (issue 12): the paper preset as printed, + the Smith
+predictor, + online identification of θ, and both, on the circle and the eight, 20 seeds, under `lab_jitter` (the true latency jitters
 between 80 and 120 ms; the controller assumes 100 ms) with the laser and the loaded plant — and,
 to show where the predictor matters, with 3 samples (300 +- 20 ms) of latency.
 
 Usage: latency_table.py [--runner PATH] [--seeds N] [--out DIR] [--no-readme]
 Writes DIR/latency.csv, DIR/latency.md and the README block between `<!-- latency:begin -->` and
-`<!-- latency:end -->`. Online identification of theta (the issue's other half) is not built yet:
-its columns are not in the table.
+`<!-- latency:end -->`. (The run whose load changes at t = 30 s is not in it yet.)
 """
 import argparse
 import concurrent.futures as cf
@@ -28,11 +27,16 @@ CASES = [  # (label, extra runner args, latency the controller compensates [s])
 ]
 
 
-def run(runner, scenario, plant, extra, comp, seed, out):
+MODES = [("paper", False, False), ("+ latency", True, False), ("+ online theta", False, True),
+         ("both", True, True)]
+
+
+def run(runner, scenario, plant, extra, comp, adaptive, seed, out):
     # The profile through --set (a --profile would replace the whole section, extra keys too).
     cmd = [runner, os.path.join(ROOT, "config", "scenarios", scenario + ".yaml"), "--set",
            "profile.name=lab_jitter", "--plant", plant, "--preset", "paper", "--seed", str(seed), "--set",
-           "controller.latency=%g" % comp, "--set", "robot.laser.enabled=false", "--out", out,
+           "controller.latency=%g" % comp, "--set", "controller.adaptive=%s" % str(adaptive).lower(),
+           "--set", "robot.laser.enabled=false", "--out", out,
            "--quiet"] + list(extra)
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                        universal_newlines=True)
@@ -61,35 +65,37 @@ def main(argv=None):
     for label, extra, lat in CASES:
         for scenario in ("circle", "eight"):
             for plant in ("laser", "loaded"):
-                for comp in (0.0, lat):
+                for mode, use_lat, adaptive in MODES:
                     for seed in range(1, args.seeds + 1):
-                        jobs.append((label, extra, scenario, plant, comp, seed))
+                        jobs.append((label, extra, scenario, plant, mode, lat if use_lat else 0.0,
+                                     adaptive, seed))
     results = {}
     with cf.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
         futs = {}
         for j in jobs:
-            label, extra, scenario, plant, comp, seed = j
-            out = os.path.join(args.out, "%s-%s-%s-%g-%d" % (
-                "3s" if extra else "jit", scenario, plant, comp, seed))
-            futs[pool.submit(run, args.runner, scenario, plant, extra, comp, seed, out)] = j
+            label, extra, scenario, plant, mode, comp, adaptive, seed = j
+            out = os.path.join(args.out, "%s-%s-%s-%g-%d-%d" % (
+                "3s" if extra else "jit", scenario, plant, comp, int(adaptive), seed))
+            futs[pool.submit(run, args.runner, scenario, plant, extra, comp, adaptive, seed,
+                             out)] = j
         for n, fut in enumerate(cf.as_completed(futs), 1):
             results[futs[fut]] = fut.result()
-            if n % 40 == 0 or n == len(jobs):
+            if n % 80 == 0 or n == len(jobs):
                 print("%d/%d runs" % (n, len(jobs)), file=sys.stderr, flush=True)
-    rows = [["latency", "scenario", "plant", "compensation", "max median [mm]", "max p95 [mm]",
-             "reached"]]
+    rows = [["latency", "scenario", "plant"] + ["%s: median / p95 [mm]" % m for m, _, _ in MODES]]
     for label, extra, lat in CASES:
         for scenario in ("circle", "eight"):
             for plant in ("laser", "loaded"):
-                for comp in (0.0, lat):
-                    s = [results[(label, extra, scenario, plant, comp, k)]
-                         for k in range(1, args.seeds + 1)]
+                row = [label, scenario, plant]
+                for mode, use_lat, adaptive in MODES:
+                    s = [results[(label, extra, scenario, plant, mode, lat if use_lat else 0.0,
+                                  adaptive, k)] for k in range(1, args.seeds + 1)]
                     errs = [1000.0 * x["max_error_m"] for x in s if x["reached"]]
-                    rows.append([label, scenario, plant,
-                                 "predictor %g s" % comp if comp > 0 else "none (paper)",
-                                 "%.1f" % pct(errs, 0.5) if errs else "—",
-                                 "%.1f" % pct(errs, 0.95) if errs else "—",
-                                 "%d/%d" % (len(errs), len(s))])
+                    cell = "%.1f / %.1f" % (pct(errs, 0.5), pct(errs, 0.95)) if errs else "—"
+                    if len(errs) < len(s):
+                        cell += " (%d/%d reached)" % (len(errs), len(s))
+                    row.append(cell)
+                rows.append(row)
     with open(os.path.join(args.out, "latency.csv"), "w", newline="") as f:
         csv.writer(f).writerows(rows)
     md = ["Paper preset, max error after reaching the path, %d seeds (`python3 "

@@ -47,6 +47,9 @@ const ParamTable<ControllerParams>& ControllerParams::params() {
                   "allow negative linear commands (the LMS200 sees only forward)"),
         makeParam("kinematic_only", &P::kinematic_only, Range{}, "",
                   "skip the dynamic compensation of eq. (7) (kinematic baseline)"),
+        makeParam("adaptive", &P::adaptive, Range{}, "",
+                  "identify theta online (instrumental-variable RLS); the law uses the estimate "
+                  "while it is trusted, the configured theta otherwise"),
         makeParam("latency", &P::latency, Range::closed(0.0, 1.0), "s",
                   "actuation latency to compensate: the law runs on the state predicted this far "
                   "ahead (Smith predictor; 0: the paper's law)"),
@@ -59,13 +62,32 @@ const ParamTable<ControllerParams>& ControllerParams::params() {
 
 ParamErrors ControllerParams::validate() const { return validateTable(*this, params()); }
 
-LinearAlgebraController::LinearAlgebraController(const ControllerParams& params) : params_(params) {
+LinearAlgebraController::LinearAlgebraController(const ControllerParams& params)
+    : params_(params), prior_(params.model.theta) {
   throwIfInvalid(params_.validate());
+  if (params_.adaptive) identifier_.emplace(prior_, params_.period);
 }
 
 ParamErrors LinearAlgebraController::setParams(const ControllerParams& params) {
   ParamErrors e = params.validate();
-  if (e.empty()) params_ = params;
+  if (!e.empty()) return e;
+  // Live tuning: an identification in progress survives a change of gains; a new prior, period
+  // or switching it off or on starts it over.
+  const bool restart =
+      params.adaptive != params_.adaptive || params.period != params_.period ||
+      !(params.model.theta.theta1 == prior_.theta1 && params.model.theta.theta2 == prior_.theta2 &&
+        params.model.theta.theta3 == prior_.theta3 && params.model.theta.theta4 == prior_.theta4 &&
+        params.model.theta.theta5 == prior_.theta5 && params.model.theta.theta6 == prior_.theta6);
+  const Theta in_use = params_.model.theta;
+  params_ = params;
+  if (restart) {
+    prior_ = params.model.theta;
+    identifier_.reset();
+    if (params_.adaptive) identifier_.emplace(prior_, params_.period);
+    have_prev_ = false;
+  } else if (identifier_) {
+    params_.model.theta = in_use;  // keep the estimate in force
+  }
   return e;
 }
 
@@ -73,6 +95,14 @@ void LinearAlgebraController::reset() {
   has_psi_ez_ = false;
   psi_ez_ = 0.0;
   sent_.clear();
+  have_prev_ = false;
+  params_.model.theta = prior_;
+  if (identifier_) identifier_->reset();
+}
+
+std::optional<ThetaEstimate> LinearAlgebraController::thetaEstimate() const {
+  if (!identifier_) return std::nullopt;
+  return identifier_->estimate();
 }
 
 State LinearAlgebraController::predict(const State& x) const {
@@ -117,12 +147,26 @@ double clampTo(double v, double lo, double hi, bool& saturated) {
 ControllerOutput LinearAlgebraController::step(const State& measured, const ReferencePair& ref) {
   ControllerOutput out;
   if (!measured.isFinite() || !ref.now.allFinite() || !ref.next.allFinite()) return out;
+  // Online identification: the step from the previous measurement to this one, under the command
+  // that acted meanwhile (sent `latency` before it, rounded to samples).
+  if (identifier_) {
+    if (have_prev_) {
+      const int n = static_cast<int>(std::lround(params_.latency / params_.period));
+      const int i = static_cast<int>(sent_.size()) - (n + 1);
+      const Command acting = i >= 0 ? sent_[static_cast<std::size_t>(i)] : Command{};
+      identifier_->add(prev_.u, prev_.omega, acting, measured.u, measured.omega);
+    }
+    prev_ = measured;
+    have_prev_ = true;
+    params_.model.theta = identifier_->thetaOrPrior();
+  }
   out = law(predict(measured), ref);
   out.predicted = predict(measured);
+  out.adapted = identifier_ && identifier_->estimate().trusted;
   // The predictor's memory: what this step sends (zero when the law could not run).
   sent_.push_back(out.command);
   const std::size_t keep =
-      static_cast<std::size_t>(std::ceil(params_.latency / params_.period + 1e-9)) + 1;
+      static_cast<std::size_t>(std::ceil(params_.latency / params_.period + 1e-9)) + 2;
   while (sent_.size() > keep) sent_.pop_front();
   return out;
 }

@@ -375,3 +375,44 @@ TEST(LatencyCompensation, SentCommandReplacesTheLast) {
   EXPECT_NEAR(p.x, 0.0, 1e-12);
   EXPECT_NEAR(p.u, 0.0, 1e-12);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Online θ inside the controller (adaptive): on a plant heavier than its model, the estimate is
+// trusted after a while and the law uses it, and the tracking improves on the plain law.
+
+namespace {
+double eightRms(bool adaptive, bool* trusted = nullptr) {
+  ControllerParams cp = ControllerParams::paperPreset();
+  cp.adaptive = adaptive;
+  LinearAlgebraController c(cp);
+  const DynamicModel plant(ModelParams{Theta::loaded(), 0.2});
+  EightSpec es;
+  es.duration = 120.0;
+  const TrajectoryPtr eight = makeEight(es);
+  State x{0.5, 0.0, 0.0, 0.0, 0.0};
+  double sq = 0.0;
+  int n = 0;
+  for (int k = 0; k < 1200; ++k) {
+    const double t = 0.1 * k;
+    if (t > 60.0) {
+      sq += (eight->position(t) - x.position()).squaredNorm();
+      ++n;
+    }
+    x = plant.rk4Step(x, c.step(x, *eight, t).command, 0.1, 10);
+  }
+  if (trusted) *trusted = c.thetaEstimate() && c.thetaEstimate()->trusted;
+  return std::sqrt(sq / n);
+}
+}  // namespace
+
+TEST(AdaptiveController, UsesTheIdentifiedThetaAndTracksBetter) {
+  bool trusted = false;
+  const double adaptive = eightRms(true, &trusted);
+  const double plain = eightRms(false);
+  EXPECT_TRUE(trusted);
+  EXPECT_LT(adaptive, plain);
+  RecordProperty("rms_plain_mm", std::to_string(1000 * plain));
+  RecordProperty("rms_adaptive_mm", std::to_string(1000 * adaptive));
+  // Off: no identifier at all.
+  EXPECT_FALSE(LinearAlgebraController(ControllerParams::paperPreset()).thetaEstimate());
+}

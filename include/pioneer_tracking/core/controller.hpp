@@ -34,8 +34,10 @@
 #pragma once
 
 #include <deque>
+#include <optional>
 
 #include "pioneer_tracking/core/dynamic_model.hpp"
+#include "pioneer_tracking/core/identification.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
 #include "pioneer_tracking/core/trajectory.hpp"
 #include "pioneer_tracking/core/types.hpp"
@@ -55,7 +57,8 @@ struct ControllerParams {
   double omega_max = 60.0 * M_PI / 180.0;  ///< [rad/s] limit on |ω| (A2); the paper: 60 °/s
   bool allow_reverse = false;              ///< allow uc < 0 (the LMS200 sees only forward)
   bool kinematic_only = false;             ///< skip eq. (7): send (ud, ωd) directly (a baseline)
-  double latency = 0.0;  ///< [s] actuation latency to compensate (Smith predictor); 0: none
+  double latency = 0.0;   ///< [s] actuation latency to compensate (Smith predictor); 0: none
+  bool adaptive = false;  ///< identify θ online (identification.hpp); used while trusted
 
   /// The "paper" preset: k_x = k_y = 0.9, k_ψ = 0, k_u = k_ω = 1, u_max 0.6 m/s, ω_max 60 °/s,
   /// and |u| ≤ u_max as (A2) prints it (reversing allowed).
@@ -88,6 +91,7 @@ struct ControllerOutput {
   bool saturated_u = false;      ///< a limit acted on the linear channel
   bool saturated_omega = false;  ///< a limit acted on the angular channel
   State predicted;               ///< the state the law was run on (x_k, or x̂(t + latency))
+  bool adapted = false;          ///< the law used the identified θ (adaptive, estimate trusted)
 };
 
 class LinearAlgebraController {
@@ -132,6 +136,15 @@ class LinearAlgebraController {
   bool has_psi_ez_ = false;
   double psi_ez_ = 0.0;       ///< ψez(k), stored from the previous step
   std::deque<Command> sent_;  ///< the last commands sent, newest last (the predictor's input)
+  Theta prior_;               ///< the configured θ (adaptive: the fallback)
+  std::optional<ThetaIdentifier> identifier_;  ///< when adaptive
+  bool have_prev_ = false;
+  State prev_;  ///< the previous measured state (the identifier's u(k), ω(k))
+ public:
+  /// The identifier's estimate (adaptive only; nullopt otherwise).
+  std::optional<ThetaEstimate> thetaEstimate() const;
+
+ private:
 };
 
 }  // namespace pioneer_tracking
