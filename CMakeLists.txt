@@ -99,6 +99,9 @@ strict_warnings(${PROJECT_NAME}_io)
 add_executable(${PROJECT_NAME}_run src/tools/run.cpp)
 target_link_libraries(${PROJECT_NAME}_run ${PROJECT_NAME}_io)
 strict_warnings(${PROJECT_NAME}_run)
+add_executable(${PROJECT_NAME}_identify src/tools/identify.cpp)
+target_link_libraries(${PROJECT_NAME}_identify ${PROJECT_NAME}_core)
+strict_warnings(${PROJECT_NAME}_identify)
 
 
 ###########################################################################
@@ -152,7 +155,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_io ${PROJECT_NAME}_nodelets
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS ${PROJECT_NAME}_bag2run ${PROJECT_NAME}_run simulator_node tracker_node
+install(TARGETS ${PROJECT_NAME}_bag2run ${PROJECT_NAME}_run ${PROJECT_NAME}_identify simulator_node tracker_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -89,7 +89,10 @@ void ThetaIdentifier::rls(Vec3& p, Mat3& P, const Vec3& phi, const Vec3& z, doub
   const double tr = P.trace();
   if (tr > params_.max_trace) P *= params_.max_trace / tr;  // no wind-up
   // The residual variance (exponentially weighted like the data): the scale of P.
-  var = lambda * var + (1.0 - lambda) * innovation * innovation;
+  // (weights: the forgetting's, or a plain running mean while fewer samples were seen — and
+  // always with λ = 1, batch least squares)
+  const double w = std::max(1.0 - lambda, 1.0 / static_cast<double>(samples_ + 1));
+  var += w * (innovation * innovation - var);
 }
 
 void ThetaIdentifier::add(double u, double omega, const Command& c, double u_next,

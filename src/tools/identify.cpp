@@ -1,0 +1,184 @@
+// pioneer_tracking_identify: estimate θ1..θ6 of eq. (1) from a short excitation run, so that a lab
+// identifies its own robot (as the paper's authors did) and gives the tracker the result.
+//
+//   pioneer_tracking_identify LOG.csv [--period To] [--latency SAMPLES] [--prior NAME] [--out FILE]
+//
+// LOG.csv: a header row, then one row per sample at the period To (0.1 s): the velocities the robot
+// measured and the command that acted over the next period. Columns by name: `u_meas`,
+// `omega_meas` (else `u`, `omega`) and `u_applied`, `omega_applied` (else `u_c`, `omega_c`, the
+// commands sent, shifted by --latency samples) — the runner's log.csv has them all; from a bag of
+// a real run, write RosAria/pose's twist and RosAria/cmd_vel per sample. The estimator is the
+// online one (core/identification.hpp) without forgetting, i.e. instrumental-variable least
+// squares over the whole log. Prints θ with relative standard errors (θ1, θ2) and whether the data
+// excited the model enough; writes FILE (default theta.yaml) as a tracker parameter overlay:
+//   roslaunch pioneer_tracking tracker.launch overlay:=theta.yaml
+// Exit status: 0 trusted estimate written, 3 written but not trusted (more excitation needed),
+// 2 bad arguments or an unreadable log (one line on stderr).
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pioneer_tracking/core/identification.hpp"
+
+using namespace pioneer_tracking;
+
+namespace {
+
+int bad(const std::string& problem) {
+  std::cerr << "pioneer_tracking_identify: " << problem << "\n"
+            << "usage: pioneer_tracking_identify LOG.csv [--period To] [--latency SAMPLES] "
+               "[--prior nominal|laser|loaded] [--out FILE]\n";
+  return 2;
+}
+
+// The log as columns by name; false (with a message) when it cannot be read.
+bool readCsv(const std::string& path, std::map<std::string, std::vector<double>>& cols,
+             std::string& error) {
+  std::ifstream f(path);
+  if (!f) {
+    error = path + ": cannot open";
+    return false;
+  }
+  std::string line;
+  std::vector<std::string> names;
+  auto chomp = [](std::string& l) {
+    if (!l.empty() && l.back() == '\r') l.pop_back();  // CRLF files
+  };
+  while (std::getline(f, line)) {
+    chomp(line);
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream hs(line);
+    for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+    break;
+  }
+  if (names.empty()) {
+    error = path + ": no header row";
+    return false;
+  }
+  int row = 1;
+  while (std::getline(f, line)) {
+    ++row;
+    chomp(line);
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ls(line);
+    std::size_t i = 0;
+    for (std::string c; std::getline(ls, c, ','); ++i) {
+      if (i >= names.size()) {
+        error = path + ":" + std::to_string(row) + ": more values than columns";
+        return false;
+      }
+      char* end = nullptr;
+      const double v = std::strtod(c.c_str(), &end);
+      if (end == c.c_str()) {
+        error = path + ":" + std::to_string(row) + ": not a number in column " + names[i];
+        return false;
+      }
+      cols[names[i]].push_back(v);
+    }
+    if (i != names.size()) {
+      error = path + ":" + std::to_string(row) + ": " + std::to_string(i) + " of " +
+              std::to_string(names.size()) + " values";
+      return false;
+    }
+  }
+  return true;
+}
+
+const std::vector<double>* column(const std::map<std::string, std::vector<double>>& cols,
+                                  const std::string& a, const std::string& b) {
+  auto nonzero = [](const std::vector<double>& v) {
+    for (double x : v)
+      if (x != 0.0) return true;
+    return false;
+  };
+  const auto ia = cols.find(a);
+  if (ia != cols.end() && nonzero(ia->second)) return &ia->second;
+  const auto ib = cols.find(b);
+  if (ib != cols.end()) return &ib->second;
+  return ia != cols.end() ? &ia->second : nullptr;  // present, all zero (a robot at rest)
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string log, out = "theta.yaml", prior_name = "nominal";
+  double period = 0.1;
+  int latency = 0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    if (a == "--period" || a == "--latency" || a == "--prior" || a == "--out") {
+      const char* v = value();
+      if (!v) return bad(a + " needs a value");
+      if (a == "--period") period = std::atof(v);
+      if (a == "--latency") latency = std::atoi(v);
+      if (a == "--prior") prior_name = v;
+      if (a == "--out") out = v;
+    } else if (!a.empty() && a[0] == '-') {
+      return bad("unknown option " + a);
+    } else if (log.empty()) {
+      log = a;
+    } else {
+      return bad("one log only");
+    }
+  }
+  if (log.empty()) return bad("no log given");
+  if (!(period > 0.0) || latency < 0 || latency > 50) return bad("bad --period or --latency");
+  Theta prior;
+  try {
+    prior = Theta::named(prior_name);
+  } catch (const InvalidParameter& e) {
+    return bad(e.what());
+  }
+  std::map<std::string, std::vector<double>> cols;
+  std::string error;
+  if (!readCsv(log, cols, error)) return bad(error);
+  const std::vector<double>* u = column(cols, "u_meas", "u");
+  const std::vector<double>* w = column(cols, "omega_meas", "omega");
+  const std::vector<double>* uc = column(cols, "u_applied", "u_c");
+  const std::vector<double>* wc = column(cols, "omega_applied", "omega_c");
+  const bool applied = cols.count("u_applied") && uc == &cols.at("u_applied");
+  if (!u || !w || !uc || !wc) {
+    return bad(log +
+               ": needs columns u_meas|u, omega_meas|omega, u_applied|u_c, "
+               "omega_applied|omega_c");
+  }
+  IdentificationParams ip;
+  ip.forgetting = 1.0;  // the whole log counts alike
+  ThetaIdentifier id(prior, period, ip);
+  // u_applied is the set-point that acted over [k, k+1]; u_c the command sent at k, which acts
+  // `latency` samples later.
+  const int shift = applied ? 0 : latency;
+  const std::size_t n = u->size();
+  for (std::size_t k = static_cast<std::size_t>(shift); k + 1 < n; ++k) {
+    const std::size_t j = k - static_cast<std::size_t>(shift);
+    id.add((*u)[k], (*w)[k], Command{(*uc)[j], (*wc)[j]}, (*u)[k + 1], (*w)[k + 1]);
+  }
+  const ThetaEstimate e = id.estimate();
+  const Theta& t = e.theta;
+  std::printf(
+      "%s: %ld samples, theta1 %.4f (+-%.0f %%), theta2 %.4f (+-%.0f %%), theta3 %.4f, "
+      "theta4 %.4f, theta5 %.4f, theta6 %.4f; %s\n",
+      log.c_str(), e.samples, t.theta1, 100.0 * e.error_theta1, t.theta2, 100.0 * e.error_theta2,
+      t.theta3, t.theta4, t.theta5, t.theta6,
+      e.trusted ? "trusted" : "NOT trusted (excite the robot more: turns and speed steps)");
+  std::ofstream f(out);
+  f << "# theta identified by pioneer_tracking_identify from " << log << " (" << e.samples
+    << " samples; relative standard errors theta1 " << e.error_theta1 << ", theta2 "
+    << e.error_theta2 << (e.trusted ? "" : "; NOT trusted") << ").\n"
+    << "# A tracker overlay: roslaunch pioneer_tracking tracker.launch overlay:=" << out << "\n"
+    << "controller:\n  model:\n";
+  char buf[64];
+  const double v[6] = {t.theta1, t.theta2, t.theta3, t.theta4, t.theta5, t.theta6};
+  for (int i = 0; i < 6; ++i) {
+    std::snprintf(buf, sizeof(buf), "    theta%d: %.6g\n", i + 1, v[i]);
+    f << buf;
+  }
+  if (!f) return bad(out + ": cannot write");
+  return e.trusted ? 0 : 3;
+}

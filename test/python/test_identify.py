@@ -1,0 +1,51 @@
+"""The offline identifier (pioneer_tracking_identify): recovers the loaded robot's theta from the
+committed synthetic excitation log, writes a tracker overlay, refuses to trust a log that does not
+excite the model, and fails bad input with one line."""
+import os
+import subprocess
+
+import pytest
+import yaml
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+WS = os.environ.get("PT_WS", os.path.join(ROOT, ".ws"))
+BIN = os.path.join(WS, "devel", "lib", "pioneer_tracking", "pioneer_tracking_identify")
+LOADED = {"theta1": 0.5338, "theta2": 0.2168, "theta4": 0.9560, "theta6": 1.0590}
+
+pytestmark = pytest.mark.skipif(not os.access(BIN, os.X_OK), reason="not built")
+
+
+def run(*args):
+    return subprocess.run([BIN] + list(args), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                          universal_newlines=True, timeout=60)
+
+
+def test_recovers_the_loaded_theta(tmp_path):
+    out = tmp_path / "theta.yaml"
+    p = run(os.path.join(ROOT, "test", "data", "identify_loaded.csv"), "--out", str(out))
+    assert p.returncode == 0, p.stderr
+    assert "trusted" in p.stdout
+    theta = yaml.safe_load(out.read_text())["controller"]["model"]
+    for k, v in LOADED.items():
+        assert abs(theta[k] - v) <= 0.10 * abs(v), (k, theta[k], v)
+    assert set(theta) == {"theta%d" % i for i in range(1, 7)}
+
+
+def test_constant_speed_is_not_trusted(tmp_path):
+    log = tmp_path / "straight.csv"
+    rows = ["t,u_meas,omega_meas,u_applied,omega_applied"]
+    for k in range(300):
+        rows.append("%.1f,0.3,0,0.3,0" % (0.1 * k))
+    log.write_text("\n".join(rows) + "\n")
+    p = run(str(log), "--out", str(tmp_path / "t.yaml"))
+    assert p.returncode == 3, p.stdout + p.stderr
+    assert "NOT trusted" in p.stdout
+
+
+def test_bad_input_is_one_line(tmp_path):
+    p = run(str(tmp_path / "missing.csv"))
+    assert p.returncode == 2 and p.stderr.startswith("pioneer_tracking_identify: ")
+    bad = tmp_path / "bad.csv"
+    bad.write_text("t,x\n0,1\n")
+    p = run(str(bad))
+    assert p.returncode == 2 and "needs columns" in p.stderr
