@@ -27,3 +27,9 @@ float64 force                        # |F| of eq. (16), used as an angle [rad]
 float64 alpha                        # alpha of eq. (19) plus the escape [rad]
 int8 escape                          # +1 / -1: the distn escape added +pi/2 / -pi/2; 0: none
 uint32 obstacle_clusters             # clusters in the latest scan
+# Online identification of theta (controller/adaptive; zeros and false when it is off)
+bool theta_adaptive                  # the identifier runs
+bool theta_trusted                   # its estimate is in use (excited, within bounds)
+float64[6] theta                     # theta1..theta6 in use by the law (the estimate, or the prior)
+float64 theta1_error                 # relative standard errors of the estimate's theta1, theta2
+float64 theta2_error

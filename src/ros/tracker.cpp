@@ -687,6 +687,14 @@ void Tracker::publish(const TrackerStep& s) {
   st.alpha = a.alpha;
   st.escape = static_cast<int8_t>(a.escape);
   st.obstacle_clusters = static_cast<uint32_t>(core_->obstacles().clusters.size());
+  const Theta& th = core_->controllerParams().model.theta;  // what the law uses now
+  st.theta = {th.theta1, th.theta2, th.theta3, th.theta4, th.theta5, th.theta6};
+  if (const auto est = core_->thetaEstimate()) {
+    st.theta_adaptive = true;
+    st.theta_trusted = est->trusted;
+    st.theta1_error = est->error_theta1;
+    st.theta2_error = est->error_theta2;
+  }
   status_pub_.publish(st);
 }
 
@@ -707,6 +715,11 @@ void Tracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("max period jitter [s]", max_jitter_);
   stat.add("odometry paired with its scan", paired_ >= kPairEvidence ? "yes" : "no");
   stat.add("pairing timeouts", pair_timeouts_);
+  if (const auto est = core_->thetaEstimate()) {
+    stat.add("theta identified (trusted)", est->trusted ? "yes" : "no");
+    stat.add("theta1 identified", est->theta.theta1);
+    stat.add("theta1 relative error", est->error_theta1);
+  }
   stat.add("avoidance", toString(last_avoidance_));
   stat.add("avoidances started", avoidances_);
   stat.add("obstacle clusters in the latest scan", core_->obstacles().clusters.size());

@@ -163,6 +163,8 @@ TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
   long collisions = 0;
   bool finished = false;
   long finished_at = -1;
+  double theta1 = 0.0;  // the θ1 the law uses, from the status
+  bool adaptive = false;
   auto truth_sub = nh.subscribe<nav_msgs::Odometry>(
       "base_pose_ground_truth", 100000, [&](const nav_msgs::Odometry::ConstPtr& m) {
         const double yaw = 2.0 * std::atan2(m->pose.pose.orientation.z, m->pose.pose.orientation.w);
@@ -172,6 +174,8 @@ TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
   auto status_sub = nh.subscribe<pioneer_tracking::TrackerStatus>(
       "tracker/status", 100000, [&](const pioneer_tracking::TrackerStatus::ConstPtr& s) {
         mode[index(s->header.stamp)] = s->avoidance;
+        theta1 = s->theta[0];
+        adaptive = adaptive || s->theta_adaptive;
         if (s->mode == "finished" && !finished) {
           finished = true;
           finished_at = index(s->header.stamp);
@@ -199,6 +203,9 @@ TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
   }
   ASSERT_TRUE(spinUntil([&] { return pair_timeouts >= 0; }, 30.0)) << "no diagnostics";
   EXPECT_EQ(collisions, 0);
+  // The status reports the θ in use: the scenario's own (no online identification here).
+  EXPECT_FALSE(adaptive);
+  EXPECT_DOUBLE_EQ(theta1, sc.controller.model.theta.theta1);
   // An avoidance happened, ended, and the robot caught up with the reference ("free" again).
   long first_avoid = -1, last_avoid = -1, free_after = -1;
   for (const auto& [k, m] : mode) {

@@ -107,6 +107,8 @@ class TrackerCore {
   bool haveOdometry() const { return have_odom_; }
   bool haveScan() const { return have_scan_; }
   const ControllerParams& controllerParams() const { return controller_.params(); }
+  /// The online identifier's estimate (controller/adaptive), nullopt when it is off.
+  std::optional<ThetaEstimate> thetaEstimate() const { return controller_.thetaEstimate(); }
   const TrackerParams& params() const { return params_; }
   const ForceFieldParams& avoidanceParams() const { return field_.params(); }
   /// The obstacles of the latest scan placed in the odom frame (empty before the first).
