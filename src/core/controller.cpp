@@ -158,11 +158,15 @@ ControllerOutput LinearAlgebraController::step(const State& measured, const Refe
     }
     prev_ = measured;
     have_prev_ = true;
-    params_.model.theta = identifier_->thetaOrPrior();
+    const ThetaEstimate e = identifier_->estimate();
+    params_.model.theta = e.trusted ? e.theta : prior_;
+    out.adapted = e.trusted;
   }
-  out = law(predict(measured), ref);
-  out.predicted = predict(measured);
-  out.adapted = identifier_ && identifier_->estimate().trusted;
+  const State predicted = predict(measured);  // (RK4 over the latency: once per step)
+  const bool adapted = out.adapted;
+  out = law(predicted, ref);
+  out.predicted = predicted;
+  out.adapted = adapted;
   // The predictor's memory: what this step sends (zero when the law could not run).
   sent_.push_back(out.command);
   const std::size_t keep =

@@ -48,6 +48,15 @@ std::string jsonString(const std::string& s) {
   return out + "\"";
 }
 
+// The length of the whole run's true path (also after the trajectory's end): Table I's "cover
+// distance".
+double coverDistance(const ClosedLoopResult& r) {
+  double cover = 0.0;
+  for (size_t i = 1; i < r.log.size(); ++i)
+    cover += (r.log[i].state.position() - r.log[i - 1].state.position()).norm();
+  return cover;
+}
+
 // JSON has no NaN/Inf: write null for them.
 std::string jnum(double v) { return std::isfinite(v) ? f(v) : "null"; }
 
@@ -150,10 +159,10 @@ void writeRunSummaryJson(std::ostream& os, const Scenario& sc, const ClosedLoopR
   os << "],\n";
   // The whole run (also after the trajectory's end): what the paper's Table I calls the cover
   // distance, and where the robot ended.
-  double cover = 0.0, avoiding = 0.0;
+  const double cover = coverDistance(r);
+  double avoiding = 0.0;
   int avoidances = 0;
   for (size_t i = 1; i < r.log.size(); ++i) {
-    cover += (r.log[i].state.position() - r.log[i - 1].state.position()).norm();
     const bool on = r.log[i].avoidance.mode == AvoidanceMode::kAvoiding;
     if (on) avoiding += r.log[i].t - r.log[i - 1].t;
     if (on && r.log[i - 1].avoidance.mode != AvoidanceMode::kAvoiding) ++avoidances;
@@ -196,9 +205,7 @@ std::string runSummaryLine(const Scenario& sc, const ClosedLoopResult& r) {
   }
   os << buf;
   if (!sc.world.obstacles.empty() && !r.log.empty() && sc.trajectory) {
-    double cover = 0.0;
-    for (size_t i = 1; i < r.log.size(); ++i)
-      cover += (r.log[i].state.position() - r.log[i - 1].state.position()).norm();
+    const double cover = coverDistance(r);
     const Vec2 end = sc.trajectory->position(sc.trajectory->duration());
     std::snprintf(buf, sizeof(buf), "; cover %.2f m, ends %.2f m from the end, clearance %.3f m",
                   cover, (r.log.back().state.position() - end).norm(), r.min_clearance);
