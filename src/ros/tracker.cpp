@@ -1,5 +1,6 @@
 #include "pioneer_tracking/ros/tracker.hpp"
 
+#include <dynamic_reconfigure/Config.h>
 #include <geometry_msgs/Twist.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
@@ -185,75 +186,60 @@ std::string trackerParamsYaml() {
 }
 
 namespace {
-// The live-tunable subset, between the core's parameter structs and dynamic_reconfigure's.
-pioneer_tracking::ControllerConfig toConfig(const ControllerParams& c) {
-  pioneer_tracking::ControllerConfig cfg;
-  cfg.k_x = c.k_x;
-  cfg.k_y = c.k_y;
-  cfg.k_psi = c.k_psi;
-  cfg.k_u = c.k_u;
-  cfg.k_omega = c.k_omega;
-  cfg.u_max = c.u_max;
-  cfg.omega_max = c.omega_max;
-  cfg.allow_reverse = c.allow_reverse;
+// The live-tunable subset, between the core's parameter structs and dynamic_reconfigure's: by the
+// names of the live lists above, through the table (the .cfg files are generated from the same
+// table and lists, so every name is in both).
+template <class P>
+struct Live {
+  const ParamTable<P>& table;
+  const char* const* names;
+  std::size_t n;
+};
+Live<ControllerParams> live(const ControllerParams*) {
+  return {ControllerParams::params(), kLiveController,
+          sizeof(kLiveController) / sizeof(kLiveController[0])};
+}
+Live<TrackerParams> live(const TrackerParams*) {
+  return {TrackerParams::params(), kLiveSafety, sizeof(kLiveSafety) / sizeof(kLiveSafety[0])};
+}
+Live<ForceFieldParams> live(const ForceFieldParams*) {
+  return {ForceFieldParams::params(), kLiveAvoidance,
+          sizeof(kLiveAvoidance) / sizeof(kLiveAvoidance[0])};
+}
+
+template <class Cfg, class P>
+Cfg toConfig(const P& p) {
+  const Live<P> l = live(&p);
+  dynamic_reconfigure::Config msg;
+  for (std::size_t i = 0; i < l.n; ++i) {
+    const ParamSpec<P>* s = findParam(l.table, l.names[i]);
+    if (s->type == ParamType::kBool) {
+      dynamic_reconfigure::BoolParameter b;
+      b.name = s->name;
+      b.value = s->get(p) != 0.0;
+      msg.bools.push_back(b);
+    } else {
+      dynamic_reconfigure::DoubleParameter d;
+      d.name = s->name;
+      d.value = s->get(p);
+      msg.doubles.push_back(d);
+    }
+  }
+  Cfg cfg = Cfg::__getDefault__();
+  cfg.__fromMessage__(msg);
   return cfg;
 }
-ControllerParams applied(const pioneer_tracking::ControllerConfig& cfg, ControllerParams c) {
-  c.k_x = cfg.k_x;
-  c.k_y = cfg.k_y;
-  c.k_psi = cfg.k_psi;
-  c.k_u = cfg.k_u;
-  c.k_omega = cfg.k_omega;
-  c.u_max = cfg.u_max;
-  c.omega_max = cfg.omega_max;
-  c.allow_reverse = cfg.allow_reverse;
-  return c;
-}
-pioneer_tracking::SafetyConfig toConfig(const TrackerParams& t) {
-  pioneer_tracking::SafetyConfig cfg;
-  cfg.stop_distance = t.stop_distance;
-  cfg.stop_margin = t.stop_margin;
-  cfg.decel_linear = t.decel_linear;
-  cfg.decel_angular = t.decel_angular;
-  cfg.odom_timeout = t.odom_timeout;
-  cfg.scan_timeout = t.scan_timeout;
-  return cfg;
-}
-TrackerParams applied(const pioneer_tracking::SafetyConfig& cfg, TrackerParams t) {
-  t.stop_distance = cfg.stop_distance;
-  t.stop_margin = cfg.stop_margin;
-  t.decel_linear = cfg.decel_linear;
-  t.decel_angular = cfg.decel_angular;
-  t.odom_timeout = cfg.odom_timeout;
-  t.scan_timeout = cfg.scan_timeout;
-  return t;
-}
-pioneer_tracking::AvoidanceConfig toConfig(const ForceFieldParams& a) {
-  pioneer_tracking::AvoidanceConfig cfg;
-  cfg.enabled = a.enabled;
-  cfg.d = a.d;
-  cfg.D = a.D;
-  cfg.c_f = a.c_f;
-  cfg.rho = a.rho;
-  cfg.sigma = a.sigma;
-  cfg.alpha_max = a.alpha_max;
-  cfg.escape = a.escape;
-  cfg.t_look = a.t_look;
-  cfg.guard_band = a.guard_band;
-  return cfg;
-}
-ForceFieldParams applied(const pioneer_tracking::AvoidanceConfig& cfg, ForceFieldParams a) {
-  a.enabled = cfg.enabled;
-  a.d = cfg.d;
-  a.D = cfg.D;
-  a.c_f = cfg.c_f;
-  a.rho = cfg.rho;
-  a.sigma = cfg.sigma;
-  a.alpha_max = cfg.alpha_max;
-  a.escape = cfg.escape;
-  a.t_look = cfg.t_look;
-  a.guard_band = cfg.guard_band;
-  return a;
+
+template <class Cfg, class P>
+P applied(const Cfg& cfg, P p) {
+  const Live<P> l = live(&p);
+  dynamic_reconfigure::Config msg;
+  cfg.__toMessage__(msg);
+  for (const auto& b : msg.bools)
+    if (const ParamSpec<P>* s = findParam(l.table, b.name)) s->set(p, b.value ? 1.0 : 0.0);
+  for (const auto& d : msg.doubles)
+    if (const ParamSpec<P>* s = findParam(l.table, d.name)) s->set(p, d.value);
+  return p;
 }
 }  // namespace
 
@@ -394,11 +380,13 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   avoidance_server_ =
       std::make_unique<dynamic_reconfigure::Server<pioneer_tracking::AvoidanceConfig>>(
           mutex_dr_, ros::NodeHandle(pnh_, "avoidance"));
-  avoidance_server_->updateConfig(toConfig(core_->avoidanceParams()));
+  avoidance_server_->updateConfig(
+      toConfig<pioneer_tracking::AvoidanceConfig>(core_->avoidanceParams()));
   avoidance_server_->setCallback(
       [this](pioneer_tracking::AvoidanceConfig& cfg, uint32_t) { onAvoidanceConfig(cfg); });
-  controller_server_->updateConfig(toConfig(core_->controllerParams()));
-  safety_server_->updateConfig(toConfig(core_->params()));
+  controller_server_->updateConfig(
+      toConfig<pioneer_tracking::ControllerConfig>(core_->controllerParams()));
+  safety_server_->updateConfig(toConfig<pioneer_tracking::SafetyConfig>(core_->params()));
   controller_server_->setCallback(
       [this](pioneer_tracking::ControllerConfig& cfg, uint32_t) { onControllerConfig(cfg); });
   safety_server_->setCallback(
@@ -614,21 +602,22 @@ void Tracker::onControllerConfig(pioneer_tracking::ControllerConfig& cfg) {
         now.k_x, now.k_y, now.k_psi, now.k_u, now.k_omega, now.u_max, now.omega_max,
         now.allow_reverse);
   }
-  cfg = toConfig(now);  // report what is in force (refused values replaced by the current ones)
+  cfg = toConfig<pioneer_tracking::ControllerConfig>(
+      now);  // report what is in force (refused values replaced by the current ones)
 }
 
 void Tracker::onSafetyConfig(pioneer_tracking::SafetyConfig& cfg) {
   std::lock_guard<std::mutex> lock(mutex_);
   const ParamErrors e = core_->setParams(applied(cfg, core_->params()));
   if (!e.empty()) ROS_ERROR("tracker: refused update: %s", joinMessages(e).c_str());
-  cfg = toConfig(core_->params());
+  cfg = toConfig<pioneer_tracking::SafetyConfig>(core_->params());
 }
 
 void Tracker::onAvoidanceConfig(pioneer_tracking::AvoidanceConfig& cfg) {
   std::lock_guard<std::mutex> lock(mutex_);
   const ParamErrors e = core_->setAvoidanceParams(applied(cfg, core_->avoidanceParams()));
   if (!e.empty()) ROS_ERROR("tracker: refused update: %s", joinMessages(e).c_str());
-  cfg = toConfig(core_->avoidanceParams());
+  cfg = toConfig<pioneer_tracking::AvoidanceConfig>(core_->avoidanceParams());
 }
 
 void Tracker::publish(const TrackerStep& s) {
