@@ -13,17 +13,15 @@ and replaces the block between `<!-- avoidance:begin -->` and `<!-- avoidance:en
 README.md. Exit status 1 when a run fails.
 """
 import argparse
-import concurrent.futures as cf
-import json
 import math
 import os
-import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import pt_results  # noqa: E402  (read_run, load_obstacles, draw_obstacles)
-import readme_block  # noqa: E402
+from pt_common import (DEFAULT_RUNNER, replace_readme_block, run_parallel,  # noqa: E402
+                       run_runner, scenario_path)
 
 # Table I of the paper: (c_f, rho, cover distance [m], collision)
 TABLE1 = [(0.99, 0.467, 8.630, False), (0.99, 0.167, 8.484, False), (0.85, 0.167, 8.078, False),
@@ -38,16 +36,8 @@ PAPER_MOVING = {"bigcircle": "no collision, small error", "corridor_010": "36 mm
                 "crossing_right": "passes behind"}
 
 
-def scenario_path(name):
-    return os.path.join(ROOT, "config", "scenarios", name + ".yaml")
-
-
 def run(runner, name, out, extra):
-    cmd = [runner, scenario_path(name), "--out", out, "--quiet"] + extra
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                       universal_newlines=True)
-    if p.returncode != 0:
-        raise RuntimeError("%s: %s" % (" ".join(cmd), p.stderr.strip()))
+    run_runner(runner, scenario_path(name), out, extra)
     return pt_results.read_run(out)
 
 
@@ -162,9 +152,7 @@ def pct(values, q):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--runner", default=os.path.join(
-        os.environ.get("PT_WS", os.path.join(ROOT, ".ws")), "devel", "lib", "pioneer_tracking",
-        "pioneer_tracking_run"))
+    ap.add_argument("--runner", default=DEFAULT_RUNNER)
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "avoidance"))
     ap.add_argument("--img", default=os.path.join(ROOT, "docs", "images"))
@@ -173,23 +161,11 @@ def main(argv=None):
     os.makedirs(args.out, exist_ok=True)
     os.makedirs(args.img, exist_ok=True)
     todo = jobs(args.seeds)
-    results = {}
-    failed = 0
-    with cf.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
-        futs = {}
-        for key, name, extra in todo:
-            d = os.path.join(args.out, "%s-%s-%d" % key)
-            futs[pool.submit(run, args.runner, name, d, extra)] = key
-        for n, fut in enumerate(cf.as_completed(futs), 1):
-            key = futs[fut]
-            try:
-                results[key] = fut.result()
-            except (RuntimeError, pt_results.InputError) as e:
-                failed += 1
-                print("FAILED %s: %s" % ("-".join(map(str, key)), e), file=sys.stderr)
-            if n % 10 == 0 or n == len(todo):
-                print("%d/%d runs" % (n, len(todo)), file=sys.stderr, flush=True)
-    if failed:
+    results, failures = run_parallel(
+        {key: (lambda key=key, name=name, extra=extra: run(
+            args.runner, name, os.path.join(args.out, "%s-%s-%d" % key), extra))
+         for key, name, extra in todo}, every=10)
+    if failures:
         return 1
 
     def summ(key):
@@ -286,7 +262,7 @@ def main(argv=None):
             os.path.join(args.img, "avoid_table1.png"), "table1 (Fig. 9): the five (c_f, rho) pairs")
 
     if not args.no_readme:
-        readme_block.replace("avoidance", table)
+        replace_readme_block("avoidance", table)
     return 0
 
 

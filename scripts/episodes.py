@@ -24,18 +24,16 @@ Writes DIR/episodes.csv (one row per episode), DIR/episodes.md (the table) and r
 block between `<!-- episodes:begin -->` and `<!-- episodes:end -->` in README.md.
 """
 import argparse
-import concurrent.futures as cf
 import csv
 import json
 import math
 import os
 import random
-import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
-import readme_block  # noqa: E402
+from pt_common import DEFAULT_RUNNER, replace_readme_block, run_parallel, run_runner  # noqa
 
 U_MAX = 0.6
 # Arrived: as the tracker judges it (TrackerParams finish_behind): stopped at the line's end or just
@@ -114,10 +112,7 @@ def episode(i, base_seed):
 
 
 def run(runner, path, out):
-    p = subprocess.run([runner, path, "--out", out, "--quiet"], stdout=subprocess.PIPE,
-                       stderr=subprocess.PIPE, universal_newlines=True)
-    if p.returncode != 0:
-        raise RuntimeError(p.stderr.strip())
+    run_runner(runner, path, out)
     with open(os.path.join(out, "summary.json")) as f:
         return json.load(f)
 
@@ -126,9 +121,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--episodes", type=int, default=200)
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--runner", default=os.path.join(
-        os.environ.get("PT_WS", os.path.join(ROOT, ".ws")), "devel", "lib", "pioneer_tracking",
-        "pioneer_tracking_run"))
+    ap.add_argument("--runner", default=DEFAULT_RUNNER)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "episodes"))
     ap.add_argument("--no-readme", action="store_true")
@@ -144,29 +137,23 @@ def main(argv=None):
         with open(path, "w") as f:
             f.write(text)
         todo.append((name, world, path, params))
-    rows, failed = [], 0
-    with cf.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futs = {pool.submit(run, args.runner, p, os.path.join(args.out, n)): (n, w, p, prm)
-                for n, w, p, prm in todo}
-        for k, fut in enumerate(cf.as_completed(futs), 1):
-            n, w, p, prm = futs[fut]
-            try:
-                s = fut.result()
-            except RuntimeError as e:
-                failed += 1
-                print("FAILED %s: %s" % (n, e), file=sys.stderr)
-                continue
-            at_fault = s["collisions_robot_at_fault"]
-            row = dict(name=n, **prm, collisions=s["collisions"], at_fault=at_fault,
-                       hit_not_at_fault=s["collisions"] - at_fault,
-                       min_clearance_m=s["min_clearance_m"],
-                       end_m=round(s["final_distance_to_end_m"], 3),
-                       avoiding_s=s["avoiding_time_s"],
-                       success=int(at_fault == 0 and s["final_distance_to_end_m"] <= ARRIVED))
-            rows.append(row)
-            if k % 20 == 0 or k == len(todo):
-                print("%d/%d episodes" % (k, len(todo)), file=sys.stderr, flush=True)
-    if failed:
+    summaries, failures = run_parallel(
+        {n: (lambda n=n, p=p: run(args.runner, p, os.path.join(args.out, n)))
+         for n, _, p, _ in todo}, jobs=args.jobs, what="episodes")
+    rows = []
+    for n, w, p, prm in todo:
+        if n not in summaries:
+            continue
+        s = summaries[n]
+        at_fault = s["collisions_robot_at_fault"]
+        rows.append(dict(name=n, **prm, collisions=s["collisions"], at_fault=at_fault,
+                         hit_not_at_fault=s["collisions"] - at_fault,
+                         min_clearance_m=s["min_clearance_m"],
+                         end_m=round(s["final_distance_to_end_m"], 3),
+                         avoiding_s=s["avoiding_time_s"],
+                         success=int(at_fault == 0 and
+                                     s["final_distance_to_end_m"] <= ARRIVED)))
+    if failures:
         return 1
     rows.sort(key=lambda r: r["name"])
     with open(os.path.join(args.out, "episodes.csv"), "w", newline="") as f:
@@ -204,7 +191,7 @@ def main(argv=None):
         f.write(table)
     print(table)
     if not args.no_readme:
-        readme_block.replace("episodes", table)
+        replace_readme_block("episodes", table)
     return 0
 
 

@@ -9,17 +9,16 @@ Writes DIR/latency.csv, DIR/latency.md and the README block between `<!-- latenc
 `<!-- latency:end -->`. (The run whose load changes at t = 30 s is not in it yet.)
 """
 import argparse
-import concurrent.futures as cf
 import csv
 import json
 import math
 import os
-import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
-import readme_block  # noqa: E402
+from pt_common import (DEFAULT_RUNNER, replace_readme_block, run_parallel,  # noqa: E402
+                       run_runner, scenario_path)
 
 CASES = [  # (label, extra runner args, latency the controller compensates [s])
     ("lab_jitter (100 +- 20 ms)", (), 0.1),
@@ -33,15 +32,11 @@ MODES = [("paper", False, False), ("+ latency", True, False), ("+ online theta",
 
 def run(runner, scenario, plant, extra, comp, adaptive, seed, out):
     # The profile through --set (a --profile would replace the whole section, extra keys too).
-    cmd = [runner, os.path.join(ROOT, "config", "scenarios", scenario + ".yaml"), "--set",
-           "profile.name=lab_jitter", "--plant", plant, "--preset", "paper", "--seed", str(seed), "--set",
-           "controller.latency=%g" % comp, "--set", "controller.adaptive=%s" % str(adaptive).lower(),
-           "--set", "robot.laser.enabled=false", "--out", out,
-           "--quiet"] + list(extra)
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                       universal_newlines=True)
-    if p.returncode != 0:
-        raise RuntimeError(" ".join(cmd) + ": " + p.stderr.strip())
+    run_runner(runner, scenario_path(scenario),
+               out, ["--set", "profile.name=lab_jitter", "--plant", plant, "--preset", "paper",
+                     "--seed", str(seed), "--set", "controller.latency=%g" % comp, "--set",
+                     "controller.adaptive=%s" % str(adaptive).lower(), "--set",
+                     "robot.laser.enabled=false"] + list(extra))
     with open(os.path.join(out, "summary.json")) as f:
         return json.load(f)
 
@@ -53,9 +48,7 @@ def pct(v, q):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--runner", default=os.path.join(
-        os.environ.get("PT_WS", os.path.join(ROOT, ".ws")), "devel", "lib", "pioneer_tracking",
-        "pioneer_tracking_run"))
+    ap.add_argument("--runner", default=DEFAULT_RUNNER)
     ap.add_argument("--seeds", type=int, default=20)
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "latency"))
     ap.add_argument("--no-readme", action="store_true")
@@ -69,19 +62,17 @@ def main(argv=None):
                     for seed in range(1, args.seeds + 1):
                         jobs.append((label, extra, scenario, plant, mode, lat if use_lat else 0.0,
                                      adaptive, seed))
-    results = {}
-    with cf.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
-        futs = {}
-        for j in jobs:
-            label, extra, scenario, plant, mode, comp, adaptive, seed = j
-            out = os.path.join(args.out, "%s-%s-%s-%g-%d-%d" % (
-                "3s" if extra else "jit", scenario, plant, comp, int(adaptive), seed))
-            futs[pool.submit(run, args.runner, scenario, plant, extra, comp, adaptive, seed,
-                             out)] = j
-        for n, fut in enumerate(cf.as_completed(futs), 1):
-            results[futs[fut]] = fut.result()
-            if n % 80 == 0 or n == len(jobs):
-                print("%d/%d runs" % (n, len(jobs)), file=sys.stderr, flush=True)
+    calls = {}
+    for j in jobs:
+        label, extra, scenario, plant, mode, comp, adaptive, seed = j
+        out = os.path.join(args.out, "%s-%s-%s-%g-%d-%d" % (
+            "3s" if extra else "jit", scenario, plant, comp, int(adaptive), seed))
+        calls[j] = (lambda scenario=scenario, plant=plant, extra=extra, comp=comp,
+                    adaptive=adaptive, seed=seed, out=out:
+                    run(args.runner, scenario, plant, extra, comp, adaptive, seed, out))
+    results, failures = run_parallel(calls, every=80)
+    if failures:
+        return 1
     rows = [["latency", "scenario", "plant"] + ["%s: median / p95 [mm]" % m for m, _, _ in MODES]]
     for label, extra, lat in CASES:
         for scenario in ("circle", "eight"):
@@ -108,7 +99,7 @@ def main(argv=None):
         f.write(table)
     print(table)
     if not args.no_readme:
-        readme_block.replace("latency", table)
+        replace_readme_block("latency", table)
     return 0
 
 

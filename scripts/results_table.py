@@ -24,7 +24,7 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
-import readme_block  # noqa: E402
+from pt_common import DEFAULT_RUNNER, replace_readme_block  # noqa: E402
 SCENARIOS = ["circle", "eight"]
 PRESETS = ["paper", "default"]
 PROFILES = ["ideal", "lab"]
@@ -61,9 +61,7 @@ def p95(v):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--runner", default=os.path.join(
-        os.environ.get("PT_WS", os.path.join(ROOT, ".ws")),
-        "devel", "lib", "pioneer_tracking", "pioneer_tracking_run"))
+    ap.add_argument("--runner", default=DEFAULT_RUNNER)
     ap.add_argument("--seeds", type=int, default=20)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "table"))
@@ -117,7 +115,7 @@ def main():
         f.write(table)
     print(table)
     if not args.no_readme:
-        if not readme_block.replace("results", table):
+        if not replace_readme_block("results", table):
             return 1
         print("README.md updated; raw runs: %s" % os.path.join(args.out, "runs.csv"))
     return 0

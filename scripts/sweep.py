@@ -23,6 +23,8 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from pt_common import DEFAULT_RUNNER  # noqa: E402
 
 
 def pct(v, q):
@@ -60,9 +62,7 @@ def main():
     ap.add_argument("--profile", default="")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "sweep"))
-    ap.add_argument("--runner", default=os.path.join(
-        os.environ.get("PT_WS", os.path.join(ROOT, ".ws")), "devel", "lib", "pioneer_tracking",
-        "pioneer_tracking_run"))
+    ap.add_argument("--runner", default=DEFAULT_RUNNER)
     args = ap.parse_args()
     if not os.access(args.runner, os.X_OK):
         print("sweep: no runner at %s (build first: bash scripts/build.sh)" % args.runner)
