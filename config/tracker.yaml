@@ -79,10 +79,24 @@ controller:
   allow_reverse: false
   # skip the dynamic compensation of eq. (7) (kinematic baseline). bool
   kinematic_only: false
+  # solve eq. (15) for the arc the point drives (B at the mid-interval heading, the chord's length) instead of the straight step at psi_k: removes the steady error on curves (false in the paper preset). bool
+  mid_heading: true
+  # solve eqs. (A13)-(15) from the state predicted one period ahead against x_ref(k+2), since the velocity of eq. (15) is reached only at k+1: removes the law's one-sample lag (false in the paper preset). bool
+  predict_step: true
+  # invert the exact one-period solution of the velocity rows of eq. (1) instead of their Euler step, eq. (7) (false in the paper preset). bool
+  exact_inverse: true
   # identify theta online (instrumental-variable RLS); the law uses the estimate while it is trusted, the configured theta otherwise. bool
   adaptive: false
   # actuation latency to compensate: the law runs on the state predicted this far ahead (Smith predictor; 0: the paper's law). [s] range [0, 1]
   latency: 0
+  # estimate the actuation latency online (whole samples up to latency_max) from how the measured velocities answer the commands; latency is used until the data decide (false in the paper preset). bool
+  estimate_latency: true
+  # the largest latency estimate_latency considers. [s] range [0, 1]
+  latency_max: 0.3
+  # estimate eq. (3)'s uncertainty delta online (Remark 1 sets it to 0) from the miss of the predicted velocity, and compensate it: integral action against a plant that differs from theta (false in the paper preset). bool
+  estimate_disturbance: false
+  # gain per sample of the delta observer (smaller: slower, less noise). range (0, 1]
+  disturbance_gain: 0.2
   # Kanayama (1990) K_x: gain of the along-track error in v (stable for any K_x, K_y, K_theta > 0). [1/s] range (0, 100]
   kanayama_k_x: 3
   # Kanayama (1990) K_y: gain of the cross-track error in omega. [1/m^2] range (0, 1000]

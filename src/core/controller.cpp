@@ -18,6 +18,9 @@ ControllerParams ControllerParams::paperPreset() {
   p.omega_max = 60.0 * M_PI / 180.0;
   p.allow_reverse = true;  // (A2) is symmetric: |u| <= u_max
   p.kinematic_only = false;
+  p.mid_heading = p.predict_step = p.exact_inverse = false;  // the law as printed
+  p.estimate_latency = false;
+  p.estimate_disturbance = false;
   return p;
 }
 
@@ -63,12 +66,35 @@ const ParamTable<ControllerParams>& ControllerParams::params() {
                   "allow negative linear commands (the LMS200 sees only forward)"),
         makeParam("kinematic_only", &P::kinematic_only, Range{}, "",
                   "skip the dynamic compensation of eq. (7) (kinematic baseline)"),
+        makeParam("mid_heading", &P::mid_heading, Range{}, "",
+                  "solve eq. (15) for the arc the point drives (B at the mid-interval heading, "
+                  "the chord's length) instead of the straight step at psi_k: removes the "
+                  "steady error on curves (false in the paper preset)"),
+        makeParam("predict_step", &P::predict_step, Range{}, "",
+                  "solve eqs. (A13)-(15) from the state predicted one period ahead against "
+                  "x_ref(k+2), since the velocity of eq. (15) is reached only at k+1: removes "
+                  "the law's one-sample lag (false in the paper preset)"),
+        makeParam("exact_inverse", &P::exact_inverse, Range{}, "",
+                  "invert the exact one-period solution of the velocity rows of eq. (1) instead "
+                  "of their Euler step, eq. (7) (false in the paper preset)"),
         makeParam("adaptive", &P::adaptive, Range{}, "",
                   "identify theta online (instrumental-variable RLS); the law uses the estimate "
                   "while it is trusted, the configured theta otherwise"),
         makeParam("latency", &P::latency, Range::closed(0.0, 1.0), "s",
                   "actuation latency to compensate: the law runs on the state predicted this far "
                   "ahead (Smith predictor; 0: the paper's law)"),
+        makeParam("estimate_latency", &P::estimate_latency, Range{}, "",
+                  "estimate the actuation latency online (whole samples up to latency_max) from "
+                  "how the measured velocities answer the commands; latency is used until the "
+                  "data decide (false in the paper preset)"),
+        makeParam("latency_max", &P::latency_max, Range::closed(0.0, 1.0), "s",
+                  "the largest latency estimate_latency considers"),
+        makeParam("estimate_disturbance", &P::estimate_disturbance, Range{}, "",
+                  "estimate eq. (3)'s uncertainty delta online (Remark 1 sets it to 0) from the "
+                  "miss of the predicted velocity, and compensate it: integral action against a "
+                  "plant that differs from theta (false in the paper preset)"),
+        makeParam("disturbance_gain", &P::disturbance_gain, Range::openClosed(0.0, 1.0), "",
+                  "gain per sample of the delta observer (smaller: slower, less noise)"),
         makeParam("kanayama_k_x", &P::kanayama_k_x, Range::openClosed(0.0, 100.0), "1/s",
                   "Kanayama (1990) K_x: gain of the along-track error in v (stable for any "
                   "K_x, K_y, K_theta > 0)"),
@@ -91,6 +117,7 @@ const ParamTable<ControllerParams>& ControllerParams::params() {
 ParamErrors ControllerParams::validate() const {
   ParamErrors e = validateTable(*this, params());
   // The Smith predictor and the online identifier belong to the linear-algebra law.
+  // (estimate_latency, on by default, is the linear-algebra law's: the baselines ignore it.)
   if (e.empty() && method != TrackingMethod::kLinearAlgebra && (latency > 0.0 || adaptive)) {
     e.push_back({"method", toString(method), "linear_algebra",
                  latency > 0.0 ? "latency compensation is implemented for linear_algebra only"
@@ -110,6 +137,49 @@ Command dynamicCompensation(const Theta& th, double To, double ud, double wd, co
                  th.theta2 * (wd - x.omega) / To + th.theta5 * x.u * x.omega + th.theta6 * x.omega};
 }
 
+namespace {
+/// (1 − e^(−z)) / z, continuous at z = 0 (series below |z| < 1e-4).
+double phi1(double z) {
+  return std::abs(z) < 1e-4 ? 1.0 - z / 2.0 + z * z / 6.0 : -std::expm1(-z) / z;
+}
+
+/// (u, ω) after To under command c: the velocity rows of eq. (1), RK4 in 4 sub-steps.
+Vec2 velocityRows(const Theta& th, double u, double w, const Command& c, double To) {
+  auto f = [&](const Vec2& v) {
+    return Vec2((th.theta3 * v.y() * v.y() - th.theta4 * v.x() + c.u) / th.theta1,
+                (-th.theta5 * v.x() * v.y() - th.theta6 * v.y() + c.omega) / th.theta2);
+  };
+  constexpr int kSub = 4;
+  const double h = To / kSub;
+  Vec2 v(u, w);
+  for (int i = 0; i < kSub; ++i) {
+    const Vec2 k1 = f(v), k2 = f(v + 0.5 * h * k1), k3 = f(v + 0.5 * h * k2), k4 = f(v + h * k3);
+    v += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  return v;
+}
+}  // namespace
+
+Command exactCompensation(const Theta& th, double To, double ud, double wd, const State& x) {
+  // u̇ = −(θ4/θ1) u + (uc + θ3 ω²)/θ1 over To: u(To) = A u0 + b (uc + θ3 ω̄²), b = To φ(θ4 To/θ1)/θ1
+  // ω ramps from ω_k to ωd: the mean of ω² over the interval
+  const double w2_mean = (x.omega * x.omega + x.omega * wd + wd * wd) / 3.0;
+  const double zu = th.theta4 * To / th.theta1;
+  const double Au = std::exp(-zu), bu = To * phi1(zu) / th.theta1;
+  // ω̇ = −((θ5 ū + θ6)/θ2) ω + ωc/θ2 over To, ū frozen at the interval's mean
+  const double u_mean = 0.5 * (x.u + ud);
+  const double zw = (th.theta5 * u_mean + th.theta6) * To / th.theta2;
+  const double Aw = std::exp(-zw), bw = To * phi1(zw) / th.theta2;
+  Command c{(ud - Au * x.u) / bu - th.theta3 * w2_mean, (wd - Aw * x.omega) / bw};
+  // One correction for what freezing the coupling terms left: integrate the velocity rows of
+  // eq. (1) (RK4) under c and remove the miss through b (the remainder is then second order in
+  // θ3, θ5, far below a mm/s).
+  const Vec2 v1 = velocityRows(th, x.u, x.omega, c, To);
+  c.u += (ud - v1.x()) / bu;
+  c.omega += (wd - v1.y()) / bw;
+  return c;
+}
+
 LinearAlgebraController::LinearAlgebraController(const ControllerParams& params)
     : params_(params), prior_(params.model.theta) {
   throwIfInvalid(params_.validate());
@@ -117,6 +187,7 @@ LinearAlgebraController::LinearAlgebraController(const ControllerParams& params)
     throw InvalidParameter({{"method", toString(params_.method), "linear_algebra",
                              "LinearAlgebraController runs the linear-algebra law"}});
   if (params_.adaptive) identifier_.emplace(prior_, params_.period);
+  latency_ = params_.latency;
 }
 
 ParamErrors LinearAlgebraController::setParams(const ControllerParams& params) {
@@ -133,6 +204,13 @@ ParamErrors LinearAlgebraController::setParams(const ControllerParams& params) {
         params.model.theta.theta3 == prior_.theta3 && params.model.theta.theta4 == prior_.theta4 &&
         params.model.theta.theta5 == prior_.theta5 && params.model.theta.theta6 == prior_.theta6);
   const Theta in_use = params_.model.theta;
+  if (params.latency != params_.latency || params.estimate_latency != params_.estimate_latency ||
+      params.latency_max != params_.latency_max || params.period != params_.period) {
+    latency_ = params.latency;  // a new prior: the estimate starts over
+    latency_decided_ = false;
+    latency_miss_.clear();
+    latency_excitation_ = 0.0;
+  }
   params_ = params;
   if (restart) {
     prior_ = params.model.theta;
@@ -152,6 +230,75 @@ void LinearAlgebraController::reset() {
   have_prev_ = false;
   params_.model.theta = prior_;
   if (identifier_) identifier_->reset();
+  latency_ = params_.latency;
+  latency_miss_.clear();
+  latency_excitation_ = 0.0;
+  latency_decided_ = false;
+  delta_ = Disturbance{};
+}
+
+void LinearAlgebraController::updateDisturbance(const State& measured) {
+  const double To = params_.period;
+  const Theta& th = params_.model.theta;
+  const int n = static_cast<int>(std::lround(latency_ / To));
+  const int i = static_cast<int>(sent_.size()) - (n + 1);
+  const Command acting = i >= 0 ? sent_[static_cast<std::size_t>(i)] : Command{};
+  // The velocity the model (with the δ in force) predicted for now, and the miss.
+  const Command with_delta{acting.u + th.theta1 * delta_.du,
+                           acting.omega + th.theta2 * delta_.domega};
+  const Vec2 v = velocityRows(th, prev_.u, prev_.omega, with_delta, To);
+  // A constant δ moves the velocity by θ b δ over one period (b of exactCompensation).
+  const double bu = To * phi1(th.theta4 * To / th.theta1);
+  const double bw = To * phi1((th.theta5 * prev_.u + th.theta6) * To / th.theta2);
+  const double g = params_.disturbance_gain;
+  delta_.du += g * (measured.u - v.x()) / bu;
+  delta_.domega += g * (measured.omega - v.y()) / bw;
+  // Bounded: a δ worth more than a quarter of the limits is not a model error but a robot held
+  // or pushed; it must not wind up.
+  const double du_max = 0.25 * params_.u_max / th.theta1;
+  const double dw_max = 0.25 * params_.omega_max / th.theta2;
+  delta_.du = std::clamp(delta_.du, -du_max, du_max);
+  delta_.domega = std::clamp(delta_.domega, -dw_max, dw_max);
+}
+
+std::vector<double> LinearAlgebraController::latencyEvidence() const {
+  if (latency_miss_.empty()) return {};
+  const double best = *std::min_element(latency_miss_.begin(), latency_miss_.end());
+  std::vector<double> r;
+  for (double m : latency_miss_) r.push_back(best > 0.0 ? m / best : 1.0);
+  return r;
+}
+
+void LinearAlgebraController::updateLatency(const State& measured) {
+  const double To = params_.period;
+  const int n_max = static_cast<int>(std::floor(params_.latency_max / To + 1e-9));
+  if (latency_miss_.size() != static_cast<std::size_t>(n_max + 1))
+    latency_miss_.assign(static_cast<std::size_t>(n_max + 1), 0.0);
+  // sent_.back() was sent one sample ago; the command sent n samples before that acted over the
+  // last period if the latency is n samples.
+  auto sentAgo = [&](int j) {
+    const int i = static_cast<int>(sent_.size()) - j;
+    return i >= 0 ? sent_[static_cast<std::size_t>(i)] : Command{};
+  };
+  const Theta& th = params_.model.theta;
+  for (int n = 0; n <= n_max; ++n) {
+    const Vec2 v = velocityRows(th, prev_.u, prev_.omega, sentAgo(n + 1), To);
+    // The ω channel in m/s at the controlled point's lever arm, so that both weigh alike.
+    const double du = v.x() - measured.u, dw = params_.model.a * (v.y() - measured.omega);
+    double& m = latency_miss_[static_cast<std::size_t>(n)];
+    m = kLatencyForgetting * m + du * du + dw * dw;
+  }
+  const Command c1 = sentAgo(1), c2 = sentAgo(2);
+  const double dc = c1.u - c2.u, dcw = params_.model.a * (c1.omega - c2.omega);
+  latency_excitation_ = kLatencyForgetting * latency_excitation_ + dc * dc + dcw * dcw;
+  // A candidate is adopted when it explains the data clearly better than every other one (its
+  // miss below kLatencyMargin times theirs) and the commands have changed enough to tell.
+  if (latency_excitation_ < kLatencyExcitation) return;
+  const auto best = std::min_element(latency_miss_.begin(), latency_miss_.end());
+  for (auto it = latency_miss_.begin(); it != latency_miss_.end(); ++it)
+    if (it != best && !(*best < kLatencyMargin * *it)) return;
+  latency_ = static_cast<double>(best - latency_miss_.begin()) * To;
+  latency_decided_ = true;
 }
 
 std::optional<ThetaEstimate> LinearAlgebraController::thetaEstimate() const {
@@ -160,7 +307,7 @@ std::optional<ThetaEstimate> LinearAlgebraController::thetaEstimate() const {
 }
 
 State LinearAlgebraController::predict(const State& x) const {
-  const double To = params_.period, L = params_.latency;
+  const double To = params_.period, L = latency_;
   if (!(L > 0.0)) return x;
   // L = n To + f: the command sent n+1 samples ago acts for the first f, then those sent n … 1
   // samples ago for To each (commands before the first step: zero, the robot at rest).
@@ -175,8 +322,8 @@ State LinearAlgebraController::predict(const State& x) const {
   constexpr int kSub = 10;  // the plant's default RK4 sub-steps per period
   if (f > 1e-12)
     s = model.rk4Step(s, sentAgo(n + 1), f,
-                      std::max(1, static_cast<int>(std::ceil(kSub * f / To - 1e-9))));
-  for (int j = n; j >= 1; --j) s = model.rk4Step(s, sentAgo(j), To, kSub);
+                      std::max(1, static_cast<int>(std::ceil(kSub * f / To - 1e-9))), delta_);
+  for (int j = n; j >= 1; --j) s = model.rk4Step(s, sentAgo(j), To, kSub, delta_);
   return s;
 }
 
@@ -199,10 +346,16 @@ double clampTo(double v, double lo, double hi, bool& saturated) {
 }  // namespace
 
 void limitAndCompensate(const ControllerParams& p, const Theta& theta, double u_min, bool dynamic,
-                        const State& x, ControllerOutput& out) {
+                        const State& x, ControllerOutput& out, const Disturbance& delta) {
   const double ud = clampTo(out.u_d, u_min, p.u_max, out.saturated_u);
   const double wd = clampTo(out.omega_d, -p.omega_max, p.omega_max, out.saturated_omega);
-  out.raw = dynamic ? dynamicCompensation(theta, p.period, ud, wd, x) : Command{ud, wd};  // (7)
+  out.raw = !dynamic          ? Command{ud, wd}
+            : p.exact_inverse ? exactCompensation(theta, p.period, ud, wd, x)
+                              : dynamicCompensation(theta, p.period, ud, wd, x);  // (7)
+  if (dynamic) {  // eq. (3)'s δ acts like a command θ δ: send that much less
+    out.raw.u -= theta.theta1 * delta.du;
+    out.raw.omega -= theta.theta2 * delta.domega;
+  }
   out.command.u = clampTo(out.raw.u, u_min, p.u_max, out.saturated_u);
   out.command.omega = clampTo(out.raw.omega, -p.omega_max, p.omega_max, out.saturated_omega);
 }
@@ -212,61 +365,81 @@ ControllerOutput LinearAlgebraController::step(const State& measured, const Refe
   if (!measured.isFinite() || !ref.now.allFinite() || !ref.next.allFinite()) return out;
   // Online identification: the step from the previous measurement to this one, under the command
   // that acted meanwhile (sent `latency` before it, rounded to samples).
+  if (params_.estimate_latency && have_prev_) updateLatency(measured);
+  // δ only once the latency is known (configured, or decided by the data): under a wrong latency
+  // the misses are the latency's, and δ would wind up on them.
+  if (params_.estimate_disturbance && have_prev_ && !params_.kinematic_only &&
+      (!params_.estimate_latency || latency_decided_))
+    updateDisturbance(measured);
   if (identifier_) {
     if (have_prev_) {
-      const int n = static_cast<int>(std::lround(params_.latency / params_.period));
+      const int n = static_cast<int>(std::lround(latency_ / params_.period));
       const int i = static_cast<int>(sent_.size()) - (n + 1);
       const Command acting = i >= 0 ? sent_[static_cast<std::size_t>(i)] : Command{};
       identifier_->add(prev_.u, prev_.omega, acting, measured.u, measured.omega);
     }
-    prev_ = measured;
-    have_prev_ = true;
     const ThetaEstimate e = identifier_->estimate();
     params_.model.theta = e.trusted ? e.theta : prior_;
     out.adapted = e.trusted;
   }
+  prev_ = measured;
+  have_prev_ = true;
   const State predicted = predict(measured);  // (RK4 over the latency: once per step)
   const bool adapted = out.adapted;
-  out = law(predicted, ref);
+  out = params_.predict_step ? lawPredicted(predicted, ref)
+                             : law(predicted, predicted, ref.now, ref.next);
   out.predicted = predicted;
   out.adapted = adapted;
   // The predictor's memory: what this step sends (zero when the law could not run).
   sent_.push_back(out.command);
-  const std::size_t keep =
-      static_cast<std::size_t>(std::ceil(params_.latency / params_.period + 1e-9)) + 2;
+  const double longest = std::max(latency_, params_.estimate_latency ? params_.latency_max : 0.0);
+  const std::size_t keep = static_cast<std::size_t>(std::ceil(longest / params_.period + 1e-9)) + 2;
   while (sent_.size() > keep) sent_.pop_front();
   return out;
 }
 
-ControllerOutput LinearAlgebraController::law(const State& x, const ReferencePair& ref) {
+ControllerOutput LinearAlgebraController::law(const State& x, const State& from,
+                                              const Vec2& ref_now, const Vec2& ref_next) {
   ControllerOutput out;
-  if (!x.isFinite()) return out;
+  if (!x.isFinite() || !from.isFinite()) return out;
 
   const ControllerParams& p = params_;
   const double To = p.period;
   const double a = p.model.a;
   const Theta& th = p.model.theta;
-  const double c = std::cos(x.psi);
-  const double s = std::sin(x.psi);
 
   // (A13) desired next position
-  out.desired =
-      Vec2(ref.next.x() - p.k_x * (ref.now.x() - x.x), ref.next.y() - p.k_y * (ref.now.y() - x.y));
-  const double dx = out.desired.x() - x.x;
-  const double dy = out.desired.y() - x.y;
+  out.desired = Vec2(ref_next.x() - p.k_x * (ref_now.x() - from.x),
+                     ref_next.y() - p.k_y * (ref_now.y() - from.y));
+  const double dx = out.desired.x() - from.x;
+  const double dy = out.desired.y() - from.y;
+  const double psi_ez_k = has_psi_ez_ ? psi_ez_ : from.psi;
 
-  // (A10), (A14): zero-error orientation and desired heading
-  out.psi_ez = x.psi + (-dx * s + dy * c) / a;
-  const double psi_ez_k = has_psi_ez_ ? psi_ez_ : x.psi;
-  out.psi_d = out.psi_ez - p.k_psi * wrapToPi(psi_ez_k - x.psi);
-  out.delta_psi = out.psi_d - x.psi;
-
-  // (15) least-squares kinematic solution
-  out.u_d = p.k_u * (dx * c + dy * s) / To;
-  out.omega_d = p.k_omega * (-a * dx * s + a * dy * c + out.delta_psi) / (To * (a * a + 1.0));
+  // (A10), (A14), (15) with B at heading `psi`; the paper: psi = ψ_k
+  auto solve = [&](double psi) {
+    const double c = std::cos(psi);
+    const double s = std::sin(psi);
+    out.psi_ez = from.psi + (-dx * s + dy * c) / a;
+    out.psi_d = out.psi_ez - p.k_psi * wrapToPi(psi_ez_k - from.psi);
+    out.delta_psi = out.psi_d - from.psi;
+    out.u_d = p.k_u * (dx * c + dy * s) / To;
+    out.omega_d = p.k_omega * (-a * dx * s + a * dy * c + out.delta_psi) / (To * (a * a + 1.0));
+  };
+  solve(from.psi);
+  if (p.mid_heading) {
+    // The arc: B at the mid-interval heading, and the chord of an arc of turn ω To is
+    // sinc(ω To/2) times its length; a fixed point in ω_d (contracts by ≈ To/2 per pass).
+    for (int i = 0; i < kArcIterations; ++i) {
+      const double half = 0.5 * To * std::clamp(out.omega_d, -p.omega_max, p.omega_max);
+      solve(from.psi + half);
+      const double sinc = std::abs(half) < 1e-6 ? 1.0 - half * half / 6.0 : std::sin(half) / half;
+      out.u_d /= sinc;
+      out.omega_d /= sinc;
+    }
+  }
 
   // (A2) the desired velocities must be reachable; then (7) unless kinematic-only
-  limitAndCompensate(p, th, uMin(), !p.kinematic_only, x, out);
+  limitAndCompensate(p, th, uMin(), !p.kinematic_only, x, out, delta_);
 
   if (!out.command.isFinite() || !std::isfinite(out.psi_ez)) {  // cannot happen for finite input
     return ControllerOutput{};
@@ -277,11 +450,42 @@ ControllerOutput LinearAlgebraController::law(const State& x, const ReferencePai
   return out;
 }
 
+ControllerOutput LinearAlgebraController::lawPredicted(const State& x, const ReferencePair& ref) {
+  // x̂(k+1) under the command of this step, which is not known yet: start from the previous one
+  // (zero at the first step) and pass twice (the position over one period depends on the command
+  // only through the velocity's transient, a small part).
+  const DynamicModel model(params_.model);
+  Command guess = sent_.empty() ? Command{} : sent_.back();
+  const bool had = has_psi_ez_;
+  const double psi_ez = psi_ez_;
+  ControllerOutput out;
+  for (int pass = 0; pass < kPredictPasses; ++pass) {
+    has_psi_ez_ = had;  // each pass starts from the same memory
+    psi_ez_ = psi_ez;
+    const State next = model.rk4Step(x, guess, params_.period, kPredictSubsteps, delta_);
+    out = law(x, next, ref.next, ref.afterOrExtrapolated());
+    if (!out.valid) break;
+    guess = out.command;
+  }
+  return out;
+}
+
 ControllerOutput LinearAlgebraController::step(const State& x, const Trajectory& traj, double t,
                                                const Vec2& offset) {
-  const double tl = t + params_.latency;
-  return step(
-      x, ReferencePair{traj.position(tl) + offset, traj.position(tl + params_.period) + offset});
+  const double tl = t + latency_, To = params_.period;
+  ReferencePair ref{traj.position(tl) + offset, traj.position(tl + To) + offset,
+                    traj.position(tl + 2.0 * To) + offset};
+  // At the trajectory's end (a velocity jump to rest that no robot follows) look no further ahead
+  // than the paper's law, which brakes once x_ref(k+1) is the end at rest: while x_ref(k+1) is
+  // still on the way, x_ref(k+2) is the trajectory continued beyond its end (second order, from
+  // its velocity and acceleration there), so that braking starts at the same sample.
+  const double te = traj.duration(), t2 = tl + 2.0 * To;
+  if (t2 > te && tl + To <= te + 1e-9) {
+    const TrajectorySample end = traj.sample(te - 1e-9);
+    const double d = t2 - te;
+    ref.after = traj.position(te) + end.v * d + 0.5 * end.a * d * d + offset;
+  }
+  return step(x, ref);
 }
 
 }  // namespace pioneer_tracking

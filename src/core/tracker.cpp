@@ -244,7 +244,7 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   mode_ = TrackerMode::kTracking;
   // With latency compensation the law runs on the state predicted `latency` ahead, so it is given
   // the reference of that instant (controller.hpp).
-  const double tl = t + controller_->params().latency;
+  const double tl = t + controller_->latencyInUse();
   const ReferencePair ref{trajectory_->position(tl) + anchor_,
                           trajectory_->position(tl + period) + anchor_};
   const ForceFieldParams& ap = field_.params();

@@ -87,18 +87,24 @@ TEST(Kanayama, HandComputedValues) {
 }
 
 // kanayama_dynamic sends eq. (7) of Kanayama's (v, ω): the same as dynamicCompensation().
+// kanayama_dynamic puts Kanayama's velocities through the same inverse dynamics as the
+// linear-algebra law: eq. (7) as printed, or its exact form with exact_inverse (the default).
 TEST(Kanayama, DynamicIsEq7OfTheKinematicLaw) {
-  ControllerParams pd = kanayamaHand();
-  pd.method = TrackingMethod::kKanayamaDynamic;
-  const KanayamaController kin(kanayamaHand()), dyn(pd);
-  const State x{0.1, -0.02, 0.05, 0.3, 0.1};
-  const ControllerOutput ok = kin.law(x, Vec2(0.15, 0.0), Vec2(0.35, 0.02), 0.0);
-  const ControllerOutput od = dyn.law(x, Vec2(0.15, 0.0), Vec2(0.35, 0.02), 0.0);
-  const Command c7 =
-      dynamicCompensation(pd.model.theta, pd.period, ok.command.u, ok.command.omega, x);
-  EXPECT_NEAR(od.raw.u, c7.u, 1e-12);
-  EXPECT_NEAR(od.raw.omega, c7.omega, 1e-12);
-  EXPECT_NE(od.raw.u, ok.raw.u);
+  for (bool exact : {false, true}) {
+    ControllerParams pd = kanayamaHand();
+    pd.method = TrackingMethod::kKanayamaDynamic;
+    pd.exact_inverse = exact;
+    const KanayamaController kin(kanayamaHand()), dyn(pd);
+    const State x{0.1, -0.02, 0.05, 0.3, 0.1};
+    const ControllerOutput ok = kin.law(x, Vec2(0.15, 0.0), Vec2(0.35, 0.02), 0.0);
+    const ControllerOutput od = dyn.law(x, Vec2(0.15, 0.0), Vec2(0.35, 0.02), 0.0);
+    const Command c7 =
+        exact ? exactCompensation(pd.model.theta, pd.period, ok.command.u, ok.command.omega, x)
+              : dynamicCompensation(pd.model.theta, pd.period, ok.command.u, ok.command.omega, x);
+    EXPECT_NEAR(od.raw.u, c7.u, 1e-12) << exact;
+    EXPECT_NEAR(od.raw.omega, c7.omega, 1e-12) << exact;
+    EXPECT_NE(od.raw.u, ok.raw.u);
+  }
 }
 
 // The reference axle heading ψ_r of a circle settles where the axle runs on its own circle of

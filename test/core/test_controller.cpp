@@ -5,7 +5,9 @@
 #include <cmath>
 #include <complex>
 #include <deque>
+#include <map>
 #include <random>
+#include <string>
 
 #include "pioneer_tracking/core/angles.hpp"
 #include "pioneer_tracking/core/closed_loop.hpp"
@@ -415,4 +417,196 @@ TEST(AdaptiveController, UsesTheIdentifiedThetaAndTracksBetter) {
   RecordProperty("rms_adaptive_mm", std::to_string(1000 * adaptive));
   // Off: no identifier at all.
   EXPECT_FALSE(LinearAlgebraController(ControllerParams::paperPreset()).thetaEstimate());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Eq. (15) as printed with gains that the exact tests above leave at their neutral values:
+// k_u, k_omega < 1 and k_psi > 0, two steps (the second uses the psi_ez stored by the first),
+// against values computed by hand (a = 0.2 m, To = 0.1 s):
+//   step 1: x = (0, 0, 0.1), ref (0.02, 0.01) -> (0.06, 0.015), k_x 0.6, k_y 0.7:
+//           xd = 0.06 - 0.6 (0.02 - 0) = 0.048, yd = 0.015 - 0.7 (0.01 - 0) = 0.008;
+//           psi_ez = 0.1 + (-0.048 sin 0.1 + 0.008 cos 0.1)/0.2 = 0.115840146615882, psi_ez(k) =
+//           psi_0, so psi_d = psi_ez; ud = 0.8 (0.048 cos 0.1 + 0.008 sin 0.1)/0.1 =
+//           0.388470938132159; wd = 0.7 (-0.2*0.048 sin 0.1 + 0.2*0.008 cos 0.1 + 0.015840146...)
+//           / (0.1 * 1.04) = 0.110881026311176.
+//   step 2: x = (0.03, 0.004, 0.12), ref (0.065, 0.02) -> (0.1, 0.03): xd = 0.079, yd = 0.0188,
+//           psi_ez = 0.164138348267401, psi_d = psi_ez - 0.5 (0.115840146615882 - 0.12) =
+//           0.16621827495946, ud = 0.403354910597724, wd = 0.322967944452971.
+TEST(LinearAlgebraController, Eq15WithScaledGainsAndHeadingWeightByHand) {
+  ControllerParams p = unlimited();
+  p.k_x = 0.6;
+  p.k_y = 0.7;
+  p.k_psi = 0.5;
+  p.k_u = 0.8;
+  p.k_omega = 0.7;
+  p.kinematic_only = true;  // the kinematic solution itself is the command
+  LinearAlgebraController ctrl(p);
+  const ControllerOutput o1 = ctrl.step(State{0.0, 0.0, 0.1, 0.1, 0.05},
+                                        ReferencePair{Vec2(0.02, 0.01), Vec2(0.06, 0.015)});
+  ASSERT_TRUE(o1.valid);
+  EXPECT_NEAR(o1.desired.x(), 0.048, 1e-15);
+  EXPECT_NEAR(o1.desired.y(), 0.008, 1e-15);
+  EXPECT_NEAR(o1.psi_ez, 0.115840146615882, 1e-13);
+  EXPECT_NEAR(o1.psi_d, 0.115840146615882, 1e-13);
+  EXPECT_NEAR(o1.u_d, 0.388470938132159, 1e-13);
+  EXPECT_NEAR(o1.omega_d, 0.110881026311176, 1e-13);
+  const ControllerOutput o2 = ctrl.step(State{0.03, 0.004, 0.12, 0.2, 0.1},
+                                        ReferencePair{Vec2(0.065, 0.02), Vec2(0.1, 0.03)});
+  ASSERT_TRUE(o2.valid);
+  EXPECT_NEAR(o2.desired.x(), 0.079, 1e-15);
+  EXPECT_NEAR(o2.desired.y(), 0.0188, 1e-15);
+  EXPECT_NEAR(o2.psi_ez, 0.164138348267401, 1e-13);
+  EXPECT_NEAR(o2.psi_d, 0.16621827495946, 1e-13);
+  EXPECT_NEAR(o2.u_d, 0.403354910597724, 1e-13);
+  EXPECT_NEAR(o2.omega_d, 0.322967944452971, 1e-13);
+  EXPECT_DOUBLE_EQ(o2.command.u, o2.u_d);  // kinematic_only sends eq. (15) itself
+  EXPECT_DOUBLE_EQ(o2.command.omega, o2.omega_d);
+}
+
+namespace {
+// The paper's circle (r 0.6 m, 0.4 m/s) under the controller's own model as the plant (RK4),
+// started on the reference at the reference's velocity; the mean error over t in [40, 60] s and
+// the max error over [20, 55] s (the reference stops dead at 60 s: no law follows that exactly).
+struct CircleSteady {
+  double mean_late = 0.0, max_after_10 = 0.0;
+};
+CircleSteady idealCircle(const ControllerParams& cp) {
+  CircleSpec cs;
+  cs.duration = 60.0;
+  const TrajectoryPtr traj = makeCircle(cs);
+  LinearAlgebraController c(cp);
+  ClosedLoopConfig cfg;
+  cfg.plant = cp.model;
+  const Vec2 p0 = traj->sample(0.0).p, v0 = traj->sample(0.0).v;
+  cfg.initial = State{p0.x(), p0.y(), std::atan2(v0.y(), v0.x()), v0.norm(), cs.angular_rate};
+  const ClosedLoopResult r = runClosedLoop(*traj, c, cfg);
+  CircleSteady out;
+  int n = 0;
+  for (const auto& s : r.log) {
+    if (s.t >= 20.0 && s.t <= 55.0) out.max_after_10 = std::max(out.max_after_10, s.error);
+    if (s.t >= 40.0) {
+      out.mean_late += s.error;
+      ++n;
+    }
+  }
+  out.mean_late /= std::max(1, n);
+  return out;
+}
+}  // namespace
+
+// The paper's law on a circle has a steady error from the arc, not from its one-sample delay
+// (at constant velocity that delay does nothing). Independent closed form: in steady state the
+// error e (complex, in the frame turning with the reference) satisfies
+//   e^{iΩTo} e = e + Δ − M (Δ + (1 − k_x) e),  M = sinc(φ) e^{iφ}, φ = Ω To / 2,
+// because the point moves along an arc: by the intended step rotated by φ and shortened by
+// sinc(φ); |Δ| = 2 r sin(φ) is the reference's chord. So |e| = |(1 − M) Δ| / |e^{iΩTo} − 1 +
+// (1 − k_x) M| — ≈ u ω To² / (2 (1 − k_x)) to first order (13 mm at k_x = 0.9; the exact 11.1).
+TEST(LinearAlgebraController, PaperCircleSteadyErrorIsTheArcBias) {
+  for (double kx : {0.5, 0.7, 0.9}) {
+    ControllerParams cp = ControllerParams::paperPreset();
+    cp.k_x = cp.k_y = kx;
+    const CircleSteady got = idealCircle(cp);
+    const CircleSpec cs;
+    const double W = cs.angular_rate, To = cp.period, phi = W * To / 2.0;
+    using C = std::complex<double>;
+    const C M = std::sin(phi) / phi * std::exp(C(0.0, phi));
+    const double chord = 2.0 * cs.radius * std::sin(phi);
+    const double expected =
+        std::abs((1.0 - M) * chord) / std::abs(std::exp(C(0.0, W * To)) - 1.0 + (1.0 - kx) * M);
+    EXPECT_NEAR(got.mean_late, expected, 0.02 * expected) << "k_x " << kx;
+    RecordProperty("kx" + std::to_string(kx) + "_steady_mm", std::to_string(got.mean_late * 1e3));
+  }
+}
+
+// The default law (arc, predicted step, exact inverse) on the same ideal circle: below 0.1 mm
+// (the paper's law: 11 mm), and each fix alone removes what it targets.
+TEST(LinearAlgebraController, DefaultLawIdealCircleBelowATenthOfAMillimetre) {
+  const CircleSteady def = idealCircle(ControllerParams::defaults());
+  EXPECT_LT(def.max_after_10, 1e-4);
+  RecordProperty("default_max_after_10s_um", std::to_string(def.max_after_10 * 1e6));
+  // mid_heading alone removes the arc bias: the paper's gains, below 1 mm instead of 11.
+  ControllerParams arc = ControllerParams::paperPreset();
+  arc.allow_reverse = false;
+  arc.mid_heading = true;
+  EXPECT_LT(idealCircle(arc).mean_late, 1e-3);
+}
+
+// exactCompensation reaches the desired velocities on the plant (RK4, the controller's own model)
+// at the next sample; eq. (7), Euler's inverse, reaches only part of a velocity step.
+TEST(LinearAlgebraController, ExactInverseReachesTheStepEq7DoesNot) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> v(-0.4, 0.4), w(-0.8, 0.8);
+  std::map<std::string, double> eq7_fraction;
+  for (const char* set : {"nominal", "laser", "loaded"}) {
+    ModelParams mp;
+    mp.theta = Theta::named(set);
+    const DynamicModel model(mp);
+    double worst_exact = 0.0, eq7_fraction_max = 0.0;
+    for (int i = 0; i < 300; ++i) {
+      const State x{0.0, 0.0, 0.0, v(rng), w(rng)};
+      const double ud = x.u + 0.1, wd = x.omega + 0.2;  // a step in both
+      const State e = model.rk4Step(x, exactCompensation(mp.theta, 0.1, ud, wd, x), 0.1, 10);
+      worst_exact = std::max({worst_exact, std::abs(e.u - ud), std::abs(e.omega - wd)});
+      const State p = model.rk4Step(x, dynamicCompensation(mp.theta, 0.1, ud, wd, x), 0.1, 10);
+      eq7_fraction_max = std::max(eq7_fraction_max, (p.u - x.u) / 0.1);
+    }
+    // With the correction pass the remainder is far below 0.1 mm/s (without it: 0.2 mm/s, loaded).
+    EXPECT_LT(worst_exact, 1e-5) << set << " " << worst_exact;
+    eq7_fraction[set] = eq7_fraction_max;
+  }
+  // Euler's inverse on the exact solution reaches θ1/(θ4 To) (1 − e^(−θ4 To/θ1)) of the step:
+  // 0.82 for the nominal θ (time constant 0.24 s), 0.92 for the loaded one (0.56 s).
+  for (const auto& [set, frac] : eq7_fraction) {
+    const Theta th = Theta::named(set);
+    const double z = th.theta4 * 0.1 / th.theta1;
+    EXPECT_NEAR(frac, (1.0 - std::exp(-z)) / z, 0.01) << set;
+  }
+  EXPECT_LT(eq7_fraction["nominal"], 0.85);
+}
+
+// predict_step removes the law's one-sample lag: on a straight line from a lateral offset the
+// error then shrinks without changing sign and settles; the paper's law (the roots of
+// z² − z + (1 − k_x), complex for k_x < 0.75) overshoots the line and rings. (On the Euler model
+// the decay would be exactly k_x per sample; on the continuous plant the velocity's transient
+// within a period makes it ≈ 0.6 at k_x = 0.5.)
+TEST(LinearAlgebraController, PredictedStepDecaysAtKxWithoutOvershoot) {
+  for (double kx : {0.3, 0.5}) {
+    ControllerParams p = unlimited();
+    p.k_x = p.k_y = kx;
+    p.exact_inverse = p.predict_step = true;
+    ControllerParams paper = p;
+    paper.predict_step = paper.exact_inverse = false;
+    LineSpec ls;
+    ls.start = Vec2(0.0, 0.0);
+    ls.end = Vec2(20.0, 0.0);
+    ls.speed = 0.3;
+    const TrajectoryPtr line = makeLine(ls);
+    auto lateral = [&](const ControllerParams& cp) {
+      LinearAlgebraController c(cp);
+      const DynamicModel plant(cp.model);
+      State x{0.0, 0.02, 0.0, 0.3, 0.0};  // 2 cm beside the line, at the reference's speed
+      std::vector<double> ys;
+      for (int k = 0; k < 40; ++k) {
+        ys.push_back(x.y);
+        x = plant.rk4Step(x, c.step(x, *line, 0.1 * k).command, 0.1, 10);
+      }
+      return ys;
+    };
+    const std::vector<double> ours = lateral(p), theirs = lateral(paper);
+    double min_ours = 1.0, min_theirs = 1.0, late_ours = 0.0, late_theirs = 0.0;
+    for (std::size_t k = 0; k < ours.size(); ++k) {
+      min_ours = std::min(min_ours, ours[k]);
+      min_theirs = std::min(min_theirs, theirs[k]);
+      if (k >= 15 && k <= 20) {
+        late_ours = std::max(late_ours, std::abs(ours[k]));
+        late_theirs = std::max(late_theirs, std::abs(theirs[k]));
+      }
+    }
+    EXPECT_GT(min_ours, -1e-4) << "k_x " << kx;    // no overshoot beyond 0.1 mm
+    EXPECT_LT(min_theirs, -1e-3) << "k_x " << kx;  // the paper's law overshoots by > 1 mm
+    // Settled within 0.05 mm of the line (0.25 % of the offset) from 1.5 s on; the paper's law
+    // is still ringing then.
+    EXPECT_LT(late_ours, 5e-5) << "k_x " << kx;
+    EXPECT_GT(late_theirs, 5e-5) << "k_x " << kx;
+  }
 }

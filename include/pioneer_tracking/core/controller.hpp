@@ -17,7 +17,32 @@
 //  * One-sample delay: eq. (15) computes the velocity needed *during* [k, k+1]; eq. (7) reaches
 //    it only *at* k+1 (the paper relabels it ud(k+1); proof step A17 assumes it acts at k). On a
 //    straight line with the Euler plant and a perfect model the error therefore obeys
-//    e(k+2) − e(k+1) + k_u (1 − k_x) e(k) = 0, not e(k+1) = k_x e(k). Implemented as printed.
+//    e(k+2) − e(k+1) + k_u (1 − k_x) e(k) = 0, not e(k+1) = k_x e(k). The paper preset runs it as
+//    printed; `predict_step` removes it (below).
+//
+// Beyond the paper (each its own parameter, all on in the default preset, all off in the paper
+// preset, so that the contribution of each can be measured):
+//  * `mid_heading` — the arc. Over one period with constant (u, ω) the controlled point moves
+//    exactly by Δp = R(ψ + ωTo/2) [u To sinc(ωTo/2); a ω To sinc(ωTo/2)], while eq. (15)'s B uses
+//    ψ_k and the straight segment. On a circle the feedback turns that bias into a steady error
+//    e_ss ≈ u ω To² / (2 (1 − k_x)) (≈ 13 mm on the paper's circle at k_x = 0.9). The option
+//    solves eq. (15) with B at the mid-interval heading ψ_m = ψ_k + To ω_d / 2 and divides by
+//    sinc(ω_d To / 2) (the chord of the arc), by fixed-point iteration on ω_d (kArcIterations).
+//  * `predict_step` — the one-sample lag. The command computed at k fixes the velocity at k+1,
+//    so the velocity of eq. (15) acts over [k+1, k+2]. The option predicts x̂(k+1) with the
+//    internal model (RK4 over one period from x_k, under the command being computed: two
+//    fixed-point passes starting from the previous command), and solves (A13)–(15) from x̂(k+1)
+//    against x_ref(k+1), x_ref(k+2); eq. (7) (or its exact form) still starts from the velocity
+//    at k. On the Euler model this is the paper's e(k+2) = k_x e(k+1) (A28) exactly: k_x = 0 is
+//    dead-beat. It composes with `latency` (the Smith predictor first, then this step).
+//  * `exact_inverse` — eq. (7) is the inverse of the Euler step of eq. (2); the plant integrates
+//    the ODE. The option inverts the exact solution of the first-order rows over one period
+//    (ω² and u of the coupling terms frozen at their means over a ramp from k to k+1):
+//      uc = (ud − A_u u_k)/b_u − θ3 (ω_k² + ω_k ωd + ωd²)/3,  A_u = exp(−θ4 To/θ1),  b_u = (1 −
+//      A_u)/θ4 ωc = (ωd − A_ω ω_k)/b_ω,          λ = (θ5 ū + θ6)/θ2, A_ω = exp(−λ To), b_ω = (1 −
+//      A_ω)/(θ2 λ)
+//    (b → To/θ when the damping → 0), so that the model reaches (ud, ωd) exactly at k+1; eq. (7)
+//    reaches ≈ 82 % of a velocity step on the nominal plant.
 //  * Angle wrapping: only the heading difference ψez(k) − ψ_k is wrapped. Δψ is left alone: with
 //    k_ψ = 0 it is a lateral step divided by a, not an angle difference, and wrapping it would
 //    reverse the turn once the lateral error exceeds π·a.
@@ -37,6 +62,7 @@
 #pragma once
 
 #include <deque>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -71,8 +97,21 @@ struct ControllerParams {
   double omega_max = 60.0 * M_PI / 180.0;  ///< [rad/s] limit on |ω| (A2); the paper: 60 °/s
   bool allow_reverse = false;              ///< allow uc < 0 (the LMS200 sees only forward)
   bool kinematic_only = false;             ///< skip eq. (7): send (ud, ωd) directly (a baseline)
-  double latency = 0.0;   ///< [s] actuation latency to compensate (Smith predictor); 0: none
-  bool adaptive = false;  ///< identify θ online (identification.hpp); used while trusted
+  bool mid_heading = true;    ///< eq. (15) for the arc: B at ψ_k + To ω_d/2, chord (see above)
+  bool predict_step = true;   ///< solve (A13)–(15) from x̂(k+1) against x_ref(k+2) (see above)
+  bool exact_inverse = true;  ///< invert the exact discretisation instead of eq. (7) (see above)
+  double latency = 0.0;       ///< [s] actuation latency to compensate (Smith predictor); 0: none
+  /// Estimate the latency online (whole samples, 0 … latency_max) from the velocity response to
+  /// the commands sent; `latency` is the value used until the data decide (see below).
+  bool estimate_latency = true;
+  double latency_max = 0.3;  ///< [s] the largest latency estimate_latency considers
+  /// Estimate eq. (3)'s uncertainty δ (Remark 1 sets it to 0) online as a slowly varying
+  /// acceleration on the velocity rows, from the miss of the velocity the model predicted, and
+  /// compensate it in eq. (7) and in the predictors: integral action against a plant that is not
+  /// θ (a load, worn tyres, another robot).
+  bool estimate_disturbance = false;
+  double disturbance_gain = 0.2;  ///< the observer's gain per sample, in (0, 1]
+  bool adaptive = false;          ///< identify θ online (identification.hpp); used while trusted
   // The baselines' gains (baselines.hpp). Defaults tuned by scripts/tune_baselines.py
   // (coordinate search on a grid) on the tuning seeds 1000-1009, never the reported ones; the
   // criterion: the mean over the circle, the eight and the random trajectories of
@@ -105,6 +144,11 @@ const char* toString(TrackingMethod m);
 struct ReferencePair {
   Vec2 now = Vec2::Zero();   ///< x_ref(k) [m]
   Vec2 next = Vec2::Zero();  ///< x_ref(k+1) [m]
+  /// x_ref(k+2) [m], for `predict_step`; when not finite (the default), extrapolated at the
+  /// velocity of [k, k+1]: 2 next − now.
+  Vec2 after = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// x_ref(k+2): `after`, or its extrapolation.
+  Vec2 afterOrExtrapolated() const { return after.allFinite() ? after : Vec2(2.0 * next - now); }
 };
 
 /// Result of one control step, with the intermediate quantities of the law for logging.
@@ -153,18 +197,28 @@ class TrackingController {
   virtual std::optional<ThetaEstimate> thetaEstimate() const { return std::nullopt; }
   /// The limits of the linear channel: [0 or −u_max, u_max] [m/s].
   double uMin() const { return params().allow_reverse ? -params().u_max : 0.0; }
+  /// The actuation latency the law compensates now [s]: `latency`, or its online estimate. The
+  /// reference the law is given must be taken that far ahead (TrackerCore).
+  virtual double latencyInUse() const { return params().latency; }
 };
 
 /// Eq. (7) with δ = 0 (Remark 1): the command (uc, ωc) that makes the model of eq. (1) (Euler,
 /// period To) reach the desired velocities (ud, ωd) at the next sample from (u, ω) of `x`.
 Command dynamicCompensation(const Theta& theta, double To, double ud, double wd, const State& x);
 
+/// The exact counterpart of eq. (7) (`exact_inverse`, see above): the command that makes the
+/// first-order rows of eq. (1), integrated exactly over To with the coupling terms frozen at the
+/// interval's mean, reach (ud, ωd) at the next sample from (u, ω) of `x`.
+Command exactCompensation(const Theta& theta, double To, double ud, double wd, const State& x);
+
 /// The limits (A2) on the desired velocities out.u_d, out.omega_d (u in [u_min, u_max]), then
 /// eq. (7) with `theta` when `dynamic` (else the limited velocities are the command), then the
 /// same limits on the command: fills out.raw, out.command and the saturation flags. Shared by the
 /// linear-algebra law and the baselines that go through eq. (7).
+/// `delta`: eq. (3)'s uncertainty as estimated (accelerations on the velocity rows), compensated
+/// in eq. (7) by the command θ1 δu, θ2 δω less.
 void limitAndCompensate(const ControllerParams& p, const Theta& theta, double u_min, bool dynamic,
-                        const State& x, ControllerOutput& out);
+                        const State& x, ControllerOutput& out, const Disturbance& delta = {});
 
 class LinearAlgebraController : public TrackingController {
  public:
@@ -193,17 +247,45 @@ class LinearAlgebraController : public TrackingController {
                         const Vec2& offset) override;
   using TrackingController::step;
 
-  /// The state `latency` seconds ahead of `x` under the commands sent before (the Smith predictor
-  /// of step()); `x` itself when latency is 0.
+  /// The state latencyInUse() seconds ahead of `x` under the commands sent before (the Smith
+  /// predictor of step()); `x` itself when that is 0.
   State predict(const State& x) const;
+  double latencyInUse() const override { return latency_; }
+  /// The estimate of eq. (3)'s δ [m/s², rad/s²] (zero without estimate_disturbance).
+  const Disturbance& disturbance() const { return delta_; }
+  /// The latency estimator's evidence: per candidate n = 0 … (whole samples), the discounted mean
+  /// squared miss of the velocity predicted with the command sent n samples before each step,
+  /// normalised by the smallest (1 for the best). Empty without estimate_latency.
+  std::vector<double> latencyEvidence() const;
 
   /// The command actually sent for the last step, when the caller changed it after step() (a cap,
   /// a stop): the predictor must know what the robot will do. Never throws.
   void sent(const Command& c) override;
 
  private:
-  ControllerOutput law(const State& x, const ReferencePair& ref);  ///< eqs. (7), (13)–(15)
+  /// Eqs. (A13)–(15) from the position and heading of `from` against `ref`, then (7) (or its
+  /// exact form) from the velocities of `x` (the same state unless predict_step). Stores ψez.
+  ControllerOutput law(const State& x, const State& from, const Vec2& ref_now,
+                       const Vec2& ref_next);
+  /// law() with predict_step: x̂(k+1) under the command being computed (fixed point).
+  ControllerOutput lawPredicted(const State& x, const ReferencePair& ref);
+  static constexpr double kLatencyForgetting = 0.98;  ///< memory ≈ 5 s at 10 Hz
+  static constexpr double kLatencyMargin = 0.5;       ///< the winner's miss below this × others'
+  static constexpr double kLatencyExcitation = 1e-3;  ///< [m²/s²] discounted Σ command change²
+  static constexpr int kArcIterations = 3;            ///< mid_heading's fixed-point passes
+  static constexpr int kPredictPasses = 2;            ///< predict_step's fixed-point passes
+  static constexpr int kPredictSubsteps = 2;  ///< RK4 sub-steps of predict_step's one period
+  /// One step of the latency estimator (estimate_latency): each candidate predicts (u, ω) at k
+  /// from the previous measurement and the command it says acted; the clear winner is adopted.
+  void updateLatency(const State& measured);
   ControllerParams params_;
+  double latency_ = 0.0;              ///< the latency in use [s]
+  std::vector<double> latency_miss_;  ///< per candidate: discounted squared miss
+  double latency_excitation_ = 0.0;   ///< discounted squared change of the commands
+  bool latency_decided_ = false;      ///< the estimator has adopted a candidate
+  Disturbance delta_;                 ///< eq. (3)'s δ as estimated (du, domega only)
+  /// One step of the δ observer (estimate_disturbance).
+  void updateDisturbance(const State& measured);
   bool has_psi_ez_ = false;
   double psi_ez_ = 0.0;       ///< ψez(k), stored from the previous step
   std::deque<Command> sent_;  ///< the last commands sent, newest last (the predictor's input)
