@@ -62,11 +62,11 @@ controller:
   # sample period To the law is designed for (the odometry period). [s] range (0, 1]
   period: 0.1
   # weight of the x error in the desired point, eq. (A13). range (0, 1)
-  k_x: 0.9
+  k_x: 0.8
   # weight of the y error in the desired point, eq. (A13). range (0, 1)
   k_y: 0.9
   # weight of the heading error, eq. (A14); 0 in the paper preset. range [0, 1)
-  k_psi: 0
+  k_psi: 0.3
   # scale of the desired linear velocity, eq. (15); < 1 leaves a lag. range (0, 1]
   k_u: 1
   # scale of the desired angular velocity, eq. (15). range (0, 1]

@@ -1,19 +1,23 @@
 #!/usr/bin/env python3
-"""The tracking suite (issue 10): the paper's law against the baselines, same simulator.
+"""The tracking suite: the paper's law and the project's default law against the baselines,
+same simulator.
 
 Usage: bench_tracking.py [--runner PATH] [--seeds N] [--first-seed S] [--jobs N] [--out DIR]
                          [--smoke] [--no-docs]
 
-Methods (all through the same runner, limits and plant):
-  linear_algebra with the paper preset (reversing allowed, as (A2) prints it) and with the
-  project's default preset; the default + latency compensation (the profile's latency) + online
-  theta (issue 12); its kinematic part only (kinematic_only); Kanayama et al. (1990), the same
-  through eq. (7) (kanayama_dynamic) and pure pursuit (Coulter 1992) with the gains tuned by
-  scripts/tune_baselines.py on seeds 1000-1009 (the ControllerParams defaults).
+Methods (all through the same runner, limits and plant): linear_algebra with the paper preset
+(the law as printed, reversing allowed as (A2) prints it) and with the project's default preset
+(the law with mid_heading, predict_step, exact_inverse and estimate_latency); the default with
+each of those switched off in turn, with the latency told instead of estimated, with online theta
+and with the delta observer; the baselines: the paper's kinematic part only (kinematic_only),
+Kanayama et al. (1990), the same through the default's inverse dynamics (kanayama_dynamic) and
+through eq. (7) as printed, and pure pursuit (Coulter 1992), with the gains tuned by
+scripts/tune_baselines.py on seeds 1000-1009 (the ControllerParams defaults).
 Trajectories: the paper's circle and eight (config/scenarios, their own start states) and a
 family of random smooth trajectories, one per seed (random_trajectory() below: written as CSV
 and scenario files into DIR/scenarios).
-Profiles: ideal (nominal plant), lab (laser plant), lab+loaded (lab with the loaded plant).
+Profiles: ideal (nominal plant), lab (laser plant), lab+loaded (lab with the loaded plant),
+lab_jitter+loaded (the latency jittering 80-120 ms, loaded plant).
 Seeds 1..20 by default (the tuning used 1000-1009).
 
 Writes DIR/runs.csv (every run), DIR/bench_tracking.md (the tables), and unless --no-docs the
@@ -44,23 +48,42 @@ IMAGE = os.path.join(ROOT, "docs", "images", "bench_tracking.png")
 METHODS = [
     ("linear_algebra, paper preset", ["--preset", "paper"]),
     ("linear_algebra, default", ["--preset", "default"]),
-    ("linear_algebra + latency comp. + online theta",
-     ["--preset", "default", "--set", "controller.latency={latency}", "--set",
-      "controller.adaptive=true"]),
+    # The default's parts, one at a time switched off (what each contributes).
+    ("default without mid_heading", ["--preset", "default", "--set",
+                                     "controller.mid_heading=false"]),
+    ("default without predict_step", ["--preset", "default", "--set",
+                                      "controller.predict_step=false"]),
+    ("default without exact_inverse", ["--preset", "default", "--set",
+                                       "controller.exact_inverse=false"]),
+    ("default, latency told instead of estimated",
+     ["--preset", "default", "--set", "controller.estimate_latency=false", "--set",
+      "controller.latency={latency}"]),
+    ("default + online theta", ["--preset", "default", "--set", "controller.adaptive=true"]),
+    ("default + delta observer", ["--preset", "default", "--set",
+                                  "controller.estimate_disturbance=true"]),
+    # The baselines. The kinematic-only law is the paper's kinematic part (the default's options
+    # that act on eq. 15 off, as before); kanayama_dynamic goes through the same inverse dynamics
+    # as the default (exact_inverse), and through eq. (7) as printed in its own row.
     ("kinematic-only (linear_algebra without eq. 7)",
-     ["--preset", "default", "--set", "controller.kinematic_only=true"]),
+     ["--preset", "default", "--set", "controller.kinematic_only=true", "--set",
+      "controller.mid_heading=false", "--set", "controller.predict_step=false"]),
     ("kanayama", ["--preset", "default", "--set", "controller.method=kanayama"]),
     ("kanayama_dynamic", ["--preset", "default", "--set", "controller.method=kanayama_dynamic"]),
+    ("kanayama_dynamic, eq. 7 as printed",
+     ["--preset", "default", "--set", "controller.method=kanayama_dynamic", "--set",
+      "controller.exact_inverse=false"]),
     ("pure_pursuit", ["--preset", "default", "--set", "controller.method=pure_pursuit"]),
 ]
 OURS = "linear_algebra, default"
 BASELINES = ["kinematic-only (linear_algebra without eq. 7)", "kanayama", "kanayama_dynamic",
-             "pure_pursuit"]
-# name -> (runner arguments, the profile's latency the compensation is told [s])
+             "kanayama_dynamic, eq. 7 as printed", "pure_pursuit"]
+PLOTTED = ["linear_algebra, paper preset", OURS] + BASELINES
+# name -> (runner arguments, the profile's latency a told compensation uses [s])
 PROFILES = [
     ("ideal", ["--set", "profile.name=ideal"], 0.0),
     ("lab", ["--set", "profile.name=lab"], 0.1),
     ("lab+loaded", ["--set", "profile.name=lab", "--plant", "loaded"], 0.1),
+    ("lab_jitter+loaded", ["--set", "profile.name=lab_jitter", "--plant", "loaded"], 0.1),
 ]
 TRAJECTORIES = ["circle", "eight", "random"]
 
@@ -235,15 +258,15 @@ def plot(rows, path):
     for r in rows:
         by.setdefault((r["trajectory"], r["method"], r["profile"]), []).append(r)
     fig, axes = plt.subplots(1, len(TRAJECTORIES), figsize=(15, 6.0), sharey=True)
-    width = 0.8 / len(METHODS)
+    width = 0.8 / len(PLOTTED)
     colors = plt.get_cmap("tab10")
     for ax, tr in zip(axes, TRAJECTORIES):
-        for i, (m, _) in enumerate(METHODS):
+        for i, m in enumerate(PLOTTED):
             ys = []
             for p, _, _ in PROFILES:
                 st, _ = stats(by.get((tr, m, p), []))
                 ys.append(st[1] if st else float("nan"))
-            xs = [j + (i - (len(METHODS) - 1) / 2) * width for j in range(len(PROFILES))]
+            xs = [j + (i - (len(PLOTTED) - 1) / 2) * width for j in range(len(PROFILES))]
             ax.bar(xs, ys, width, label=m if tr == TRAJECTORIES[0] else None, color=colors(i))
             for x, y in zip(xs, ys):
                 if y != y:  # no run reached the path

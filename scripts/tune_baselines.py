@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Tune the tracking baselines' gains (coordinate search on a grid) on the TUNING seeds.
+"""Tune the tracking laws' gains (coordinate search on a grid) on the TUNING seeds.
 
 Usage: tune_baselines.py [--runner PATH] [--seeds 1000-1009] [--passes 2] [--jobs N] [--out DIR]
                          [--method kanayama|pure_pursuit ...]
@@ -7,7 +7,9 @@ Usage: tune_baselines.py [--runner PATH] [--seeds 1000-1009] [--passes 2] [--job
 Criterion (lower is better): the mean over the trajectories circle, eight and random (those of
 scripts/bench_tracking.py, same generator) of the p95 over the tuning seeds of the max error
 after reaching the path [mm], under the `lab` profile (laser plant, noise, one sample of
-latency). A run that never reaches the path counts as 1000 mm. The suite reports seeds 1-20, which
+latency) for the baselines; for the default linear-algebra law (`--method linear_algebra`: k_x,
+k_y, k_psi) under lab, lab+loaded and lab_jitter+loaded (PROFILES below). A run that never
+reaches the path counts as 1000 mm. The suite reports seeds 1-20, which
 the tuning never sees.
 
 Coordinate search: starting from the ControllerParams defaults, each gain in turn takes every
@@ -33,16 +35,28 @@ GRIDS = {
                  ("kanayama_k_theta", [1.0, 2.0, 4.0, 8.0, 12.0, 16.0])],
     "pure_pursuit": [("pursuit_lookahead", [0.3, 0.5, 0.8, 1.0, 1.5, 2.0, 3.0]),
                      ("pursuit_k_v", [0.0, 0.5, 1.0, 2.0, 3.0, 5.0])],
+    # The project's default law (mid_heading, predict_step, exact_inverse, estimate_latency).
+    "linear_algebra": [("k_x", [0.8, 0.85, 0.88, 0.9, 0.92, 0.95]),
+                       ("k_y", [0.8, 0.85, 0.88, 0.9, 0.92, 0.95]),
+                       ("k_psi", [0.0, 0.1, 0.3, 0.5])],
 }
 # kanayama and kanayama_dynamic share their gains (the same ControllerParams entries): they are
 # tuned together, on the mean of the two methods' criteria.
-SHARED = {"kanayama": ["kanayama", "kanayama_dynamic"], "pure_pursuit": ["pure_pursuit"]}
+SHARED = {"kanayama": ["kanayama", "kanayama_dynamic"], "pure_pursuit": ["pure_pursuit"],
+          "linear_algebra": ["linear_algebra, default"]}
+# The profiles of the criterion: the baselines were tuned under `lab`; the default law under lab,
+# lab with the loaded plant and lab_jitter with it, since its gains must not trade robustness to
+# the plant for precision on the nominal one (k_x = 0.85 is best under lab alone and loses the
+# loaded eight).
+PROFILES = {"kanayama": ["lab"], "pure_pursuit": ["lab"],
+            "linear_algebra": ["lab", "lab+loaded", "lab_jitter+loaded"]}
 START = {"kanayama_k_x": 2.0, "kanayama_k_y": 16.0, "kanayama_k_theta": 8.0,
-         "pursuit_lookahead": 0.8, "pursuit_k_v": 1.0}  # = the defaults before tuning
+         "pursuit_lookahead": 0.8, "pursuit_k_v": 1.0,  # = the defaults before tuning
+         "k_x": 0.9, "k_y": 0.9, "k_psi": 0.0}
 PENALTY_MM = 1000.0
 
 
-def evaluate(runner, methods, gains, seeds, tmp, scen_dir, jobs):
+def evaluate(runner, methods, gains, seeds, tmp, scen_dir, jobs, profiles=("lab",)):
     """The criterion (mean over `methods` and trajectories) and the p95 per method and
     trajectory."""
     extra = []
@@ -51,17 +65,19 @@ def evaluate(runner, methods, gains, seeds, tmp, scen_dir, jobs):
     calls = {}
     for m in methods:
         for tr in bt.TRAJECTORIES:
-            for s in seeds:
-                calls[(m, tr, s)] = (lambda m=m, tr=tr, s=s: bt.run_cell(
-                    runner, m, tr, "lab", s, tmp, scen_dir, extra))
+            for pf in profiles:
+                for s in seeds:
+                    calls[(m, tr, pf, s)] = (lambda m=m, tr=tr, pf=pf, s=s: bt.run_cell(
+                        runner, m, tr, pf, s, tmp, scen_dir, extra))
     res, _ = run_parallel(calls, jobs=jobs, every=10 ** 9, what="runs")
     per = []
     for m in methods:
         for tr in bt.TRAJECTORIES:
-            v = [1e3 * res[(m, tr, s)]["max_error_m"]
-                 if (m, tr, s) in res and res[(m, tr, s)]["reached"] else PENALTY_MM
-                 for s in seeds]
-            per.append(("%s %s" % (m, tr), bt.p95(v)))
+            for pf in profiles:
+                v = [1e3 * res[(m, tr, pf, s)]["max_error_m"]
+                     if (m, tr, pf, s) in res and res[(m, tr, pf, s)]["reached"] else PENALTY_MM
+                     for s in seeds]
+                per.append(("%s %s %s" % (m, tr, pf), bt.percentile(v, 0.95)))
     return sum(c for _, c in per) / len(per), per
 
 
@@ -91,7 +107,7 @@ def main(argv=None):
                 key = tuple(sorted(g.items()))
                 if key not in cache:
                     cache[key] = evaluate(args.runner, SHARED[method], g, seeds, tmp, scen_dir,
-                                          args.jobs)
+                                          args.jobs, PROFILES[method])
                     log.append(dict(method=method, **g, cost_mm=cache[key][0],
                                     **{"p95 %s mm" % t: c for t, c in cache[key][1]}))
                 return cache[key][0]

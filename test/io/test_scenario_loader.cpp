@@ -36,7 +36,8 @@ TEST(ScenarioLoader, MinimalFileGetsExplicitDefaults) {
   EXPECT_EQ(s.plant_name, "auto");
   EXPECT_EQ(s.plant_theta.theta1, Theta::nominal().theta1);  // ideal -> nominal
   EXPECT_FALSE(s.controller.allow_reverse);
-  EXPECT_EQ(s.controller.k_x, 0.9);
+  EXPECT_EQ(s.controller.k_x, ControllerParams::defaults().k_x);
+  EXPECT_TRUE(s.controller.predict_step);  // the default law, not the paper preset
   EXPECT_EQ(s.substeps, 10);
   EXPECT_EQ(s.seed, 0u);
   EXPECT_LT(s.duration, 0.0);

@@ -88,9 +88,14 @@ struct ControllerParams {
   TrackingMethod method = TrackingMethod::kLinearAlgebra;  ///< the law (baselines.hpp)
   ModelParams model;     ///< the controller's internal model (θ and a); nominal θ by default
   double period = 0.1;   ///< To [s], the sample period the law is designed for
-  double k_x = 0.9;      ///< weight of the x error, (A13), in (0, 1)
+  // The default law's gains: tuned by scripts/tune_baselines.py --method linear_algebra
+  // (coordinate search) on the tuning seeds 1000-1009, never the reported ones; the criterion:
+  // the mean over the circle, the eight and the random trajectories under lab, lab + loaded and
+  // lab_jitter + loaded of the p95 over seeds of the max error after reaching (13.9 mm at the
+  // paper's 0.9, 0.9, 0 -> 12.0 mm). The paper preset keeps 0.9, 0.9, 0.
+  double k_x = 0.8;      ///< weight of the x error, (A13), in (0, 1)
   double k_y = 0.9;      ///< weight of the y error, (A13), in (0, 1)
-  double k_psi = 0.0;    ///< weight of the heading error, (A14), in [0, 1)
+  double k_psi = 0.3;    ///< weight of the heading error, (A14), in [0, 1)
   double k_u = 1.0;      ///< scale of ud, eq. (15), in (0, 1]
   double k_omega = 1.0;  ///< scale of ωd, eq. (15), in (0, 1]
   double u_max = 0.6;    ///< [m/s] limit on |u| (A2); the paper uses 0.6 (0.4 in the office)
@@ -127,7 +132,8 @@ struct ControllerParams {
   /// The "paper" preset: k_x = k_y = 0.9, k_ψ = 0, k_u = k_ω = 1, u_max 0.6 m/s, ω_max 60 °/s,
   /// and |u| ≤ u_max as (A2) prints it (reversing allowed).
   static ControllerParams paperPreset();
-  /// The project's default: the paper's gains and limits, but no reversing (see the README).
+  /// The project's default: the paper's limits without reversing (see the README), the law with
+  /// mid_heading, predict_step, exact_inverse and estimate_latency, and tuned gains.
   static ControllerParams defaults();
 
   static const ParamTable<ControllerParams>& params();
