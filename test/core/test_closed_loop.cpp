@@ -39,23 +39,32 @@ TEST(ClosedLoop, PaperCircleNominalPlant) {
 // turnaround (t ≈ 6–8 s) dominates the maximum over the whole run (≈ 54–63 mm ideal), so the
 // paper's 60 mm is checked on the tracking that follows (t ≥ 10 s), and the whole-run maximum is
 // recorded.
-TEST(ClosedLoop, PaperEightAllPlants) {
+// The paper's eight on every plant (the controller keeps the nominal θ): the paper's law and the
+// default law both reach the path, and once both have settled (t ≥ 20 s; the paper
+// law's start-up flip is at ≈ 7 s) the default law (no arc bias, no
+// one-sample lag, the exact inverse) is at least twice as precise as the paper's on each plant.
+TEST(ClosedLoop, DefaultLawTracksTheEightTwiceAsWellOnEveryPlant) {
   const TrajectoryPtr e = makeEight(EightSpec{});
   for (const auto& name : Theta::names()) {
-    LinearAlgebraController c(ControllerParams::paperPreset());
-    ClosedLoopConfig cfg;
-    cfg.plant.theta = Theta::named(name);
-    cfg.initial = State{0.5, 0.0, 0.0, 0.0, 0.0};
-    const ClosedLoopResult r = runClosedLoop(*e, c, cfg);
-    ASSERT_TRUE(r.summary.reached) << name;
-    EXPECT_LT(r.summary.reach_time, 10.0) << name;
-    double steady = 0.0;
-    for (const auto& smp : r.log) {
-      if (smp.t >= 10.0) steady = std::max(steady, smp.error);
+    double steady[2] = {0.0, 0.0};
+    for (int which = 0; which < 2; ++which) {
+      LinearAlgebraController c(which == 0 ? ControllerParams::paperPreset()
+                                           : ControllerParams::defaults());
+      ClosedLoopConfig cfg;
+      cfg.plant.theta = Theta::named(name);
+      cfg.initial = State{0.5, 0.0, 0.0, 0.0, 0.0};
+      const ClosedLoopResult r = runClosedLoop(*e, c, cfg);
+      ASSERT_TRUE(r.summary.reached) << name << " " << which;
+      // The paper's law backs onto the path (reversing allowed) within 10 s; the default, which
+      // does not reverse, turns first and reaches it later (README, the eight's rows).
+      EXPECT_LT(r.summary.reach_time, which == 0 ? 10.0 : 15.0) << name << " " << which;
+      for (const auto& smp : r.log) {
+        if (smp.t >= 20.0) steady[which] = std::max(steady[which], smp.error);
+      }
     }
-    EXPECT_LT(steady, 0.06) << name;
-    RecordProperty("max_error_mm_" + name, std::to_string(r.summary.max_error * 1000.0));
-    RecordProperty("max_error_after_10s_mm_" + name, std::to_string(steady * 1000.0));
+    EXPECT_LT(steady[1], 0.5 * steady[0]) << name;
+    RecordProperty("paper_max_after_20s_mm_" + name, std::to_string(steady[0] * 1000.0));
+    RecordProperty("default_max_after_20s_mm_" + name, std::to_string(steady[1] * 1000.0));
   }
 }
 

@@ -86,17 +86,7 @@ TEST(LinearAlgebraController, Eq7OnEulerRowsReachesDesiredVelocities) {
   }
 }
 
-// The kinematic-only mode sends eq. (15) directly.
-TEST(LinearAlgebraController, KinematicOnlySendsDesiredVelocities) {
-  ControllerParams p = unlimited();
-  p.kinematic_only = true;
-  LinearAlgebraController ctrl(p);
-  const State x{0.0, 0.0, 0.3, 0.2, 0.1};
-  const ControllerOutput out = ctrl.step(x, ReferencePair{Vec2(0.01, 0.02), Vec2(0.05, 0.04)});
-  ASSERT_TRUE(out.valid);
-  EXPECT_DOUBLE_EQ(out.command.u, out.u_d);
-  EXPECT_DOUBLE_EQ(out.command.omega, out.omega_d);
-}
+// (kinematic_only sends eq. (15) itself: Eq15WithScaledGainsAndHeadingWeightByHand below.)
 
 // (c) On a straight line, Euler plant, perfect model, the position error obeys
 // e(k+2) − e(k+1) + k_u (1 − k_x) e(k) = 0: fit the recurrence to the simulated error sequence

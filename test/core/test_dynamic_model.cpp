@@ -27,23 +27,31 @@ TEST(Theta, NamedSetsHaveThePublishedValues) {
 }
 
 // Eq. (1) term by term, with the erratum applied (1/θ2 in the ω row).
-TEST(DynamicModel, DerivativeIsEquationOne) {
-  ModelParams mp;
-  mp.theta = Theta::loaded();
-  const DynamicModel m(mp);
-  const Theta& t = mp.theta;
-  const State s{1.0, -2.0, 0.7, 0.3, -0.4};
-  const Command c{0.25, 0.5};
-  const Disturbance d{0.01, -0.02, 0.03, -0.04};
-  const State r = m.derivative(s, c, d);
-  const double a = mp.a;
-  EXPECT_DOUBLE_EQ(r.x, s.u * std::cos(s.psi) - a * s.omega * std::sin(s.psi) + d.dx);
-  EXPECT_DOUBLE_EQ(r.y, s.u * std::sin(s.psi) + a * s.omega * std::cos(s.psi) + d.dy);
-  EXPECT_DOUBLE_EQ(r.psi, s.omega);
-  EXPECT_DOUBLE_EQ(r.u, t.theta3 / t.theta1 * s.omega * s.omega - t.theta4 / t.theta1 * s.u +
-                            c.u / t.theta1 + d.du);
-  EXPECT_DOUBLE_EQ(r.omega, -t.theta5 / t.theta2 * s.u * s.omega - t.theta6 / t.theta2 * s.omega +
-                                c.omega / t.theta2 + d.domega);
+// Eq. (1) at one state against values worked out by hand (nominal θ, a = 0.2 m; state
+// x = y = ψ = 0, u = 0.4 m/s, ω = 0.5 rad/s; command uc = 0.5 m/s, ωc = 0.6 rad/s):
+//   ẋ = u cos 0 − a ω sin 0 = 0.4,  ẏ = u sin 0 + a ω cos 0 = 0.1,  ψ̇ = 0.5,
+//   u̇ = (θ3 ω² − θ4 u + uc)/θ1 = (−0.00093603·0.25 − 0.99629·0.4 + 0.5)/0.24089
+//     = 0.420316295819669,
+//   ω̇ = (−θ5 u ω − θ6 ω + ωc)/θ2 = (0.0037256·0.2 − 1.0915·0.5 + 0.6)/0.2424 = 0.226877557755776;
+// and the disturbance of eq. (1) adds as it is.
+TEST(DynamicModel, DerivativeMatchesHandValues) {
+  const DynamicModel m(ModelParams{});
+  const State r = m.derivative(State{0.0, 0.0, 0.0, 0.4, 0.5}, Command{0.5, 0.6});
+  EXPECT_NEAR(r.x, 0.4, 1e-15);
+  EXPECT_NEAR(r.y, 0.1, 1e-15);
+  EXPECT_NEAR(r.psi, 0.5, 1e-15);
+  EXPECT_NEAR(r.u, 0.420316295819669, 1e-13);
+  EXPECT_NEAR(r.omega, 0.226877557755776, 1e-13);
+  const State rd = m.derivative(State{0.0, 0.0, 0.0, 0.4, 0.5}, Command{0.5, 0.6},
+                                Disturbance{0.01, -0.02, 0.03, -0.04});
+  EXPECT_NEAR(rd.x - r.x, 0.01, 1e-15);
+  EXPECT_NEAR(rd.y - r.y, -0.02, 1e-15);
+  EXPECT_NEAR(rd.u - r.u, 0.03, 1e-15);
+  EXPECT_NEAR(rd.omega - r.omega, -0.04, 1e-15);
+  // At ψ = π/2 the point's velocity turns with the heading: ẋ = −a ω, ẏ = u.
+  const State q = m.derivative(State{0.0, 0.0, M_PI / 2.0, 0.4, 0.5}, Command{});
+  EXPECT_NEAR(q.x, -0.1, 1e-15);
+  EXPECT_NEAR(q.y, 0.4, 1e-15);
 }
 
 TEST(DynamicModel, EulerStepIsEquationTwo) {
