@@ -86,8 +86,8 @@ enum class TrackingMethod {
 /// All parameters of the tracking controllers. Defaults are the project's default preset.
 struct ControllerParams {
   TrackingMethod method = TrackingMethod::kLinearAlgebra;  ///< the law (baselines.hpp)
-  ModelParams model;     ///< the controller's internal model (θ and a); nominal θ by default
-  double period = 0.1;   ///< To [s], the sample period the law is designed for
+  ModelParams model;    ///< the controller's internal model (θ and a); nominal θ by default
+  double period = 0.1;  ///< To [s], the sample period the law is designed for
   // The default law's gains: tuned by scripts/tune_baselines.py --method linear_algebra
   // (coordinate search) on the tuning seeds 1000-1009, never the reported ones; the criterion:
   // the mean over the circle, the eight and the random trajectories under lab, lab + loaded and
