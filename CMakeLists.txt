@@ -243,6 +243,17 @@ if(CATKIN_ENABLE_TESTING)
       DEPENDENCIES test_tracker_node simulator_node tracker_node ${PROJECT_NAME}_nodelets)
   endforeach()
 
+  # What a lab meets: robot.launch with its drivers elsewhere and other topic names; a run at
+  # wall-clock pace judged like the tracker judges it.
+  add_executable(test_lab EXCLUDE_FROM_ALL test/ros/test_lab.cpp)
+  target_include_directories(test_lab SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_lab ${PROJECT_NAME}_ros GTest::gtest)
+  add_dependencies(test_lab ${PROJECT_NAME}_generate_messages_cpp)
+  strict_warnings(test_lab)
+  add_dependencies(tests test_lab)
+  add_rostest(test/ros/robot_launch.test DEPENDENCIES test_lab tracker_node)
+  add_rostest(test/ros/sim_realtime.test DEPENDENCIES test_lab simulator_node tracker_node)
+
   # Two robots in one world, a tracker each (sim.launch scenario_set:=two_robots).
   add_executable(test_two_robots EXCLUDE_FROM_ALL test/ros/test_two_robots.cpp)
   target_include_directories(test_two_robots SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

@@ -6,6 +6,8 @@
 
 # scenario file: its trajectory and all its controller settings (then the controller/ keys below are not used). (string)
 scenario: ""
+# paper or default: replaces the scenario's controller.preset (the file's explicit controller keys still apply on top, as with pioneer_tracking_run --preset); "" keeps the file's. (string)
+scenario_preset: ""
 # KEY=VALUE assignments merged into the scenario file first, as pioneer_tracking_run --set does (e.g. ['avoidance.method=dwa', 'controller.k_x=0.8']). (list)
 scenario_overrides: []
 # frame of the trajectory (odometry is transformed via tf2). (string)

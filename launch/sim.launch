@@ -20,6 +20,10 @@
   <arg name="lockstep_timeout" default="1.0"/>
   <arg name="profile" default=""/>
   <arg name="plant" default=""/>
+  <!-- paper | default: replaces the scenario's controller.preset for the simulator and the tracker
+       ("": the file's; the shipped scenarios use default, which never reverses). preset:=paper
+       reproduces the paper's law as printed, with its symmetric limits |u| <= u_max (reversing). -->
+  <arg name="preset" default=""/>
   <arg name="seed" default="-1"/>
   <!-- sim seconds; -1: the scenario's duration; 0: until killed -->
   <arg name="duration" default="-1"/>
@@ -41,6 +45,8 @@
   <arg name="rviz_config" default="$(find pioneer_tracking)/config/pioneer_tracking.rviz"/>
   <!-- several robots: a directory config/scenarios/NAME/ (robot_0.yaml, robot_1.yaml) -->
   <arg name="scenario_set" default=""/>
+  <!-- false: the launch goes on after the simulator ends (a test reads its results) -->
+  <arg name="required" default="true"/>
 
   <include if="$(eval scenario_set != '')" file="$(find pioneer_tracking)/launch/sim_multi.launch">
     <arg name="scenario_set" value="$(arg scenario_set)"/>
@@ -53,6 +59,7 @@
     <arg name="results_dir" value="$(arg results_dir)"/>
     <arg name="nodelet" value="$(arg nodelet)"/>
     <arg name="overlay" value="$(arg overlay)"/>
+    <arg name="preset" value="$(arg preset)"/>
     <arg name="wait_for" value="$(arg wait_for)"/>
   </include>
 
@@ -65,14 +72,17 @@
       <arg name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
       <arg name="profile" value="$(arg profile)"/>
       <arg name="plant" value="$(arg plant)"/>
+      <arg name="preset" value="$(arg preset)"/>
       <arg name="seed" value="$(arg seed)"/>
       <arg name="duration" value="$(arg duration)"/>
       <arg name="results_dir" value="$(arg results_dir)"/>
       <arg name="wait_for" value="$(arg wait_for)"/>
+      <arg name="required" value="$(arg required)"/>
     </include>
     <include file="$(find pioneer_tracking)/launch/tracker.launch">
       <arg name="scenario_file" value="$(arg scenario_file)"/>
       <arg name="overrides" value="$(arg overrides)"/>
+      <arg name="preset" value="$(arg preset)"/>
       <arg name="nodelet" value="$(arg nodelet)"/>
       <arg name="overlay" value="$(arg overlay)"/>
     </include>

@@ -28,6 +28,8 @@
   <arg name="overlay" default=""/>
   <!-- lockstep: wait for these subscribers (on every robot's topic) before t = 0 -->
   <arg name="wait_for" default="[]"/>
+  <!-- paper | default: replaces every scenario's controller.preset ("": each file's) -->
+  <arg name="preset" default=""/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -41,6 +43,7 @@
     <param name="duration" value="$(arg duration)"/>
     <param name="profile" value="$(arg profile)"/>
     <param name="plant" value="$(arg plant)"/>
+    <param name="scenario_preset" value="$(arg preset)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="results_dir" value="$(arg results_dir)"/>
     <rosparam param="wait_for" subst_value="true">$(arg wait_for)</rosparam>
@@ -57,6 +60,7 @@
       <arg name="scenario_file" value="$(arg scenario_0)"/>
       <arg name="nodelet" value="$(arg nodelet)"/>
       <arg name="overlay" value="$(arg overlay)"/>
+      <arg name="preset" value="$(arg preset)"/>
       <arg name="tf_prefix" value="robot_0"/>
     </include>
   </group>
@@ -70,6 +74,7 @@
       <arg name="scenario_file" value="$(arg scenario_1)"/>
       <arg name="nodelet" value="$(arg nodelet)"/>
       <arg name="overlay" value="$(arg overlay)"/>
+      <arg name="preset" value="$(arg preset)"/>
       <arg name="tf_prefix" value="robot_1"/>
     </include>
   </group>

@@ -24,10 +24,14 @@
   <arg name="results_dir" default=""/>
   <arg name="profile" default=""/>
   <arg name="plant" default=""/>
+  <!-- paper | default: replaces the scenario's controller.preset ("": the file's) -->
+  <arg name="preset" default=""/>
   <arg name="seed" default="-1"/>
   <arg name="ns" default="/"/>
   <!-- lockstep: topics that must have a subscriber before t = 0, e.g. "[base_pose_ground_truth]" -->
   <arg name="wait_for" default="[]"/>
+  <!-- the launch ends when the simulator does (false: a test reads its results first) -->
+  <arg name="required" default="true"/>
 
   <!-- The simulator is the clock: everything in this launch runs on sim time. -->
   <param name="/use_sim_time" value="true"/>
@@ -36,7 +40,7 @@
     <param name="robot_description" textfile="$(find pioneer_tracking)/urdf/pioneer3dx.urdf"/>
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
     <node pkg="pioneer_tracking" type="simulator_node" name="simulator" output="screen"
-          required="true">
+          required="$(arg required)">
       <param name="world" value="$(arg world_file)"/>
       <param name="scenario" value="$(arg scenario)"/>
       <rosparam param="scenario_overrides" subst_value="true">$(arg overrides)</rosparam>
@@ -46,6 +50,7 @@
       <param name="duration" value="$(arg duration)"/>
       <param name="profile" value="$(arg profile)"/>
       <param name="plant" value="$(arg plant)"/>
+      <param name="scenario_preset" value="$(arg preset)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="results_dir" value="$(arg results_dir)"/>
       <rosparam param="wait_for" subst_value="true">$(arg wait_for)</rosparam>

@@ -194,6 +194,7 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   if (start_requested_ && can_move && mode_ != TrackerMode::kTracking) {
     start_requested_ = false;
     start_stamp_ = in.stamp;
+    ++starts_;
     controller_->reset();
     field_.reset();
     baseline_mode_ = AvoidanceMode::kFree;

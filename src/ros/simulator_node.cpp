@@ -20,6 +20,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/LaserScan.h>
+#include <std_msgs/Time.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -70,9 +71,21 @@ struct RobotIo {
   std::uint64_t commands = 0;  ///< commands received (lockstep waits for each robot's next one)
   std::uint64_t rejected = 0;
   double wheel_left = 0.0, wheel_right = 0.0, last_joint_time = 0.0;
-  std::unique_ptr<TrackingMetrics> metrics;  ///< results_dir only
+  bool metrics = false;  ///< results_dir only: the samples below are kept
   std::string results_dir;
-  std::string rows;
+  /// The true state of every observation (sim time t), judged at the end against the trajectory
+  /// as the tracker started it (`start`), so that a late start (any pace but lockstep) is not
+  /// counted as tracking error.
+  struct Sample {
+    double t;
+    State x;
+    double u_setpoint;
+  };
+  std::vector<Sample> samples;
+  ros::Subscriber start_sub;
+  bool have_start = false;  ///< the tracker's ~trajectory_start arrived
+  double start = 0.0;       ///< [s] sim time at which the tracker's trajectory started
+  double duration = 0.0;    ///< [s] the scenario's duration (duration:=-1: run until start + it)
   double min_clearance = kInf;
 };
 
@@ -84,7 +97,7 @@ class SimulatorNode {
   /// must not start.
   bool init() {
     ParamReader r(pnh_);
-    std::string scenario_file, world_file, pace = "lockstep", profile, plant;
+    std::string scenario_file, world_file, pace = "lockstep", profile, plant, preset;
     int seed = -1;
     std::vector<double> initial_pose;
     std::vector<std::string> robot_names;
@@ -100,6 +113,7 @@ class SimulatorNode {
     r.get("duration", duration_);
     r.get("profile", profile);
     r.get("plant", plant);
+    r.get("scenario_preset", preset);
     r.get("seed", seed);
     r.get("map_frame", map_frame_);
     r.get("odom_frame", odom_frame_);
@@ -107,6 +121,7 @@ class SimulatorNode {
     r.get("laser_frame", laser_frame_);
     r.get("robot_description_param", description_param_);
     r.get("results_dir", results_dir_);
+    r.get("trajectory_start_topic", start_topic_);
     if (pnh_.hasParam("robots") && !pnh_.getParam("robots", robot_names)) {
       r.addError("parameter '" + r.resolved("robots") + "' must be a list of robot namespaces");
     }
@@ -171,6 +186,10 @@ class SimulatorNode {
     if (plant != "" && plant != "nominal" && plant != "laser" && plant != "loaded") {
       r.addError("parameter '" + r.resolved("plant") + "' must be nominal, laser or loaded");
     }
+    if (preset != "" && preset != "paper" && preset != "default") {
+      r.addError("parameter '" + r.resolved("scenario_preset") +
+                 "' must be paper, default or empty (the scenario's)");
+    }
 
     // Per robot: its scenario (plant, laser, behaviour, initial state; the first robot's also
     // gives the world, profile and seed), an optional initial pose, and its URDF.
@@ -211,6 +230,7 @@ class SimulatorNode {
     ScenarioOverrides ov;
     ov.profile = profile;
     ov.plant = plant;
+    ov.preset = preset;
     if (seed >= 0) {
       ov.has_seed = true;
       ov.seed = static_cast<std::uint64_t>(seed);
@@ -226,7 +246,13 @@ class SimulatorNode {
       sc.trajectory = nullptr;
       try {
         if (!sp.scenario_file.empty()) {
-          sc = loadScenario(sp.scenario_file, ov, overrides);
+          std::string note;
+          const std::string file = resolveUserPath(sp.scenario_file, note);
+          try {
+            sc = loadScenario(file, ov, overrides);
+          } catch (const ScenarioError& e) {
+            throw ScenarioError(e.file(), e.line(), e.key(), e.problem() + note);
+          }
         } else {
           if (!profile.empty()) sc.profile = ProfileParams::named(profile);
           sc.profile_name = profile.empty() ? "ideal" : profile;
@@ -313,15 +339,14 @@ class SimulatorNode {
       ROS_FATAL("simulator_node: %s", e.what());
       return false;
     }
+    for (auto& io : robots_) {
+      const Scenario& sc = io->scenario;
+      if (sc.trajectory) io->duration = sc.duration > 0.0 ? sc.duration : sc.trajectory->duration();
+    }
     if (duration_ == -1.0) {
-      duration_ = 0.0;  // the longest of the robots' scenarios
-      for (const auto& io : robots_) {
-        const Scenario& sc = io->scenario;
-        if (sc.trajectory) {
-          duration_ =
-              std::max(duration_, sc.duration > 0.0 ? sc.duration : sc.trajectory->duration());
-        }
-      }
+      scenario_duration_ = true;  // each robot's duration from its tracker's start (run())
+      duration_ = 0.0;            // the longest of the robots' scenarios
+      for (const auto& io : robots_) duration_ = std::max(duration_, io->duration);
     }
     for (auto& io : robots_) {
       if (results_dir_.empty()) break;
@@ -332,7 +357,8 @@ class SimulatorNode {
         continue;
       }
       io->results_dir = multi ? results_dir_ + "/" + io->name : results_dir_;
-      io->metrics = std::make_unique<TrackingMetrics>(io->scenario.metrics);
+      io->metrics = true;
+      TrackingMetrics check(io->scenario.metrics);  // throws now, not at the end, when invalid
     }
 
     ROS_INFO(
@@ -365,6 +391,10 @@ class SimulatorNode {
       io.scan_pub = nh_.advertise<sensor_msgs::LaserScan>(io.prefix + "scan", 100);
       io.truth_pub = nh_.advertise<nav_msgs::Odometry>(io.prefix + "base_pose_ground_truth", 100);
       io.joints_pub = nh_.advertise<sensor_msgs::JointState>(io.prefix + "joint_states", 10);
+      // The tracker's trajectory start (latched): the results and duration:=-1 follow it.
+      io.start_sub = nh_.subscribe<std_msgs::Time>(
+          io.prefix + start_topic_, 10,
+          [this, i](const std_msgs::Time::ConstPtr& m) { onTrajectoryStart(i, m); });
       if (multi) {
         io.collision_pub =
             nh_.advertise<pioneer_tracking::CollisionEvent>(io.prefix + "collisions", 100, true);
@@ -413,7 +443,7 @@ class SimulatorNode {
         publishCollisions();
         t = sim_->time();
       }
-      if (duration_ > 0.0 && t >= duration_ - 1e-9) break;
+      if (duration_ > 0.0 && t >= endTime() - 1e-9) break;
       if (pace_ == Pace::kRealtime || pace_ == Pace::kFactor) {
         const double factor = pace_ == Pace::kRealtime ? 1.0 : rate_factor_;
         const auto due =
@@ -552,27 +582,40 @@ class SimulatorNode {
     return true;
   }
 
-  /// Ground truth against each robot's scenario trajectory (started at t = 0, as the tracker does
-  /// at its first odometry in lockstep), for results_dir.
+  /// The tracker's trajectory started at sim time m->data (each restart anew).
+  void onTrajectoryStart(size_t i, const std_msgs::Time::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    RobotIo& io = *robots_[i];
+    io.have_start = true;
+    io.start = m->data.toSec();
+    ROS_INFO("simulator_node: %sthe tracker's trajectory started at t = %.3f s (%s)%s",
+             io.prefix.empty() ? "" : (io.name + ": ").c_str(), io.start,
+             io.start_sub.getTopic().c_str(),
+             io.metrics ? "; the results are judged from there" : "");
+  }
+
+  /// Sim time at which to stop: ~duration, or with duration:=-1 each robot's scenario duration
+  /// after its tracker's start (at t = 0 until a start is known: the lockstep pace's start).
+  double endTime() {
+    if (!scenario_duration_) return duration_;
+    std::lock_guard<std::mutex> lock(mutex_);
+    double end = duration_;
+    for (const auto& io : robots_) end = std::max(end, io->start + io->duration);
+    return end;
+  }
+
+  /// The true state of each observation, for results_dir (judged at the end, writeResults).
   void record() {
     const double t = sim_->time();
     for (size_t i = 0; i < robots_.size(); ++i) {
       RobotIo& io = *robots_[i];
       if (!io.metrics) continue;
       const SimRobot& r = sim_->robot(i);
-      const State& x = r.trueState();
-      const Vec2 ref = io.scenario.trajectory->position(t);
-      if (t <= io.scenario.trajectory->duration() + 1e-9) io.metrics->add(t, ref, x.position());
+      io.samples.push_back({t, r.trueState(), r.setpoint().u});
       sim_->shapesFor(i, shapes_, nullptr);
       const Shape fp = r.footprintNow();
       for (const auto& sh : shapes_)
         io.min_clearance = std::min(io.min_clearance, clearance(fp, sh));
-      char line[512];
-      std::snprintf(line, sizeof(line),
-                    "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", t, x.x, x.y,
-                    x.psi, x.u, x.omega, ref.x(), ref.y(), (ref - x.position()).norm(),
-                    r.setpoint().u);
-      io.rows += line;
     }
   }
 
@@ -583,10 +626,35 @@ class SimulatorNode {
       ROS_ERROR("simulator_node: cannot create %s", io.results_dir.c_str());
       return;
     }
-    std::ofstream csv(io.results_dir + "/truth.csv");
-    csv << "t,x,y,psi,u,omega,x_ref,y_ref,error,u_setpoint\n" << io.rows;
+    // Ground truth against the trajectory as the tracker ran it: t_trajectory = t − start (start
+    // 0 in lockstep, where the tracker starts at the t = 0 observation). Before the start the
+    // reference is the trajectory's first point; the metrics count from the start to its end.
+    if (!io.have_start) {
+      ROS_WARN("simulator_node: %sno trajectory start from the tracker on %s: judged from t = 0",
+               io.prefix.empty() ? "" : (io.name + ": ").c_str(), io.start_sub.getTopic().c_str());
+    }
+    const Trajectory& traj = *io.scenario.trajectory;
+    TrackingMetrics metrics(io.scenario.metrics);
     ClosedLoopResult res;
-    res.summary = io.metrics->summary();
+    std::ofstream csv(io.results_dir + "/truth.csv");
+    csv << "t,x,y,psi,u,omega,x_ref,y_ref,error,u_setpoint\n";
+    char line[512];
+    for (const auto& smp : io.samples) {
+      const double tt = smp.t - io.start;
+      const Vec2 ref = traj.position(std::max(tt, 0.0));
+      const State& x = smp.x;
+      if (tt >= -1e-9 && tt <= traj.duration() + 1e-9) metrics.add(tt, ref, x.position());
+      ClosedLoopSample cs;  // the whole run's true path (cover distance, where it ended)
+      cs.t = tt;
+      cs.state = x;
+      res.log.push_back(cs);
+      std::snprintf(line, sizeof(line),
+                    "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", smp.t, x.x,
+                    x.y, x.psi, x.u, x.omega, ref.x(), ref.y(), (ref - x.position()).norm(),
+                    smp.u_setpoint);
+      csv << line;
+    }
+    res.summary = metrics.summary();
     for (const auto& c : sim_->collisions()) {
       if (c.robot == io.name) res.collisions.push_back(c);
     }
@@ -775,6 +843,8 @@ class SimulatorNode {
   std::vector<double> ranges_;
   std::vector<Shape> shapes_;
   std::string results_dir_;
+  std::string start_topic_ = "tracker/trajectory_start";
+  bool scenario_duration_ = false;  ///< duration:=-1
   std::vector<std::string> wait_for_;
 };
 

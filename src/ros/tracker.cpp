@@ -2,10 +2,12 @@
 
 #include <dynamic_reconfigure/Config.h>
 #include <geometry_msgs/Twist.h>
+#include <std_msgs/Time.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "pioneer_tracking/TrackerStatus.h"
@@ -22,6 +24,10 @@ const std::vector<NodeParamDoc>& trackerNodeParams() {
       {"scenario", "string", "\"\"",
        "scenario file: its trajectory and all its controller settings (then the controller/ "
        "keys below are not used)"},
+      {"scenario_preset", "string", "\"\"",
+       "paper or default: replaces the scenario's controller.preset (the file's explicit "
+       "controller keys still apply on top, as with pioneer_tracking_run --preset); \"\" keeps "
+       "the file's"},
       {"scenario_overrides", "list", "[]",
        "KEY=VALUE assignments merged into the scenario file first, as pioneer_tracking_run "
        "--set does (e.g. ['avoidance.method=dwa', 'controller.k_x=0.8'])"},
@@ -39,6 +45,10 @@ const std::vector<NodeParamDoc>& trackerNodeParams() {
        "whose same-stamp scan has not arrived yet waits this long for it (0: never)"},
       {"robot_description_param", "string", "robot_description",
        "the URDF (footprint for the stop zone); the built-in Pioneer 3-DX when unset"},
+      {"overlay", "map", "{}",
+       "a parameter file loaded under ~overlay/ (tracker.launch overlay:=FILE, e.g. the "
+       "theta.yaml of pioneer_tracking_identify): its controller/*, avoidance/* and safety keys "
+       "apply last, on top of the scenario's or the parameters' values"},
   };
   return p;
 }
@@ -199,7 +209,7 @@ std::string trackerParamsYaml() {
      << "# `rosrun pioneer_tracking tracker_node --print-params`; a test checks that this file is\n"
      << "# current. Load it into the node's private namespace (launch/tracker.launch does).\n\n";
   for (const auto& p : trackerNodeParams()) {
-    if (p.name.find('/') != std::string::npos || p.name == "trajectory") continue;
+    if (p.name.find('/') != std::string::npos || p.type == "map") continue;
     os << "# " << p.doc << ". (" << p.type << ")\n" << p.name << ": " << p.def << "\n";
   }
   os << "# the trajectory when no scenario is given (docs/scenario_format.md, `trajectory`)\n"
@@ -292,8 +302,10 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   nh_ = nh;
   pnh_ = pnh;
   ParamReader r(pnh_);
-  std::string scenario_file, preset = "default", description_param = "robot_description";
+  std::string scenario_file, preset = "default", description_param = "robot_description",
+                             scenario_preset;
   r.get("scenario", scenario_file);
+  r.get("scenario_preset", scenario_preset);
   std::vector<std::string> overrides;
   r.get("scenario_overrides", overrides);
   if (!overrides.empty() && scenario_file.empty()) {
@@ -319,6 +331,18 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
     r.addError("parameter '" + r.resolved("controller/preset") + "' = '" + preset +
                "' must be paper or default");
   }
+  if (!scenario_preset.empty() && scenario_preset != "paper" && scenario_preset != "default") {
+    r.addError("parameter '" + r.resolved("scenario_preset") + "' = '" + scenario_preset +
+               "' must be paper, default or empty (the file's)");
+    scenario_preset.clear();
+  }
+  if (!scenario_preset.empty() && scenario_file.empty()) {
+    r.addError("parameter '" + r.resolved("scenario_preset") + "' needs '" +
+               r.resolved("scenario") + "' (without a scenario, set ~controller/preset)");
+  }
+  // A relative scenario path: nodes run in ROS_HOME (~/.ros), not where roslaunch was started.
+  std::string scenario_note;
+  if (!scenario_file.empty()) scenario_file = resolveUserPath(scenario_file, scenario_note);
   ControllerParams cp =
       preset == "paper" ? ControllerParams::paperPreset() : ControllerParams::defaults();
   TrajectoryPtr traj;
@@ -326,7 +350,10 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   bool scenario_controller = false;
   try {
     if (!scenario_file.empty()) {
-      const Scenario sc = loadScenario(scenario_file, {}, overrides);
+      ScenarioOverrides ov;
+      ov.preset = scenario_preset;
+      const Scenario sc = loadScenario(scenario_file, ov, overrides);
+      preset = sc.preset;  // the preset in force (the file's or ~scenario_preset)
       cp = sc.controller;
       scenario_avoidance = sc.avoidance;
       traj = sc.trajectory;
@@ -344,15 +371,18 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
     }
   } catch (const ScenarioError& e) {
     // Which parameter led there, then the file's own FILE:LINE: KEY: PROBLEM.
-    r.addError(scenario_file.empty() ? std::string(e.what())
-                                     : "parameter '" + r.resolved("scenario") + "': " + e.what());
+    r.addError(scenario_file.empty()
+                   ? std::string(e.what())
+                   : "parameter '" + r.resolved("scenario") + "': " + e.what() + scenario_note);
   } catch (const InvalidParameter& e) {
     r.addError(e.what());
   }
+  const bool overlay = pnh_.hasParam("overlay");
   if (scenario_controller) {
     ROS_INFO(
         "tracker: controller settings from the scenario (the ~controller/* parameters are "
-        "not used)");
+        "not used%s)",
+        overlay ? "; the ~overlay/ keys apply on top" : "");
   } else {
     r.getTable("controller/", ControllerParams::params(), cp);
   }
@@ -363,6 +393,13 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
     ap = scenario_avoidance;  // the scenario's avoidance section, like its controller
   } else {
     r.getTable("avoidance/", ForceFieldParams::params(), ap);
+  }
+  // The overlay last, whichever way the trajectory was given (an identified theta must reach the
+  // law with a scenario file too): only the keys it sets.
+  if (overlay) {
+    r.getTable("overlay/controller/", ControllerParams::params(), cp, /*only_set=*/true);
+    r.getTable("overlay/avoidance/", ForceFieldParams::params(), ap, /*only_set=*/true);
+    r.getTable("overlay/", TrackerParams::params(), tp, /*only_set=*/true);
   }
   RobotGeometry geometry;
   std::string urdf;
@@ -384,9 +421,10 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
         r.addError(e.message());
       }
     };
-    if (!scenario_controller) {
-      crossChecks("controller/", cp.validate());
-      crossChecks("avoidance/", ap.validate());
+    if (!scenario_controller || overlay) {
+      const std::string base = scenario_controller ? "overlay/" : "";
+      crossChecks(base + "controller/", cp.validate());
+      crossChecks(base + "avoidance/", ap.validate());
     }
     crossChecks("", tp.validate());
   }
@@ -401,11 +439,18 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
     for (const auto& e : r.errors()) ROS_FATAL("tracker: %s", e.c_str());
     return false;
   }
+  preset_ = preset;
+  scenario_ = scenario_file;
+  const Theta& th = cp.model.theta;
   ROS_INFO(
-      "tracker: %s, preset %s, frame %s; force field %s (d %g m, D %g m, c_f %g, rho %g, "
-      "sigma %g)",
-      traj->describe().c_str(), preset.c_str(), frame_.c_str(), ap.enabled ? "on" : "off", ap.d,
-      ap.D, ap.c_f, ap.rho, ap.sigma);
+      "tracker: %s, preset %s (%s), reverse %s, frame %s; force field %s (d %g m, D %g m, c_f %g, "
+      "rho %g, sigma %g); theta %.4g %.4g %.4g %.4g %.4g %.4g%s",
+      traj->describe().c_str(), preset.c_str(),
+      scenario_controller ? (scenario_preset.empty() ? "the scenario's" : "~scenario_preset")
+                          : "~controller/preset",
+      cp.allow_reverse ? "allowed" : "never", frame_.c_str(), ap.enabled ? "on" : "off", ap.d, ap.D,
+      ap.c_f, ap.rho, ap.sigma, th.theta1, th.theta2, th.theta3, th.theta4, th.theta5, th.theta6,
+      overlay && pnh_.hasParam("overlay/controller/model") ? " (the overlay's)" : "");
   for (const auto& e : r.effective()) ROS_INFO("tracker: %s", e.c_str());
 
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
@@ -414,6 +459,9 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   // One status per control step; a lockstep simulation runs ~100x real time, and a recorder or a
   // test must not lose steps: a queue of 1000 (about 0.3 MB) holds 1 s of them.
   status_pub_ = pnh_.advertise<pioneer_tracking::TrackerStatus>("status", 1000);
+  // When the trajectory's clock started (latched): a simulator judges the run against the same
+  // t = 0 as the tracker (its results follow the tracker's start, in every pace).
+  start_pub_ = pnh_.advertise<std_msgs::Time>("trajectory_start", 1, /*latch=*/true);
   // A viewer that connects late (RViz after a fast lockstep run) gets the markers of the last
   // step at once: nothing else would draw them once the run has ended.
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>(
@@ -444,6 +492,10 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   start_srv_ = pnh_.advertiseService("start", &Tracker::onStart, this);
   stop_srv_ = pnh_.advertiseService("stop", &Tracker::onStop, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / timer_rate_), &Tracker::onTimer, this);
+  // Before the start, what is missing is reported every wall second (diagnostics) and every 5 s
+  // (log), also when sim time stands still (no simulator yet): never a silent wait.
+  init_wall_ = ros::WallTime::now();
+  wait_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &Tracker::onWaitTimer, this);
   // Live tuning: the servers start from the effective values (which may come from a scenario),
   // then every update is validated by the core and refused when invalid.
   controller_server_ =
@@ -480,6 +532,8 @@ void Tracker::publishZero() {
 void Tracker::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
   try {
     std::lock_guard<std::mutex> lock(mutex_);
+    ++odom_received_;
+    last_odom_wall_ = ros::WallTime::now().toSec();
     // Before the first scan the robot cannot start (blind). The first odometry is held until a
     // scan of at least its instant arrives (odometry and scan of one instant travel on two
     // connections; whichever comes first, the first step then sees both) — or replaced by newer
@@ -577,6 +631,7 @@ void Tracker::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   try {
     std::lock_guard<std::mutex> lock(mutex_);
     ++scan_count_;
+    last_scan_wall_ = ros::WallTime::now().toSec();
     ScanInput in = toScanInput(*msg);
     Pose2 mount;
     try {
@@ -591,9 +646,22 @@ void Tracker::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
         // transform straight from the URDF it publishes: no start-up race.
         mount = urdf_laser_mount_;
       } else {
-        ROS_WARN_THROTTLE(5.0, "tracker: scan in frame '%s' has no transform to '%s': %s",
-                          msg->header.frame_id.c_str(), base_frame_.c_str(), e.what());
-        in.ranges.clear();  // rejected below (counted)
+        // Counted as what it is (unknown_frame), with the likely cause: no URDF, or another frame.
+        core_->rejectScan(Reject::kUnknownFrame);
+        const std::string hint =
+            !have_urdf_ ? "no robot_description was set when the tracker started: start "
+                          "robot_state_publisher with the URDF (robot.launch does), or publish "
+                          "the laser's transform"
+            : msg->header.frame_id != urdf_laser_frame_
+                ? "the URDF's laser frame is '" + urdf_laser_frame_ +
+                      "': set the driver's frame_id (robot.launch laser_frame:=) or ~laser_frame"
+                : std::string("waiting for tf");
+        ROS_WARN_THROTTLE(5.0,
+                          "tracker: rejected scan (unknown_frame): on %s in frame '%s', no "
+                          "transform to '%s' (%s): %s",
+                          scan_sub_.getTopic().c_str(), msg->header.frame_id.c_str(),
+                          base_frame_.c_str(), hint.c_str(), e.what());
+        return;
       }
     }
     const Reject r = core_->onScan(in, mount);
@@ -686,6 +754,14 @@ void Tracker::publish(const TrackerStep& s) {
   cmd_pub_.publish(toTwist(s.command));
   ++cmd_count_;
   last_publish_ = ros::Time::now().toSec();
+  if (core_->starts() != starts_published_) {
+    starts_published_ = core_->starts();
+    std_msgs::Time t;
+    t.data = toRosTime(core_->startStamp());
+    start_pub_.publish(t);
+    ROS_INFO("tracker: trajectory started at stamp %.3f s (odometry on %s, scans on %s)",
+             core_->startStamp(), odom_sub_.getTopic().c_str(), scan_sub_.getTopic().c_str());
+  }
   if (s.avoidance.mode == AvoidanceMode::kAvoiding && last_avoidance_ != AvoidanceMode::kAvoiding)
     ++avoidances_;
   if (s.avoidance.mode != last_avoidance_ && s.rejected == Reject::kNone &&
@@ -749,15 +825,86 @@ void Tracker::publish(const TrackerStep& s) {
   status_pub_.publish(st);
 }
 
+std::string Tracker::waitingFor() const {
+  if (core_->mode() != TrackerMode::kWaiting) return "";
+  const double now = ros::WallTime::now().toSec();
+  auto age = [&](std::uint64_t n, double last) {
+    char b[96];
+    if (n == 0) {
+      std::snprintf(b, sizeof(b), "none received in %.0f s", now - init_wall_.toSec());
+    } else {
+      std::snprintf(b, sizeof(b), "%llu received, the last %.1f s ago",
+                    static_cast<unsigned long long>(n), now - last);
+    }
+    return std::string(b);
+  };
+  auto publishers = [](const ros::Subscriber& sub) {
+    const std::uint32_t n = sub.getNumPublishers();
+    return n == 0 ? std::string(", no publisher") : "";
+  };
+  std::string missing;
+  auto add = [&](const std::string& m) { missing += (missing.empty() ? "" : "; ") + m; };
+  if (!core_->haveOdometry() && !held_odom_) {
+    add("odometry on " + odom_sub_.getTopic() + " (" + age(odom_received_, last_odom_wall_) +
+        (odom_received_ ? ", all rejected" : "") + publishers(odom_sub_) + ")");
+  }
+  if (core_->params().require_scan && !core_->haveScan()) {
+    std::string why;
+    if (scan_count_ > 0) {
+      for (size_t i = 1; i < static_cast<size_t>(Reject::kCount); ++i) {
+        const Reject r = static_cast<Reject>(i);
+        if (core_->rejectedScans().get(r))
+          why += std::string(why.empty() ? ", rejected: " : ", ") + toString(r);
+      }
+    }
+    add("a scan on " + scan_sub_.getTopic() + " (" + age(scan_count_, last_scan_wall_) + why +
+        publishers(scan_sub_) + ")");
+  }
+  if (missing.empty() && !core_->params().start_on_odometry) add("a call of ~start");
+  if (!missing.empty() && (core_->haveOdometry() || held_odom_)) {
+    missing +=
+        "; odometry on " + odom_sub_.getTopic() + ": " + age(odom_received_, last_odom_wall_);
+  }
+  return missing;
+}
+
+void Tracker::onWaitTimer(const ros::WallTimerEvent&) {
+  try {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::string missing = waitingFor();
+    if (missing.empty()) return;
+    const ros::WallTime now = ros::WallTime::now();
+    // The first report after 2 s (a normal start connects within them), then every 5 s.
+    if ((now - init_wall_).toSec() >= 2.0 &&
+        (last_wait_log_.isZero() || (now - last_wait_log_).toSec() >= 5.0 - 1e-3)) {
+      ROS_WARN("tracker: not started: waiting for %s", missing.c_str());
+      last_wait_log_ = now;
+    }
+    diag_->force_update();
+  } catch (const std::exception& e) {
+    ROS_ERROR_THROTTLE(5.0, "tracker: waiting report failed: %s", e.what());
+  }
+}
+
 void Tracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   const double now = ros::Time::now().toSec();
   const TrackerMode m = core_->mode();
+  const std::string missing = waitingFor();
   if (m == TrackerMode::kStopping) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "stopping: " + last_fault_);
+  } else if (!missing.empty()) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "waiting for " + missing);
   } else {
     stat.summary(diagnostic_msgs::DiagnosticStatus::OK, toString(m));
   }
   stat.add("mode", toString(m));
+  stat.add("waiting for", missing.empty() ? "-" : missing);
+  stat.add("odometry topic", odom_sub_.getTopic());
+  stat.add("scan topic", scan_sub_.getTopic());
+  stat.add("command topic", cmd_pub_.getTopic());
+  stat.add("controller preset", preset_);
+  stat.add("scenario", scenario_.empty() ? "-" : scenario_);
+  stat.add("odometry received", odom_received_);
   stat.add("odometry messages", odom_count_);
   // The stamp of the last odometry handled: the instant the two counters above belong to (the
   // diagnostics' own stamp is the node's clock, which can be a step off the odometry handled).

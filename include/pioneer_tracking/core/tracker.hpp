@@ -91,6 +91,9 @@ class TrackerCore {
   /// One scan, with the laser's pose in base_link (a static transform from the URDF/tf).
   /// Returns kNone when accepted.
   Reject onScan(const ScanInput& scan, const Pose2& laser_in_base);
+  /// A scan the caller could not even place (no transform from its frame to the robot's):
+  /// counted under `reason` (kUnknownFrame) like the scans onScan rejects.
+  void rejectScan(Reject reason) { scan_rejects_.add(reason); }
   /// The watchdog timer at time `now`: publishes a decelerating (then zero) command while
   /// odometry is stale; nothing otherwise.
   TrackerStep onTimer(double now);
@@ -121,6 +124,10 @@ class TrackerCore {
   const Trajectory& trajectory() const { return *trajectory_; }
   /// The trajectory's offset when anchored at the robot (zero otherwise).
   const Vec2& anchorOffset() const { return anchor_; }
+  /// [s] the stamp at which the trajectory's clock started (t_trajectory = stamp − this); valid
+  /// once the mode has been kTracking. Each (re)start sets it anew and counts in starts().
+  double startStamp() const { return start_stamp_; }
+  std::uint64_t starts() const { return starts_; }
 
  private:
   Command decelerate(double dt) const;
@@ -145,6 +152,7 @@ class TrackerCore {
   TrackerMode mode_ = TrackerMode::kWaiting;
   bool start_requested_ = false;
   double start_stamp_ = 0.0;
+  std::uint64_t starts_ = 0;
   Vec2 anchor_ = Vec2::Zero();
   bool have_odom_ = false, have_scan_ = false;
   double last_odom_stamp_ = 0.0, last_scan_stamp_ = 0.0;

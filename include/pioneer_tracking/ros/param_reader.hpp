@@ -6,6 +6,8 @@
 
 #include <ros/node_handle.h>
 
+#include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -13,6 +15,23 @@
 #include "pioneer_tracking/core/parameters.hpp"
 
 namespace pioneer_tracking {
+
+/// A file named by a user's parameter: an absolute path as it is; a relative one as found from the
+/// node's working directory, else from $PWD — the directory roslaunch was started in (roslaunch
+/// runs its nodes in ROS_HOME, ~/.ros, so `scenario_file:=my.yaml` would not be found there).
+/// When neither has it, the path is returned unchanged and `note` says where it was looked for.
+inline std::string resolveUserPath(const std::string& path, std::string& note) {
+  note.clear();
+  if (path.empty() || path[0] == '/' || std::ifstream(path).good()) return path;
+  const char* pwd = std::getenv("PWD");
+  if (pwd && *pwd) {
+    const std::string p = std::string(pwd) + "/" + path;
+    if (std::ifstream(p).good()) return p;
+  }
+  note = " (a relative path: not found in the node's directory nor in $PWD " +
+         std::string(pwd ? pwd : "(unset)") + "; give an absolute path)";
+  return path;
+}
 
 class ParamReader {
  public:
@@ -57,11 +76,14 @@ class ParamReader {
   }
 
   /// Reads every entry of a core table under `prefix` ("" or "controller/"), checking types and
-  /// ranges with the core's own rules.
+  /// ranges with the core's own rules. only_set: the entries that are set, nothing else logged
+  /// (an overlay on top of values from elsewhere).
   template <class T>
-  void getTable(const std::string& prefix, const ParamTable<T>& table, T& obj) {
+  void getTable(const std::string& prefix, const ParamTable<T>& table, T& obj,
+                bool only_set = false) {
     for (const auto& s : table) {
       const std::string name = prefix + s.name;
+      if (only_set && !nh_.hasParam(name)) continue;
       double v = s.get(obj);
       if (s.type == ParamType::kBool) {
         bool b = v != 0.0;

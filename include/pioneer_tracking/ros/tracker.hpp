@@ -53,6 +53,10 @@ class Tracker {
   void onPairTimeout(const ros::WallTimerEvent& e);
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
   void onTimer(const ros::TimerEvent& e);
+  void onWaitTimer(const ros::WallTimerEvent& e);
+  /// Before the start: what the tracker still waits for, by topic name, with counts and ages (""
+  /// when nothing is missing or the trajectory has started). With mutex_ held.
+  std::string waitingFor() const;
   bool onStart(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool onStop(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   void publish(const TrackerStep& s);
@@ -72,7 +76,13 @@ class Tracker {
   std::uint64_t pair_timeouts_ = 0;
   ros::WallTimer pair_timer_;
   ros::Subscriber odom_sub_, scan_sub_;
-  ros::Publisher cmd_pub_, status_pub_, markers_pub_;
+  ros::Publisher cmd_pub_, status_pub_, markers_pub_, start_pub_;
+  std::uint64_t starts_published_ = 0;  ///< core_->starts() as last published on ~trajectory_start
+  ros::WallTimer wait_timer_;
+  ros::WallTime init_wall_, last_wait_log_;
+  std::uint64_t odom_received_ = 0;  ///< odometry messages received (held ones too)
+  double last_odom_wall_ = 0.0, last_scan_wall_ = 0.0;  ///< [wall s] of the last received
+  std::string preset_, scenario_;                       ///< in force (diagnostics)
   std::unique_ptr<TrackerMarkers> markers_;
   TrackerStep last_step_;  ///< the last step published (markers for a late viewer)
   bool have_last_step_ = false;
