@@ -20,7 +20,7 @@ robot:
 profile:
   name: ideal
 controller:
-  preset: paper
+  preset: default      # never reverses; the paper's law as printed: --preset paper / preset:=paper
   theta: nominal
   period: 0.1
 metrics:

@@ -1,5 +1,6 @@
 # Issue 12: the paper's eight on a loaded robot behind a jittering driver (latency 100 +- 20 ms),
-# tracked by the paper preset with latency compensation (100 ms) and online identification of theta.
+# tracked by the default preset (never reversing) with latency compensation (100 ms) and online
+# identification of theta (the latency table's paper preset: --preset paper).
 # The controller starts from the nominal theta; the plant is the loaded one.
 #   roslaunch pioneer_tracking sim.launch scenario:=eight_adaptive
 #   pioneer_tracking_run config/scenarios/eight_adaptive.yaml
@@ -21,7 +22,7 @@ robot:
 profile:
   name: lab_jitter
 controller:
-  preset: paper
+  preset: default
   theta: nominal
   period: 0.1
   latency: 0.1

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -133,14 +134,33 @@ TEST(ScenarioLoader, EveryTrajectoryType) {
 }
 
 TEST(ScenarioLoader, PaperScenarioFilesLoad) {
+  // The paper's trajectories with the project's default preset, which never reverses (a scenario
+  // may be run on the robot); the paper's law as printed (|u| <= u_max, reversing) on request.
+  ScenarioOverrides paper;
+  paper.preset = "paper";
   for (const char* name : {"circle", "eight"}) {
-    const Scenario s = loadScenario(sourceDir() + "/config/scenarios/" + name + ".yaml");
+    const std::string file = sourceDir() + "/config/scenarios/" + name + ".yaml";
+    const Scenario s = loadScenario(file);
     EXPECT_EQ(s.name, name);
-    EXPECT_EQ(s.preset, "paper");
-    EXPECT_TRUE(s.controller.allow_reverse);
+    EXPECT_EQ(s.preset, "default");
+    EXPECT_FALSE(s.controller.allow_reverse);
     EXPECT_EQ(s.controller.u_max, 0.6);
     EXPECT_NEAR(s.controller.omega_max, M_PI / 3.0, 1e-15);
+    const Scenario p = loadScenario(file, paper);
+    EXPECT_EQ(p.preset, "paper");
+    EXPECT_TRUE(p.controller.allow_reverse);
+    EXPECT_EQ(p.controller.u_max, 0.6);
   }
+  // No shipped scenario reverses: reproducing the paper's reversing is asked for explicitly.
+  int files = 0;
+  for (const auto& f :
+       std::filesystem::recursive_directory_iterator(sourceDir() + "/config/scenarios")) {
+    if (f.path().extension() != ".yaml") continue;
+    ++files;
+    const Scenario s = loadScenario(f.path().string());
+    EXPECT_FALSE(s.controller.allow_reverse) << f.path() << " reverses (preset " << s.preset << ")";
+  }
+  EXPECT_GE(files, 15);
   const Scenario c = loadScenario(sourceDir() + "/config/scenarios/circle.yaml");
   EXPECT_NEAR(c.trajectory->sample(1.0).v.norm(), 0.4, 1e-3);  // u_ref = 0.4 m/s
   EXPECT_EQ(c.initial.x, 0.0);

@@ -26,7 +26,7 @@ robot:
 profile:
   name: lab
 controller:
-  preset: paper
+  preset: default      # never reverses; the paper's law as printed: --preset paper / preset:=paper
   theta: nominal
   period: 0.1
 metrics:
