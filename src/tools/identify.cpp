@@ -9,10 +9,13 @@
 // commands sent, shifted by --latency samples) — the runner's log.csv has them all; from a bag of
 // a real run, write RosAria/pose's twist and RosAria/cmd_vel per sample. The estimator is the
 // online one (core/identification.hpp) without forgetting, i.e. instrumental-variable least
-// squares over the whole log. Prints θ with relative standard errors (θ1, θ2) and whether the data
-// excited the model enough; writes FILE (default theta.yaml) as a tracker parameter overlay:
-//   roslaunch pioneer_tracking tracker.launch overlay:=theta.yaml
-// Exit status: 0 trusted estimate written, 3 written but not trusted (more excitation needed),
+// squares over the whole log. Prints θ with relative standard errors (θ1, θ2) and writes FILE
+// (default theta.yaml) as a tracker parameter overlay, which applies on top of a scenario too:
+//   roslaunch pioneer_tracking robot.launch scenario_file:=... overlay:=theta.yaml
+// A log that did not excite the model enough gives no estimate: nothing is printed as one and
+// nothing is written (an existing FILE stays as it was). --latency shifts the commands sent
+// (u_c, omega_c); with u_applied/omega_applied (what acted) it has nothing to shift: an error.
+// Exit status: 0 trusted estimate written, 3 not trusted (nothing written; excite more),
 // 2 bad arguments or an unreadable log (one line on stderr).
 #include <cmath>
 #include <cstdio>
@@ -109,6 +112,7 @@ int main(int argc, char** argv) {
   std::string log, out = "theta.yaml", prior_name = "nominal";
   double period = 0.1;
   int latency = 0;
+  bool latency_given = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
@@ -116,7 +120,10 @@ int main(int argc, char** argv) {
       const char* v = value();
       if (!v) return bad(a + " needs a value");
       if (a == "--period") period = std::atof(v);
-      if (a == "--latency") latency = std::atoi(v);
+      if (a == "--latency") {
+        latency = std::atoi(v);
+        latency_given = true;
+      }
       if (a == "--prior") prior_name = v;
       if (a == "--out") out = v;
     } else if (!a.empty() && a[0] == '-') {
@@ -148,6 +155,11 @@ int main(int argc, char** argv) {
                ": needs columns u_meas|u, omega_meas|omega, u_applied|u_c, "
                "omega_applied|omega_c");
   }
+  if (applied && latency_given) {
+    return bad("--latency shifts the commands sent (u_c, omega_c), but " + log +
+               " has u_applied/omega_applied, the set-points that acted: nothing to shift; "
+               "leave --latency out (or give the log without the u_applied columns)");
+  }
   IdentificationParams ip;
   ip.forgetting = 1.0;  // the whole log counts alike
   ThetaIdentifier id(prior, period, ip);
@@ -161,17 +173,30 @@ int main(int argc, char** argv) {
   }
   const ThetaEstimate e = id.estimate();
   const Theta& t = e.theta;
+  if (!e.trusted) {
+    // The estimator keeps the prior until the data excite it: printing that as an estimate (with
+    // a standard error of 0 %) would pass the prior off as the robot's.
+    std::printf(
+        "%s: %ld samples, NOT trusted: the log does not excite the model enough to estimate theta "
+        "(excite the robot more: turns and speed steps, forward and back in speed); nothing "
+        "written to %s\n",
+        log.c_str(), e.samples, out.c_str());
+    return 3;
+  }
   std::printf(
       "%s: %ld samples, theta1 %.4f (+-%.0f %%), theta2 %.4f (+-%.0f %%), theta3 %.4f, "
-      "theta4 %.4f, theta5 %.4f, theta6 %.4f; %s\n",
+      "theta4 %.4f, theta5 %.4f, theta6 %.4f; trusted%s\n",
       log.c_str(), e.samples, t.theta1, 100.0 * e.error_theta1, t.theta2, 100.0 * e.error_theta2,
       t.theta3, t.theta4, t.theta5, t.theta6,
-      e.trusted ? "trusted" : "NOT trusted (excite the robot more: turns and speed steps)");
+      applied ? " (u_applied/omega_applied)"
+              : (" (u_c/omega_c shifted by " + std::to_string(latency) + " samples)").c_str());
   std::ofstream f(out);
   f << "# theta identified by pioneer_tracking_identify from " << log << " (" << e.samples
     << " samples; relative standard errors theta1 " << e.error_theta1 << ", theta2 "
-    << e.error_theta2 << (e.trusted ? "" : "; NOT trusted") << ").\n"
-    << "# A tracker overlay: roslaunch pioneer_tracking tracker.launch overlay:=" << out << "\n"
+    << e.error_theta2 << ").\n"
+    << "# A tracker overlay (on top of a scenario too): roslaunch pioneer_tracking robot.launch "
+       "overlay:="
+    << out << "\n"
     << "controller:\n  model:\n";
   char buf[64];
   const double v[6] = {t.theta1, t.theta2, t.theta3, t.theta4, t.theta5, t.theta6};
@@ -180,5 +205,5 @@ int main(int argc, char** argv) {
     f << buf;
   }
   if (!f) return bad(out + ": cannot write");
-  return e.trusted ? 0 : 3;
+  return 0;
 }

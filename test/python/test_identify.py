@@ -37,9 +37,23 @@ def test_constant_speed_is_not_trusted(tmp_path):
     for k in range(300):
         rows.append("%.1f,0.3,0,0.3,0" % (0.1 * k))
     log.write_text("\n".join(rows) + "\n")
-    p = run(str(log), "--out", str(tmp_path / "t.yaml"))
+    out = tmp_path / "t.yaml"
+    p = run(str(log), "--out", str(out))
     assert p.returncode == 3, p.stdout + p.stderr
     assert "NOT trusted" in p.stdout
+    # No estimate passed off as one: the prior is neither printed as theta nor written.
+    assert "theta1" not in p.stdout and "+-" not in p.stdout
+    assert not out.exists()
+
+
+def test_latency_with_applied_columns_is_an_error(tmp_path):
+    log = os.path.join(ROOT, "test", "data", "identify_loaded.csv")
+    with open(log) as f:
+        assert "u_applied" in next(line for line in f if not line.startswith("#"))
+    out = tmp_path / "theta.yaml"
+    p = run(log, "--latency", "2", "--out", str(out))
+    assert p.returncode == 2 and "--latency" in p.stderr and p.stderr.count("\n") <= 2, p.stderr
+    assert not out.exists()
 
 
 def test_bad_input_is_one_line(tmp_path):
