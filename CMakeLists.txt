@@ -281,8 +281,14 @@ if(CATKIN_ENABLE_TESTING)
   set(_results ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME})
   catkin_run_tests_target(check core_ros_free check-core_ros_free.xml
     COMMAND "${_check} ${_results}/check-core_ros_free.xml checks core_is_ros_free -- ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_core_ros_free.py --self-test --cxx ${CMAKE_CXX_COMPILER} --eigen ${EIGEN3_INCLUDE_DIR} --root ${PROJECT_SOURCE_DIR}")
+  # catkin_lint on the repository itself: the directory this CMakeLists.txt really is in (the
+  # workspace's src/pioneer_tracking is a farm of symlinks, which hides the files' modes and
+  # more). Only the checkout's directory name is not checked: a clone or worktree may be called
+  # anything.
+  get_filename_component(_repo_cmakelists "${CMAKE_CURRENT_LIST_FILE}" REALPATH)
+  get_filename_component(_repo_root "${_repo_cmakelists}" DIRECTORY)
   catkin_run_tests_target(check catkin_lint check-catkin_lint.xml
-    COMMAND "${_check} ${_results}/check-catkin_lint.xml checks catkin_lint_clean -- catkin_lint -W2 --strict ${CMAKE_SOURCE_DIR}/${PROJECT_NAME}")
+    COMMAND "${_check} ${_results}/check-catkin_lint.xml checks catkin_lint_clean -- catkin_lint -W2 --strict --ignore package_path_name ${_repo_root}")
   if(TARGET ${PROJECT_NAME}_bench)
     # Smoke run of the benchmarks: the harness works (speed is reported by scripts/bench.sh).
     catkin_run_tests_target(check bench_smoke check-bench_smoke.xml

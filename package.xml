@@ -38,6 +38,10 @@
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
   <exec_depend>robot_state_publisher</exec_depend>
+  <!-- robot.launch switches RosAria's motors on with `rosservice call` (std_srvs/Empty from
+       Python: python3-std-srvs); sim.launch rviz:=true / dump:=true start RViz. -->
+  <exec_depend>rosservice</exec_depend>
+  <exec_depend>rviz</exec_depend>
 
   <!-- Tests and checks run by `make run_tests` (see scripts/test.sh). -->
   <test_depend>rosunit</test_depend>

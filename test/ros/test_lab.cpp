@@ -215,6 +215,13 @@ TEST(RobotLaunch, MissingScanReportedByNameUntilItArrivesThenOverlayThetaInTheLa
   EXPECT_NE(sc.controller.model.theta.theta1, theta[0]);
   EXPECT_EQ(preset, param("expect_preset"));
   EXPECT_EQ(scenario, param("scenario"));
+  // robot.launch anchors the trajectory at the robot (odometry frame origin = wherever the driver
+  // started): the reference starts at the controlled point, not at the scenario's coordinates.
+  const auto& first = tracking.front();
+  if (first.t_trajectory == 0.0) {
+    EXPECT_NEAR(first.reference.x, first.controlled_point.x, 1e-9);
+    EXPECT_NEAR(first.reference.y, first.controlled_point.y, 1e-9);
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

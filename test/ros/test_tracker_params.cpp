@@ -2,9 +2,13 @@
 // current, and it must name every parameter of the tables.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
+#include "pioneer_tracking/ros/param_reader.hpp"
 #include "pioneer_tracking/ros/tracker.hpp"
 
 using namespace pioneer_tracking;
@@ -45,4 +49,26 @@ TEST(TrackerYaml, DynamicReconfigureFilesAreCurrent) {
   EXPECT_NE(c.find(", 0.9, 0, 1)"), std::string::npos);
   EXPECT_NE(c.find("gen.add(\"u_max\", double_t, 0, "), std::string::npos);
   EXPECT_NE(c.find(", 0.6, 0, 2.2)"), std::string::npos);
+}
+
+// A relative scenario_file:= names a file where roslaunch was started ($PWD), not in ROS_HOME
+// where the nodes run.
+TEST(UserPath, RelativeIsFoundFromWhereRoslaunchWasStarted) {
+  const std::string dir = ::testing::TempDir() + "/pt_user_path";
+  ASSERT_EQ(std::system(("mkdir -p '" + dir + "/launched_here' '" + dir + "/ros_home'").c_str()), 0);
+  { std::ofstream(dir + "/launched_here/my.yaml") << "name: x\n"; }
+  char cwd[4096];
+  ASSERT_NE(getcwd(cwd, sizeof(cwd)), nullptr);
+  const char* old_pwd = std::getenv("PWD");
+  const std::string restore = old_pwd ? old_pwd : "";
+  ASSERT_EQ(chdir((dir + "/ros_home").c_str()), 0);
+  setenv("PWD", (dir + "/launched_here").c_str(), 1);
+  std::string note;
+  EXPECT_EQ(pioneer_tracking::resolveUserPath("my.yaml", note), dir + "/launched_here/my.yaml");
+  EXPECT_EQ(note, "");
+  EXPECT_EQ(pioneer_tracking::resolveUserPath("/abs/x.yaml", note), "/abs/x.yaml");
+  EXPECT_EQ(pioneer_tracking::resolveUserPath("missing.yaml", note), "missing.yaml");
+  EXPECT_NE(note.find("$PWD " + dir + "/launched_here"), std::string::npos) << note;
+  ASSERT_EQ(chdir(cwd), 0);
+  setenv("PWD", restore.c_str(), 1);
 }
