@@ -55,7 +55,8 @@ TEST(TrackerYaml, DynamicReconfigureFilesAreCurrent) {
 // where the nodes run.
 TEST(UserPath, RelativeIsFoundFromWhereRoslaunchWasStarted) {
   const std::string dir = ::testing::TempDir() + "/pt_user_path";
-  ASSERT_EQ(std::system(("mkdir -p '" + dir + "/launched_here' '" + dir + "/ros_home'").c_str()), 0);
+  ASSERT_EQ(std::system(("mkdir -p '" + dir + "/launched_here' '" + dir + "/ros_home'").c_str()),
+            0);
   { std::ofstream(dir + "/launched_here/my.yaml") << "name: x\n"; }
   char cwd[4096];
   ASSERT_NE(getcwd(cwd, sizeof(cwd)), nullptr);
