@@ -9,7 +9,8 @@
   and `scan_topic` name the driver's topics, `laser_frame` the frame its scans are stamped in.
   What a lab changes: scenario_file (a relative path is taken from the directory roslaunch was
   started in), overrides (KEY=VALUE into the scenario), overlay (e.g. the theta.yaml of
-  pioneer_tracking_identify: it applies on top of the scenario), anchor_at_robot.
+  pioneer_tracking_identify: it applies on top of the scenario), anchor_at_robot, auto_start
+  (false: the robot moves after `rosservice call /tracker/start`).
   No sim time here: /use_sim_time is false on the robot. README "On the lab robot".
 -->
 <launch>
@@ -41,6 +42,9 @@
   <arg name="overlay" default=""/>
   <!-- the trajectory starts at the robot, wherever the odometry frame put it -->
   <arg name="anchor_at_robot" default="true"/>
+  <!-- false: the robot moves only after `rosservice call /tracker/start` (check first, then
+       start); true: as soon as odometry and a scan have come -->
+  <arg name="auto_start" default="false"/>
   <arg name="nodelet" default="false"/>
 
   <param name="/use_sim_time" value="false"/>
@@ -81,5 +85,6 @@
     <arg name="scan_topic" value="$(arg scan_topic)"/>
     <arg name="laser_frame" value="$(arg laser_frame)"/>
     <arg name="anchor_at_robot" value="$(arg anchor_at_robot)"/>
+    <arg name="start_on_odometry" value="$(arg auto_start)"/>
   </include>
 </launch>

@@ -27,6 +27,9 @@
   <!-- true: the trajectory is shifted to start at the robot (a robot's odometry frame starts
        wherever the driver started; the scenario's robot.initial means nothing there) -->
   <arg name="anchor_at_robot" default="false"/>
+  <!-- true: the trajectory starts at the first odometry once a scan has come; false: at the
+       first one after `rosservice call /tracker/start` -->
+  <arg name="start_on_odometry" default="true"/>
   <arg name="nodelet" default="false"/>
   <arg name="manager" default="tracker_manager"/>
   <arg name="start_manager" default="true"/>
@@ -42,6 +45,7 @@
     <param name="scenario_preset" value="$(arg preset)"/>
     <rosparam param="scenario_overrides" subst_value="true">$(arg overrides)</rosparam>
     <param name="anchor_at_robot" value="$(arg anchor_at_robot)"/>
+    <param name="start_on_odometry" value="$(arg start_on_odometry)"/>
     <param if="$(eval tf_prefix == '')" name="laser_frame" value="$(arg laser_frame)"/>
     <param if="$(eval tf_prefix != '')" name="frame" value="$(arg tf_prefix)/odom"/>
     <param if="$(eval tf_prefix != '')" name="base_frame" value="$(arg tf_prefix)/base_link"/>
@@ -62,6 +66,7 @@
       <param name="scenario_preset" value="$(arg preset)"/>
       <rosparam param="scenario_overrides" subst_value="true">$(arg overrides)</rosparam>
       <param name="anchor_at_robot" value="$(arg anchor_at_robot)"/>
+      <param name="start_on_odometry" value="$(arg start_on_odometry)"/>
       <param if="$(eval tf_prefix == '')" name="laser_frame" value="$(arg laser_frame)"/>
       <param if="$(eval tf_prefix != '')" name="frame" value="$(arg tf_prefix)/odom"/>
       <param if="$(eval tf_prefix != '')" name="base_frame" value="$(arg tf_prefix)/base_link"/>

@@ -706,6 +706,7 @@ void Tracker::onTimer(const ros::TimerEvent&) {
 bool Tracker::onStart(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   std::lock_guard<std::mutex> lock(mutex_);
   core_->start();
+  start_called_ = true;
   ROS_INFO("tracker: start requested: the trajectory starts at the next valid odometry");
   return true;
 }
@@ -860,7 +861,8 @@ std::string Tracker::waitingFor() const {
     add("a scan on " + scan_sub_.getTopic() + " (" + age(scan_count_, last_scan_wall_) + why +
         publishers(scan_sub_) + ")");
   }
-  if (missing.empty() && !core_->params().start_on_odometry) add("a call of ~start");
+  if (missing.empty() && !core_->params().start_on_odometry && !start_called_)
+    add("a call of " + start_srv_.getService() + " (start_on_odometry is false)");
   if (!missing.empty() && (core_->haveOdometry() || held_odom_)) {
     missing +=
         "; odometry on " + odom_sub_.getTopic() + ": " + age(odom_received_, last_odom_wall_);

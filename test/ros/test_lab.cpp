@@ -200,6 +200,13 @@ TEST(RobotLaunch, MissingScanReportedByNameUntilItArrivesThenOverlayThetaInTheLa
   auto cmd_sub = nh.subscribe<geometry_msgs::Twist>(
       cmd, 100, [&](const geometry_msgs::Twist::ConstPtr&) { ++cmds; });
   scans_on = drivers.scans = true;
+  // robot.launch starts on request only (auto_start:=false): until then the tracker says so.
+  EXPECT_TRUE(spinUntil(
+      [&] { return waiting.find("a call of /tracker/start") != std::string::npos; }, 10.0))
+      << "waiting for: '" << waiting << "'";
+  EXPECT_TRUE(tracking.empty()) << "moved before ~start";
+  std_srvs::Empty e;
+  ASSERT_TRUE(ros::service::call("tracker/start", e));
   EXPECT_TRUE(spinUntil([&] { return ok_after_scans && !tracking.empty() && cmds > 0; }, 15.0))
       << "after the scans came: diagnostics '" << last_message << "', " << tracking.size()
       << " tracking statuses, " << cmds << " commands on " << cmd;

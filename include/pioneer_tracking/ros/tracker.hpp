@@ -83,6 +83,7 @@ class Tracker {
   std::uint64_t odom_received_ = 0;  ///< odometry messages received (held ones too)
   double last_odom_wall_ = 0.0, last_scan_wall_ = 0.0;  ///< [wall s] of the last received
   std::string preset_, scenario_;                       ///< in force (diagnostics)
+  bool start_called_ = false;                           ///< ~start was called
   std::unique_ptr<TrackerMarkers> markers_;
   TrackerStep last_step_;  ///< the last step published (markers for a late viewer)
   bool have_last_step_ = false;
