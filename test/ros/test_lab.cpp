@@ -79,6 +79,7 @@ struct FakeDrivers {
   ros::Publisher odom, scan;
   ros::WallTimer timer;
   bool scans = false;
+  std::string scan_frame = "laser";
   void start(ros::NodeHandle& nh, const std::string& pose_topic, const std::string& scan_topic) {
     odom = nh.advertise<nav_msgs::Odometry>(pose_topic, 10);
     scan = nh.advertise<sensor_msgs::LaserScan>(scan_topic, 10);
@@ -87,7 +88,7 @@ struct FakeDrivers {
       if (scans) {
         sensor_msgs::LaserScan s;
         s.header.stamp = now;
-        s.header.frame_id = "laser";
+        s.header.frame_id = scan_frame;
         s.angle_min = -M_PI / 2;
         s.angle_max = M_PI / 2;
         s.angle_increment = M_PI / 180;
@@ -151,6 +152,7 @@ TEST(RobotLaunch, MissingScanReportedByNameUntilItArrivesThenOverlayThetaInTheLa
   int warn_naming_scan = 0;
   bool ok_after_scans = false;
   std::string preset, waiting, scenario, last_message;
+  long unknown_frame = 0;
   bool scans_on = false;
   auto diag_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
       "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& d) {
@@ -160,6 +162,8 @@ TEST(RobotLaunch, MissingScanReportedByNameUntilItArrivesThenOverlayThetaInTheLa
           preset = value(st, "controller preset");
           scenario = value(st, "scenario");
           waiting = value(st, "waiting for");
+          const std::string u = value(st, "rejected scans: unknown_frame");
+          if (!u.empty()) unknown_frame = std::stol(u);
           if (!scans_on && st.level == diagnostic_msgs::DiagnosticStatus::WARN &&
               st.message.find(scan) != std::string::npos)
             ++warn_naming_scan;
@@ -189,6 +193,18 @@ TEST(RobotLaunch, MissingScanReportedByNameUntilItArrivesThenOverlayThetaInTheLa
   EXPECT_NE(waiting.find("odometry on " + pose), std::string::npos) << waiting;  // and its age
   EXPECT_NE(waiting.find("received, the last"), std::string::npos) << waiting;
 
+  // Scans in a frame the tracker cannot place (not the URDF's laser link, no transform): rejected
+  // as unknown_frame (counted so, and named in the waiting report), not as empty scans.
+  drivers.scan_frame = "lab_laser_mount";
+  drivers.scans = true;
+  EXPECT_TRUE(spinUntil(
+      [&] {
+        return unknown_frame > 0 && waiting.find("rejected: unknown_frame") != std::string::npos;
+      },
+      10.0))
+      << "unknown_frame " << unknown_frame << "; waiting for: '" << waiting << "'";
+  drivers.scans = false;
+
   // The scans arrive: the tracker starts, commands go out on the driver's name, the diagnostics
   // say OK, and the law runs with the overlay's theta and the preset in force.
   std::vector<pioneer_tracking::TrackerStatus> tracking;
@@ -199,6 +215,7 @@ TEST(RobotLaunch, MissingScanReportedByNameUntilItArrivesThenOverlayThetaInTheLa
   int cmds = 0;
   auto cmd_sub = nh.subscribe<geometry_msgs::Twist>(
       cmd, 100, [&](const geometry_msgs::Twist::ConstPtr&) { ++cmds; });
+  drivers.scan_frame = "laser";
   scans_on = drivers.scans = true;
   // robot.launch starts on request only (auto_start:=false): until then the tracker says so.
   EXPECT_TRUE(spinUntil(
