@@ -1,6 +1,6 @@
-# Issue 12: the paper's eight on a loaded robot behind a jittering driver (latency 100 +- 20 ms),
-# tracked by the default preset (never reversing) with latency compensation (100 ms) and online
-# identification of theta (the latency table's paper preset: --preset paper).
+# The paper's eight on a loaded robot behind a jittering driver (latency 100 +- 20 ms), tracked by
+# the paper's law without reversing, with latency compensation (100 ms) and online identification
+# of theta (what the README's latency table measures).
 # The controller starts from the nominal theta; the plant is the loaded one.
 #   roslaunch pioneer_tracking sim.launch scenario:=eight_adaptive
 #   pioneer_tracking_run config/scenarios/eight_adaptive.yaml
@@ -22,7 +22,8 @@ robot:
 profile:
   name: lab_jitter
 controller:
-  preset: default
+  preset: paper            # the paper's law (the online theta's own demonstration) ...
+  allow_reverse: false     # ... without reversing, as every shipped scenario
   theta: nominal
   period: 0.1
   latency: 0.1
