@@ -91,6 +91,8 @@ controller:
   adaptive: false
   # actuation latency to compensate: the law runs on the state predicted this far ahead (Smith predictor; 0: the paper's law). [s] range [0, 1]
   latency: 0
+  # with predict_step: ask the velocity at k+1 for the change of eq. (15)'s velocities that the next command will make within [k+1, k+2] (false in the paper preset). bool
+  velocity_ramp: false
   # estimate the actuation latency online (whole samples up to latency_max) from how the measured velocities answer the commands; latency is used until the data decide (false in the paper preset). bool
   estimate_latency: true
   # the largest latency estimate_latency considers. [s] range [0, 1]

@@ -8,8 +8,8 @@ Usage: bench_tracking.py [--runner PATH] [--seeds N] [--first-seed S] [--jobs N]
 Methods (all through the same runner, limits and plant): linear_algebra with the paper preset
 (the law as printed, reversing allowed as (A2) prints it) and with the project's default preset
 (the law with mid_heading, predict_step, exact_inverse and estimate_latency); the default with
-each of those switched off in turn, with the latency told instead of estimated, with online theta
-and with the delta observer; the baselines: the paper's kinematic part only (kinematic_only),
+each of those switched off in turn, with the latency told instead of estimated, with online theta,
+with velocity_ramp and with the delta observer; the baselines: the paper's kinematic part only (kinematic_only),
 Kanayama et al. (1990), the same through the default's inverse dynamics (kanayama_dynamic) and
 through eq. (7) as printed, and pure pursuit (Coulter 1992), with the gains tuned by
 scripts/tune_baselines.py on seeds 1000-1009 (the ControllerParams defaults).
@@ -59,6 +59,7 @@ METHODS = [
      ["--preset", "default", "--set", "controller.estimate_latency=false", "--set",
       "controller.latency={latency}"]),
     ("default + online theta", ["--preset", "default", "--set", "controller.adaptive=true"]),
+    ("default + velocity_ramp", ["--preset", "default", "--set", "controller.velocity_ramp=true"]),
     ("default + delta observer", ["--preset", "default", "--set",
                                   "controller.estimate_disturbance=true"]),
     # The baselines. The kinematic-only law is the paper's kinematic part (the default's options

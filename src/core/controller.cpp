@@ -20,6 +20,7 @@ ControllerParams ControllerParams::paperPreset() {
   p.kinematic_only = false;
   p.mid_heading = p.predict_step = p.exact_inverse = false;  // the law as printed
   p.estimate_latency = false;
+  p.velocity_ramp = false;
   p.estimate_disturbance = false;
   return p;
 }
@@ -83,6 +84,10 @@ const ParamTable<ControllerParams>& ControllerParams::params() {
         makeParam("latency", &P::latency, Range::closed(0.0, 1.0), "s",
                   "actuation latency to compensate: the law runs on the state predicted this far "
                   "ahead (Smith predictor; 0: the paper's law)"),
+        makeParam("velocity_ramp", &P::velocity_ramp, Range{}, "",
+                  "with predict_step: ask the velocity at k+1 for the change of eq. (15)'s "
+                  "velocities that the next command will make within [k+1, k+2] (false in the "
+                  "paper preset)"),
         makeParam("estimate_latency", &P::estimate_latency, Range{}, "",
                   "estimate the actuation latency online (whole samples up to latency_max) from "
                   "how the measured velocities answer the commands; latency is used until the "
@@ -459,14 +464,43 @@ ControllerOutput LinearAlgebraController::lawPredicted(const State& x, const Ref
   const bool had = has_psi_ez_;
   const double psi_ez = psi_ez_;
   ControllerOutput out;
+  State next = x;
   for (int pass = 0; pass < kPredictPasses; ++pass) {
     has_psi_ez_ = had;  // each pass starts from the same memory
     psi_ez_ = psi_ez;
-    const State next = model.rk4Step(x, guess, params_.period, kPredictSubsteps, delta_);
+    next = model.rk4Step(x, guess, params_.period, kPredictSubsteps, delta_);
     out = law(x, next, ref.next, ref.afterOrExtrapolated());
     if (!out.valid) break;
     guess = out.command;
   }
+  if (!out.valid || !params_.velocity_ramp) return out;
+  // velocity_ramp: the velocity reached at k+1 does not hold over [k+1, k+2] — the next command
+  // moves it on, and the step over that interval is ((1 − w) v(k+1) + w v(k+2)) To, w the weight
+  // of the interval's end in the velocity row's transient (0.53 on the nominal robot, 1/2 when
+  // the damping vanishes). v(k+2) − v(k+1) is taken from the reference alone (not from the
+  // feedback, so that a wrong model does not feed it): the point's velocity V over [k+1, k+2],
+  // the same one sample later (V + its last change ΔV), each seen from the robot's frame at the
+  // middle of its interval — (u, a ω) = R(−ψ) V of eq. (10) — and differenced: zero on a
+  // circle tracked at its rate.
+  const double To = params_.period, a = params_.model.a;
+  const Vec2 after = ref.afterOrExtrapolated();
+  const Vec2 V1 = (after - ref.next) / To, dV = (after - 2.0 * ref.next + ref.now) / To;
+  const double turn = out.omega_d * To;
+  const double psi_m = next.psi + 0.5 * turn;  // mid-heading of [k+1, k+2]
+  auto body = [](double psi, const Vec2& v) {
+    return Vec2(std::cos(psi) * v.x() + std::sin(psi) * v.y(),
+                -std::sin(psi) * v.x() + std::cos(psi) * v.y());
+  };
+  const Vec2 d = body(psi_m + turn, V1 + dV) - body(psi_m, V1);  // change of (u, a ω)
+  const Vec2 change(d.x(), d.y() / a);
+  const Theta& th = params_.model.theta;
+  const double z = th.theta4 * params_.period / th.theta1;
+  const double w = std::abs(z) < 1e-6 ? 0.5 : (1.0 - phi1(z)) / -std::expm1(-z);
+  out.u_d -= w * change.x();
+  out.omega_d -= w * change.y();
+  out.saturated_u = out.saturated_omega = false;
+  limitAndCompensate(params_, th, uMin(), !params_.kinematic_only, x, out, delta_);
+  if (!out.command.isFinite()) return ControllerOutput{};
   return out;
 }
 

@@ -68,6 +68,30 @@ TEST(ClosedLoop, DefaultLawTracksTheEightTwiceAsWellOnEveryPlant) {
   }
 }
 
+// velocity_ramp removes what predict_step leaves on the eight (the velocity changing within a
+// period): on the ideal plant, once settled, below the 2 mm the project aims at (without it
+// ≈ 7 mm, periodic where the curvature is highest).
+TEST(ClosedLoop, VelocityRampTracksTheIdealEightWithinTwoMillimetres) {
+  const TrajectoryPtr e = makeEight(EightSpec{});
+  double steady[2] = {0.0, 0.0};
+  for (int ramp = 0; ramp < 2; ++ramp) {
+    ControllerParams cp = ControllerParams::defaults();
+    cp.velocity_ramp = ramp == 1;
+    LinearAlgebraController c(cp);
+    ClosedLoopConfig cfg;
+    cfg.initial = State{0.5, 0.0, 0.0, 0.0, 0.0};
+    const ClosedLoopResult r = runClosedLoop(*e, c, cfg);
+    ASSERT_TRUE(r.summary.reached) << ramp;
+    for (const auto& smp : r.log) {
+      if (smp.t >= 20.0) steady[ramp] = std::max(steady[ramp], smp.error);
+    }
+  }
+  EXPECT_LT(steady[1], 0.002);
+  EXPECT_GT(steady[0], 0.004);  // what it removes
+  RecordProperty("without_mm", std::to_string(steady[0] * 1e3));
+  RecordProperty("with_mm", std::to_string(steady[1] * 1e3));
+}
+
 // A load change (issue 12): identical to the unloaded run until the change, then the plant is the
 // loaded one — from the change on, the run continues exactly as a loaded plant would from that
 // state (checked against a second run that starts loaded from the state at the change).

@@ -35,6 +35,12 @@
 //    against x_ref(k+1), x_ref(k+2); eq. (7) (or its exact form) still starts from the velocity
 //    at k. On the Euler model this is the paper's e(k+2) = k_x e(k+1) (A28) exactly: k_x = 0 is
 //    dead-beat. It composes with `latency` (the Smith predictor first, then this step).
+//  * `velocity_ramp` (off by default) — with predict_step the velocity of eq. (15) is assumed to
+//    hold over [k+1, k+2], but the next command moves it on within that interval; the option asks
+//    v(k+1) for w times the change the reference implies (w ≈ 0.53, the weight of an interval's
+//    end in the velocity row's transient; the change from the reference seen in the robot's
+//    frame, zero on a circle). On the ideal eight 6.9 → 1 mm; with the loaded plant worse (the
+//    weight is the nominal θ's), hence not the default.
 //  * `exact_inverse` — eq. (7) is the inverse of the Euler step of eq. (2); the plant integrates
 //    the ODE. The option inverts the exact solution of the first-order rows over one period
 //    (ω² and u of the coupling terms frozen at their means over a ramp from k to k+1):
@@ -102,10 +108,11 @@ struct ControllerParams {
   double omega_max = 60.0 * M_PI / 180.0;  ///< [rad/s] limit on |ω| (A2); the paper: 60 °/s
   bool allow_reverse = false;              ///< allow uc < 0 (the LMS200 sees only forward)
   bool kinematic_only = false;             ///< skip eq. (7): send (ud, ωd) directly (a baseline)
-  bool mid_heading = true;    ///< eq. (15) for the arc: B at ψ_k + To ω_d/2, chord (see above)
-  bool predict_step = true;   ///< solve (A13)–(15) from x̂(k+1) against x_ref(k+2) (see above)
-  bool exact_inverse = true;  ///< invert the exact discretisation instead of eq. (7) (see above)
-  double latency = 0.0;       ///< [s] actuation latency to compensate (Smith predictor); 0: none
+  bool mid_heading = true;     ///< eq. (15) for the arc: B at ψ_k + To ω_d/2, chord (see above)
+  bool predict_step = true;    ///< solve (A13)–(15) from x̂(k+1) against x_ref(k+2) (see above)
+  bool exact_inverse = true;   ///< invert the exact discretisation instead of eq. (7) (see above)
+  bool velocity_ramp = false;  ///< with predict_step: the velocity's change within [k+1, k+2]
+  double latency = 0.0;        ///< [s] actuation latency to compensate (Smith predictor); 0: none
   /// Estimate the latency online (whole samples, 0 … latency_max) from the velocity response to
   /// the commands sent; `latency` is the value used until the data decide (see below).
   bool estimate_latency = true;
