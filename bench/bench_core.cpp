@@ -59,6 +59,21 @@ void BM_ControllerStepWithTrajectory(benchmark::State& st) {
 }
 BENCHMARK(BM_ControllerStepWithTrajectory);
 
+// The default law's step (mid_heading, predict_step, exact_inverse, estimate_latency) beside the
+// paper's above: what the options cost per cycle.
+void BM_DefaultLawStep(benchmark::State& st) {
+  const Inputs in;
+  const TrajectoryPtr eight = makeEight(EightSpec{});
+  LinearAlgebraController c(ControllerParams::defaults());
+  size_t i = 0;
+  for (auto _ : st) {
+    const ControllerOutput out = c.step(in.states[i], *eight, 0.1 * static_cast<double>(i));
+    benchmark::DoNotOptimize(out);
+    i = (i + 1) & 255;
+  }
+}
+BENCHMARK(BM_DefaultLawStep);
+
 void BM_PlantRk4Step(benchmark::State& st) {
   const DynamicModel m(ModelParams{Theta::loaded(), 0.2});
   State x{0.0, 0.0, 0.1, 0.3, 0.2};

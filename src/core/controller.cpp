@@ -286,8 +286,17 @@ void LinearAlgebraController::updateLatency(const State& measured) {
     return i >= 0 ? sent_[static_cast<std::size_t>(i)] : Command{};
   };
   const Theta& th = params_.model.theta;
+  // The exact one-period solution with the coupling terms frozen at the previous sample (the
+  // identifier's form): what tells the candidates apart is which command acted, not the
+  // coupling's second-order remainder.
+  const double zu = th.theta4 * To / th.theta1;
+  const double Au = std::exp(-zu), bu = To * phi1(zu) / th.theta1;
+  const double zw = (th.theta5 * prev_.u + th.theta6) * To / th.theta2;
+  const double Aw = std::exp(-zw), bw = To * phi1(zw) / th.theta2;
+  const double coupling = th.theta3 * prev_.omega * prev_.omega;
   for (int n = 0; n <= n_max; ++n) {
-    const Vec2 v = velocityRows(th, prev_.u, prev_.omega, sentAgo(n + 1), To);
+    const Command c = sentAgo(n + 1);
+    const Vec2 v(Au * prev_.u + bu * (c.u + coupling), Aw * prev_.omega + bw * c.omega);
     // The ω channel in m/s at the controlled point's lever arm, so that both weigh alike.
     const double du = v.x() - measured.u, dw = params_.model.a * (v.y() - measured.omega);
     double& m = latency_miss_[static_cast<std::size_t>(n)];
