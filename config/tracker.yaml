@@ -146,13 +146,39 @@ avoidance:
   # an obstacle this close to dead ahead keeps the side chosen (first: left). [rad] range [0, 1.5707963267948966]
   tie_angle: 0.08726646259971647
   # after avoiding, back on the trajectory when the error is below this. [m] range (0, 10]
-  return_distance: 0.05
+  return_distance: 0.01
   # moving obstacles: predicted distance (eq. 21) and passing behind them. bool
   dynamic: true
   # Tp of eq. (21): how far ahead a moving obstacle's distance is predicted. [s] range [0, 10]
   predict_time: 1
   # eq. (18): while the reference rests, P_d is approached at its last speed, at least this. [m/s] range [0, 5]
   min_speed: 0.1
+  # paced: sigma_k a function of the force F_k (1 at F_k = 0), F_k from the current scan, ends at F_k = 0 and cos(phi) >= 0, catches up at up to u_max, gives way to movers coming at the robot; held: the earlier reading (sigma for the whole avoidance, as Table I and the V shape were reproduced). one of paced, held
+  variant: paced
+  # paced: sigma_k = 1 - (1 - sigma) min(1, F_k / sigma_force), F_k the force of eq. (16) as an angle. [rad] range (0, 3.141592653589793]
+  sigma_force: 3.141592653589793
+  # paced: only returns of the current scan within this bearing of the heading make the force F_k (pi: the whole scan). [rad] range (0, 3.141592653589793]
+  force_cone: 3.141592653589793
+  # paced: the returns remembered out of view make the force F_k too (false: the current scan only). bool
+  force_memory: false
+  # paced: the modified point makes up lost time toward x_d at up to this x u_max (Remark 8; 0: the reference's own step). range [0, 1]
+  catch_up: 1
+  # paced: ... but faster than the reference only while at most this far ahead of the robot. [m] range (0, 10]
+  leash: 0.3
+  # paced: give way to a mover whose predicted path meets the robot's. bool
+  give_way: true
+  # give way to a meeting predicted within this time. [s] range [0, 30]
+  give_way_time: 5
+  # giving way: lateral distance of the controlled point from the mover's centre. [m] range (0, 5]
+  give_way_width: 0.55
+  # giving way: only to a mover heading within this of straight at the robot's way (crossing movers are passed behind). [rad] range [0, 1.5707963267948966]
+  give_way_angle: 0.5235987755982988
+  # giving way without the room for it: the modified point moves at most this fast. [m/s] range [0, 5]
+  yield_speed: 0.05
+  # giving way: the lane change to the side at most this far off the way. [rad] range (0, 1.5707963267948966)
+  lane_angle: 0.5
+  # giving way: no closer than this to a static return at the side. [m] range [0, 5]
+  wall_margin: 0.35
   obstacles:
     # consecutive laser returns further apart than this start a new cluster. [m] range (0, 5]
     cluster_gap: 0.15

@@ -54,6 +54,43 @@ const ParamTable<ForceFieldParams>& ForceFieldParams::params() {
         makeParam("min_speed", &P::min_speed, Range::closed(0.0, 5.0), "m/s",
                   "eq. (18): while the reference rests, P_d is approached at its last speed, "
                   "at least this"),
+        makeEnumParam(
+            "variant", &P::variant, fieldVariantNames(),
+            "paced: sigma_k a function of the force F_k (1 at F_k = 0), F_k from the current "
+            "scan, ends at F_k = 0 and cos(phi) >= 0, catches up at up to u_max, gives "
+            "way to movers coming at the robot; held: the earlier reading (sigma for the "
+            "whole avoidance, as Table I and the V shape were reproduced)"),
+        makeParam("sigma_force", &P::sigma_force, Range::openClosed(0.0, M_PI), "rad",
+                  "paced: sigma_k = 1 - (1 - sigma) min(1, F_k / sigma_force), F_k the force of "
+                  "eq. (16) as an angle"),
+        makeParam("force_cone", &P::force_cone, Range::openClosed(0.0, M_PI), "rad",
+                  "paced: only returns of the current scan within this bearing of the heading "
+                  "make the force F_k (pi: the whole scan)"),
+        makeParam("force_memory", &P::force_memory, Range{}, "",
+                  "paced: the returns remembered out of view make the force F_k too (false: "
+                  "the current scan only)"),
+        makeParam("catch_up", &P::catch_up, Range::closed(0.0, 1.0), "",
+                  "paced: the modified point makes up lost time toward x_d at up to this x u_max "
+                  "(Remark 8; 0: the reference's own step)"),
+        makeParam("leash", &P::leash, Range::openClosed(0.0, 10.0), "m",
+                  "paced: ... but faster than the reference only while at most this far ahead "
+                  "of the robot"),
+        makeParam("give_way", &P::give_way, Range{}, "",
+                  "paced: give way to a mover whose predicted path meets the robot's"),
+        makeParam("give_way_time", &P::give_way_time, Range::closed(0.0, 30.0), "s",
+                  "give way to a meeting predicted within this time"),
+        makeParam("give_way_width", &P::give_way_width, Range::openClosed(0.0, 5.0), "m",
+                  "giving way: lateral distance of the controlled point from the mover's centre"),
+        makeParam("give_way_angle", &P::give_way_angle, Range::closed(0.0, M_PI / 2.0), "rad",
+                  "giving way: only to a mover heading within this of straight at the robot's "
+                  "way (crossing movers are passed behind)"),
+        makeParam("yield_speed", &P::yield_speed, Range::closed(0.0, 5.0), "m/s",
+                  "giving way without the room for it: the modified point moves at most this "
+                  "fast"),
+        makeParam("lane_angle", &P::lane_angle, Range::open(0.0, M_PI / 2.0), "rad",
+                  "giving way: the lane change to the side at most this far off the way"),
+        makeParam("wall_margin", &P::wall_margin, Range::closed(0.0, 5.0), "m",
+                  "giving way: no closer than this to a static return at the side"),
     };
     for (auto& s : nestParams(ObstacleParams::params(), "obstacles/", &P::obstacles))
       t.push_back(s);
@@ -75,6 +112,11 @@ ParamErrors ForceFieldParams::validate() const {
   if (!(d < D))
     e.push_back({"D", formatValue(D), "> d", "must be greater than d = " + formatValue(d)});
   return e;
+}
+
+const std::vector<std::string>& fieldVariantNames() {
+  static const std::vector<std::string> names = {"paced", "held"};
+  return names;
 }
 
 const char* toString(AvoidanceMode m) {
@@ -114,6 +156,11 @@ void ForceField::reset() {
   t_enter_ = 0.0;
   last_step_ = 0.0;
   xd_alpha_ = Vec2::Zero();
+  gw_side_ = 0;
+  gw_offset_ = 0.0;
+  gw_until_ = -kInf;
+  gw_yield_ = false;
+  gw_track_ = -1;
 }
 
 namespace {
@@ -142,9 +189,112 @@ Vec2 rotate(const Vec2& v, double ang) {
 
 }  // namespace
 
+bool ForceField::giveWay(double t, const State& x, const ReferencePair& ref, const ObstacleSet& obs,
+                         double period, const Vec2& vr) {
+  const ForceFieldParams& p = params_;
+  const Vec2 pr = x.position();
+  // The robot's way: the reference's direction (its heading when the reference rests).
+  Vec2 dir = ref.next - ref.now;
+  const double vref = dir.norm() / period;
+  if (vref < 1e-3)
+    dir = Vec2(std::cos(x.psi), std::sin(x.psi));
+  else
+    dir /= dir.norm();
+  const Vec2 left(-dir.y(), dir.x());
+  // The nearest predicted meeting with a mover coming at the robot: closest approach, at the
+  // robot's own velocity (a robot that stopped aside is not where the reference is), within
+  // give_way_time and closer than give_way_width + the mover's radius; the mover heading against
+  // the robot's way (crossings are passed behind, Section 4.2). A mover given way to stays a
+  // threat until it is past the robot.
+  bool threat = false;
+  double best_t = kInf, mover_lat = 0.0, need = 0.0, mover_reach = 0.0;
+  Vec2 mover_at = Vec2::Zero();
+  for (const ObstacleCluster& c : obs.clusters) {
+    if (!c.moving || c.size() == 0) continue;
+    const Vec2 vo = c.velocity;
+    // Coming at the robot: heading within give_way_angle of the robot's way, against it.
+    if (vo.norm() < 1e-9 || -vo.dot(dir) < std::cos(p.give_way_angle) * vo.norm()) continue;
+    const Vec2 r = c.centre - pr, w = vo - vr;
+    const double w2 = w.squaredNorm();
+    const double width = p.give_way_width + c.radius;
+    double tc = w2 > 1e-6 ? -r.dot(w) / w2 : 0.0;
+    const bool known = gw_side_ != 0 && c.track == gw_track_;
+    const bool ahead = r.dot(dir) > -c.radius;  // not yet past the controlled point
+    if (known && ahead) {
+      tc = std::max(tc, 0.0);
+    } else {
+      if (tc <= 0.0 || tc > p.give_way_time) continue;
+      if ((r + w * tc).norm() >= width) continue;
+    }
+    if (tc < best_t) {
+      best_t = tc;
+      threat = true;
+      gw_track_ = c.track;
+      // Its lateral place, from the reference's path: where it is now (a person walking at the
+      // robot keeps to its lane; the lateral part of a 2-s prediction is mostly velocity noise).
+      mover_lat = (c.centre - ref.now).dot(left);
+      need = width;
+      mover_at = c.centre;
+      mover_reach = c.radius + 0.3;
+    }
+  }
+  if (threat) {
+    // Room at each side of the reference's path: the static returns of the current scan ahead
+    // (within the meeting's distance + 1 m) and beside the robot.
+    double room_l = kInf, room_r = kInf;
+    const double ahead = std::max(vref, x.u) * best_t + 1.5;
+    for (std::size_t i = 0; i < obs.points.size(); ++i) {
+      const std::size_t ci = i < obs.cluster.size() ? obs.cluster[i] : obs.clusters.size();
+      if (ci < obs.clusters.size() && obs.clusters[ci].moving) continue;
+      // (nor the mover itself, where it is not tracked as moving: merged with a wall close by)
+      if ((obs.points[i] - mover_at).norm() < mover_reach) continue;
+      const Vec2 v = obs.points[i] - pr;
+      const double along = v.dot(dir);
+      if (along < -0.3 || along > ahead) continue;
+      const double lat = (obs.points[i] - ref.now).dot(left);
+      if (lat > 0.0) room_l = std::min(room_l, lat);
+      if (lat < 0.0) room_r = std::min(room_r, -lat);
+    }
+    const double hi = room_l - p.wall_margin, lo = -(room_r - p.wall_margin);
+    const double yl = mover_lat + need, yr = mover_lat - need;  // the robot's place left / right
+    const bool ok_l = yl <= hi, ok_r = yr >= lo;
+    int side = 0;
+    if (gw_side_ != 0) {
+      side = gw_side_;  // the side taken is kept for this meeting (crossing back is the danger)
+    } else if (ok_l && ok_r) {
+      side = hi - yl > yr - lo ? +1 : -1;  // the side with more room to spare
+    } else if (ok_l) {
+      side = +1;
+    } else if (ok_r) {
+      side = -1;
+    } else {  // no room: as far out of its way as the room allows, and wait there
+      side = hi - mover_lat > mover_lat - lo ? +1 : -1;
+    }
+    gw_yield_ = side > 0 ? !ok_l : !ok_r;
+    const double target = side > 0 ? std::min(yl, hi) : std::max(yr, lo);
+    // Never less of a shift than already taken for this meeting (no creeping back into it).
+    if (gw_side_ == side)
+      gw_offset_ = side > 0 ? std::max(gw_offset_, target) : std::min(gw_offset_, target);
+    else
+      gw_offset_ = target;
+    // … but never toward the mover's side of the path.
+    gw_offset_ = side > 0 ? std::max(gw_offset_, 0.0) : std::min(gw_offset_, 0.0);
+    gw_side_ = side;
+    // Held until the mover is predicted past (the closest approach + 1.5 s): close by, a person
+    // beside a wall merges with it in the scan and is no longer tracked as moving.
+    gw_until_ = std::max(gw_until_, t + best_t + 1.5);
+  }
+  if (gw_side_ != 0 && t > gw_until_) {
+    gw_side_ = 0;
+    gw_offset_ = 0.0;
+    gw_yield_ = false;
+  }
+  return gw_side_ != 0;
+}
+
 ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair& ref,
                                   const Vec2& look, const ObstacleSet& obs, double u_max,
-                                  double period) {
+                                  double period, double a) {
   ForceFieldOutput out;
   out.reference = ref;
   out.look = look;
@@ -155,11 +305,12 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
   }
   if (mode_ == AvoidanceMode::kDisabled) mode_ = AvoidanceMode::kFree;
   const ForceFieldParams& p = params_;
+  const bool paced = p.variant == FieldVariant::kPaced;
   // The paper's robot position (x_k, y_k) is the controlled point of eq. (1).
   const Vec2 pr = x.position();
   const Vec2& centre = pr;
   const bool sane = x.isFinite() && ref.now.allFinite() && ref.next.allFinite() &&
-                    look.allFinite() && std::isfinite(t);
+                    look.allFinite() && std::isfinite(t) && std::isfinite(a);
   if (!sane) {  // nothing to decide on: keep the state, pass the reference through
     out.mode = mode_;
     out.excluded = mode_ == AvoidanceMode::kAvoiding || mode_ == AvoidanceMode::kReturning;
@@ -168,8 +319,15 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
 
   // The nearest return (by the predicted distance of eq. 21 for a moving obstacle), and the
   // cosine test of every return near enough to matter — for a mover also at its predicted place.
+  // Paced: only the current scan's returns (within force_cone of the heading) make |F|; the
+  // remembered ones still take part in the cosine test.
   const double zone_hold = p.D + p.zone_hysteresis;
-  const Vec2 vr = x.u * Vec2(std::cos(x.psi), std::sin(x.psi));  // (ux, uy) of eq. (21)
+  // (ux, uy) of eq. (21): the velocity of the controlled point (paced; held: the axle's).
+  const Vec2 head(std::cos(x.psi), std::sin(x.psi));
+  const Vec2 vr =
+      paced ? Vec2(x.u * head + a * x.omega * Vec2(-head.y(), head.x())) : Vec2(x.u * head);
+  const double cone_cos = std::cos(p.force_cone);
+  const bool use_cone = paced && p.force_cone < M_PI;
   std::size_t nearest = 0;
   bool start = false, hold = false;
   auto inWay = [&](const Vec2& q, double cos_limit, double width) {
@@ -189,7 +347,13 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
     const double now_dist = std::sqrt(sq);
     const double dist =
         mover ? ((q + vo * p.predict_time) - (centre + vr * p.predict_time)).norm() : now_dist;
-    if (dist < out.dist) {
+    bool counts = true;
+    if (paced) {
+      counts = p.force_memory || i >= obs.seen.size() || std::abs(obs.seen[i] - obs.stamp) < 1e-9;
+      if (counts && use_cone && now_dist > 1e-9)
+        counts = (q - centre).dot(head) >= cone_cos * now_dist;
+    }
+    if (counts && dist < out.dist) {
       out.dist = dist;
       out.dist_now = now_dist;
       nearest = i;
@@ -215,16 +379,20 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
     out.moving = p.dynamic && ci < obs.clusters.size() && obs.clusters[ci].moving;
     if (out.moving) out.obstacle_velocity = obs.clusters[ci].velocity;
   }
+  // Paced: |F| > 0 (eq. 16) — the field acts; giving way to a mover coming at the robot.
+  const bool field_on = out.dist <= p.D || out.dist_now <= p.d;
+  const bool giving = paced && p.give_way && p.dynamic && giveWay(t, x, ref, obs, period, vr);
 
   // Mode changes.
-  if (mode_ != AvoidanceMode::kAvoiding && start) {
+  if (mode_ != AvoidanceMode::kAvoiding && (start || giving)) {
     mode_ = AvoidanceMode::kAvoiding;
     xd_alpha_ = pr;
     t_enter_ = t;
     side_ = 0;
     pocket_ = false;
     last_step_ = 0.0;
-  } else if (mode_ == AvoidanceMode::kAvoiding && !hold && t - t_enter_ >= p.min_hold - 1e-9) {
+  } else if (mode_ == AvoidanceMode::kAvoiding && !hold && !(paced && (field_on || giving)) &&
+             t - t_enter_ >= p.min_hold - 1e-9) {
     mode_ = AvoidanceMode::kReturning;
   }
   // Back on the trajectory: close to the reference, and no longer closing in on it (the error has
@@ -239,7 +407,7 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
 
   // (16), (17): the magnitude, bounded, used as an angle (dist: dpred for a mover, eq. 21; what
   // is already within d now gets the full deflection whatever its prediction).
-  if (out.dist <= p.D || out.dist_now <= p.d) {
+  if (field_on) {
     if (out.dist <= p.d || out.dist_now <= p.d) {
       out.force = p.alpha_max;
     } else {
@@ -254,11 +422,14 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
     }
   }
   // (19) with the sign pinned to turn away, and the dead-ahead tie-break; for a moving obstacle
-  // the side that passes behind it: toward where it comes from (Section 4.2, Fig. 6).
+  // the side that passes behind it: toward where it comes from (Section 4.2, Fig. 6). Giving way,
+  // the side given way to.
   const Vec2 robot_left(-std::sin(x.psi), std::cos(x.psi));
   const double crossing = out.obstacle_velocity.dot(robot_left);
-  if (out.have_obstacle && out.moving && !pocket_ &&
-      std::abs(crossing) > 0.5 * p.tracking.moving_speed) {
+  if (giving && out.have_obstacle && out.moving) {
+    side_ = gw_side_;
+  } else if (out.have_obstacle && out.moving && !pocket_ &&
+             std::abs(crossing) > 0.5 * p.tracking.moving_speed) {
     side_ = crossing > 0.0 ? -1 : +1;
   } else if (out.have_obstacle) {
     const double sb = std::sin(out.beta);
@@ -271,9 +442,14 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
     }
   }
   out.alpha = (side_ == 0 ? 1 : side_) * out.force;
+  // Giving way, a static return beside (a wall) does not turn the point back toward the mover's
+  // lane — the place given way to already keeps wall_margin from it — unless it is within the
+  // guard band of d.
+  if (giving && !out.moving && out.dist > p.d + p.guard_band) out.alpha = 0.0;
 
   // distn: another obstacle in the normal direction (not the principal return's own segment).
-  if (p.escape && out.have_obstacle && out.dist <= p.D) {
+  // (Not while giving way: a mover beside a wall is not a pocket to turn back out of.)
+  if (p.escape && !giving && out.have_obstacle && out.dist <= p.D) {
     const Vec2 n = (out.obstacle - centre) / std::max(out.dist, 1e-9);
     const Vec2 left(-n.y(), n.x());
     const double cone = std::cos(p.escape_cone);
@@ -303,20 +479,74 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
     out.alpha = std::clamp(out.alpha + out.escape * M_PI / 2.0, -M_PI, M_PI);
   }
 
-  // (18): the modified desired point.
-  out.sigma = p.sigma;
   Vec2 b = ref.next - ref.now;
-  const double floor = p.min_speed * period;
-  if (b.norm() >= floor) {
-    last_step_ = std::max(last_step_, b.norm());  // the largest of this avoidance (the last
-                                                  // step of a trajectory is a partial one)
+  if (paced) {
+    // σ_k (18): 1 at |F_k| = 0, down to σ as |F_k| reaches sigma_force (a turn of π/2: the point
+    // no longer advances toward the reference).
+    out.sigma = 1.0 - (1.0 - p.sigma) * std::min(1.0, out.force / p.sigma_force);
+    // Built on the desired point: the step from xdα(k) to x_d(k+1) (the reference's own step
+    // when xdα is on it), at up to catch_up·u_max while the point lags (Remark 8) — faster than
+    // the reference only while the point is within `leash` of the robot. Giving way, x_d is
+    // offset sideways by the lateral place chosen.
+    const double len_ref = b.norm();
+    Vec2 g = ref.next - xd_alpha_;
+    double len_max = p.catch_up * u_max * period;
+    if ((xd_alpha_ - pr).norm() > p.leash) len_max = len_ref;
+    len_max = std::max(len_max, len_ref);
+    if (giving) {
+      // A lane change to the place given way to, at most lane_angle off the way (the body, not
+      // only the controlled point, must be out of the mover's lane: a point moved straight aside
+      // left the robot standing across the corridor, its rear in the lane); without the room
+      // for it, slowly (yield_speed).
+      const Vec2 dir = len_ref > 1e-9 ? Vec2(b / len_ref) : head;
+      const Vec2 lft(-dir.y(), dir.x());
+      const double lat_to = (ref.next + gw_offset_ * lft - xd_alpha_).dot(lft);
+      // Until aside, as fast along as the lane change needs (up to len_max); then at the
+      // reference's pace — or, without the room, at yield_speed.
+      const double tl = std::tan(p.lane_angle);
+      double along = g.dot(dir);
+      if (std::abs(lat_to) > 0.02)
+        along = std::max(along, std::abs(lat_to) / tl);
+      else if (gw_yield_)
+        along = std::min(along, p.yield_speed * period);
+      along = std::clamp(along, 0.0, len_max);
+      const double lat_max = tl * std::max(along, p.min_speed * period);
+      b = along * dir + std::clamp(lat_to, -lat_max, lat_max) * lft;
+      out.give_way = gw_offset_;
+      out.yield = gw_yield_;
+    } else {
+      const double gn = g.norm();
+      b = gn > len_max ? Vec2(g * (len_max / gn)) : g;
+    }
   } else {
-    // The reference rests (it ended): keep going toward P_d at the reference's last speed.
-    const Vec2 to = look - xd_alpha_;
-    const double len = std::max(floor, last_step_);
-    b = to.norm() > len ? Vec2(to / to.norm() * len) : to;
+    // (18): the modified desired point, σ for the whole avoidance, on the reference's step.
+    out.sigma = p.sigma;
+    const double floor = p.min_speed * period;
+    if (b.norm() >= floor) {
+      last_step_ = std::max(last_step_, b.norm());  // the largest of this avoidance (the last
+                                                    // step of a trajectory is a partial one)
+    } else {
+      // The reference rests (it ended): keep going toward P_d at the reference's last speed.
+      const Vec2 to = look - xd_alpha_;
+      const double len = std::max(floor, last_step_);
+      b = to.norm() > len ? Vec2(to / to.norm() * len) : to;
+    }
   }
-  const Vec2 next = xd_alpha_ + p.sigma * rotate(b, out.alpha);
+  Vec2 v = out.sigma * rotate(b, out.alpha);
+  // Paced: never a step toward the nearest return while the field acts — α turns the way to x_d,
+  // not the way from the obstacle, and once the robot has turned round in clutter a rotation by
+  // up to π pointed the point back into what it had turned from (seen: stalled against it at the
+  // stop zone). The component toward it is dropped: the point slides along it.
+  if (paced && out.have_obstacle && field_on) {
+    const Vec2 to = out.obstacle - pr;
+    const double n = to.norm();
+    if (n > 1e-9) {
+      const Vec2 u = to / n;
+      const double toward = v.dot(u);
+      if (toward > 0.0) v -= toward * u;
+    }
+  }
+  const Vec2 next = xd_alpha_ + v;
   out.reference = ReferencePair{xd_alpha_, next};
   xd_alpha_ = next;
   return out;

@@ -251,8 +251,8 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   Command c;
   if (!ap.enabled || ap.method == AvoidanceMethod::kForceField) {
     const Vec2 look = trajectory_->position(std::min(t + ap.t_look, t_end)) + anchor_;
-    s.avoidance =
-        field_.step(t, x, ref, look, obstacles_.current(), controller_->params().u_max, period);
+    s.avoidance = field_.step(t, x, ref, look, obstacles_.current(), controller_->params().u_max,
+                              period, controller_->params().model.a);
     // The field's two-point reference while it avoids; the trajectory itself otherwise (the same
     // for the linear-algebra law; the tracking baselines use its velocity and look further ahead).
     s.output = s.avoidance.mode == AvoidanceMode::kAvoiding

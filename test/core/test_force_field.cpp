@@ -55,7 +55,13 @@ std::vector<Vec2> along(const Vec2& a, const Vec2& b) {
 
 // A robot at the origin heading +x on a line along +x at 0.4 m/s.
 struct Drive {
-  ForceField ff{ForceFieldParams{}};
+  explicit Drive(FieldVariant v = FieldVariant::kPaced) : ff(withVariant(v)) {}
+  static ForceFieldParams withVariant(FieldVariant v) {
+    ForceFieldParams p;
+    p.variant = v;
+    return p;
+  }
+  ForceField ff;
   double u = 0.4;
   ForceFieldOutput step(double t, const ObstacleSet& obs, const Vec2& at = Vec2::Zero(),
                         double psi = 0.0) {
@@ -177,9 +183,10 @@ TEST(ForceField, NoForceOutsideD) {
 }
 
 TEST(ForceField, MagnitudeIsEq16WithEq17) {
+  // The held variant: σ for the whole avoidance, on the reference's own step (Table I as printed).
   Points p;
   p.add({Vec2(0.6, 0.1)});
-  Drive d;
+  Drive d(FieldVariant::kHeld);
   const ForceFieldOutput o = d.step(0.0, p.set);
   ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
   const ForceFieldParams fp;
@@ -239,9 +246,10 @@ TEST(ForceField, AlphaIsBoundedAndMaximalInsideD) {
 }
 
 TEST(ForceField, EndsWhenAvoidedThenReturns) {
+  // The held variant: ends on the cosine test alone (the paced one also needs |F| = 0, below).
   Points p;
   p.add({Vec2(0.5, 0.05)});
-  Drive d;
+  Drive d(FieldVariant::kHeld);
   EXPECT_EQ(d.step(0.0, p.set).mode, AvoidanceMode::kAvoiding);
   // Still in the way after a short while: kept.
   EXPECT_EQ(d.step(0.3, p.set, Vec2(0.1, 0.1)).mode, AvoidanceMode::kAvoiding);
@@ -260,6 +268,94 @@ TEST(ForceField, EndsWhenAvoidedThenReturns) {
   o = d.step(5.1, p.set, Vec2(2.04, 0.0));
   EXPECT_EQ(o.mode, AvoidanceMode::kFree);
   EXPECT_FALSE(o.excluded);
+}
+
+TEST(ForceField, PacedSigmaIsAFunctionOfTheForce) {
+  // σ_k = 1 − (1 − σ) min(1, |F_k| / sigma_force): eq. (18)'s σ_k with σ_k = 1 at |F_k| = 0.
+  const ForceFieldParams fp;
+  ASSERT_EQ(fp.variant, FieldVariant::kPaced);  // the default
+  Points p;
+  p.add({Vec2(0.6, 0.1)});
+  Drive d;
+  ForceFieldOutput o = d.step(0.0, p.set);
+  ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
+  const double dist = Vec2(0.6, 0.1).norm();
+  EXPECT_NEAR(o.force, fp.c_f * fp.rho * (0.4 / 0.6) / (dist - fp.d), 1e-12);
+  EXPECT_NEAR(o.sigma, 1.0 - (1.0 - fp.sigma) * std::min(1.0, o.force / fp.sigma_force), 1e-12);
+  EXPECT_GT(o.sigma, fp.sigma);
+  EXPECT_LT(o.sigma, 1.0);
+  // Within d: the full deflection, and σ_k = σ.
+  Points q;
+  q.add({Vec2(0.25, 0.02)});
+  Drive e;
+  o = e.step(0.0, q.set);
+  ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
+  EXPECT_EQ(o.force, fp.alpha_max);
+  EXPECT_NEAR(o.sigma, fp.sigma, 1e-12);
+  // Still avoiding (the return within D + hysteresis, in the way) but |F| = 0: σ_k = 1.
+  Points far;
+  far.add({Vec2(0.75, 0.0)});
+  o = d.step(0.1, far.set);
+  ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
+  EXPECT_EQ(o.force, 0.0);
+  EXPECT_EQ(o.sigma, 1.0);
+}
+
+TEST(ForceField, PacedEndsOnlyOnceTheForceIsZero) {
+  Points p;
+  p.add({Vec2(0.5, 0.05)});
+  Drive d;
+  EXPECT_EQ(d.step(0.0, p.set).mode, AvoidanceMode::kAvoiding);
+  // Beside it after min_hold: the cosine test passes, but it is within D (|F| > 0): kept.
+  ForceFieldOutput o = d.step(0.6, p.set, Vec2(0.65, 0.45));
+  EXPECT_EQ(o.mode, AvoidanceMode::kAvoiding);
+  EXPECT_GT(o.force, 0.0);
+  // Past it and beyond D: |F| = 0 and cos φ > 0 — avoided, returning to the original reference.
+  o = d.step(0.7, p.set, Vec2(1.4, 0.5));
+  EXPECT_EQ(o.mode, AvoidanceMode::kReturning);
+  EXPECT_NEAR((o.reference.now - Vec2(0.4 * 0.7, 0.0)).norm(), 0.0, 1e-15);
+}
+
+TEST(ForceField, PacedCatchesUpAtUpToUmax) {
+  // The modified point lags the reference (the avoidance began at the robot, which is behind):
+  // with |F| = 0 it makes up the lag at u_max·To per step (Remark 8); the held variant moves at
+  // σ times the reference's step.
+  for (const FieldVariant v : {FieldVariant::kPaced, FieldVariant::kHeld}) {
+    Points start, far;
+    start.add({Vec2(0.5, 0.0)});
+    far.add({Vec2(0.75, 0.0)});  // in the way within D + hysteresis, beyond D: |F| = 0
+    Drive d(v);
+    ASSERT_EQ(d.step(0.0, start.set).mode, AvoidanceMode::kAvoiding);
+    const ForceFieldOutput o = d.step(2.0, far.set);  // x_ref(2 s) = 0.8 m: far ahead
+    ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
+    const double step = (o.reference.next - o.reference.now).norm();
+    if (v == FieldVariant::kPaced) {
+      EXPECT_NEAR(step, 0.6 * 0.1, 1e-12);  // u_max · To, more than the reference's 0.04 m
+    } else {
+      const ForceFieldParams fp;
+      EXPECT_NEAR(step, fp.sigma * 0.04, 1e-12);
+    }
+  }
+}
+
+TEST(ForceField, PacedForceComesFromTheCurrentScan) {
+  // A return remembered from an earlier scan (out of view now) is nearer than the current one:
+  // paced, |F| is the current scan's (as the paper's laser sees it); held, the nearest of all.
+  Points p;
+  p.add({Vec2(0.6, 0.1)});     // current
+  p.add({Vec2(0.35, -0.45)});  // remembered
+  p.set.stamp = 1.0;
+  p.set.seen = {1.0, 0.5};
+  Drive paced, held(FieldVariant::kHeld);
+  const ForceFieldOutput a = paced.step(0.0, p.set), b = held.step(0.0, p.set);
+  EXPECT_NEAR(a.dist, Vec2(0.6, 0.1).norm(), 1e-12);
+  EXPECT_NEAR(b.dist, Vec2(0.35, -0.45).norm(), 1e-12);
+  // With force_memory the remembered return counts again.
+  ForceFieldParams fp;
+  fp.force_memory = true;
+  Drive m;
+  m.ff = ForceField(fp);
+  EXPECT_NEAR(m.step(0.0, p.set).dist, Vec2(0.35, -0.45).norm(), 1e-12);
 }
 
 TEST(ForceField, AWallAlongsideNeverStartsAvoidance) {

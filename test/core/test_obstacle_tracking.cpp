@@ -128,6 +128,85 @@ TEST(ForceFieldDynamic, PassesBehindACrossingObstacle) {
   EXPECT_GT(l2r.alpha, 0.0);
 }
 
+// A person 2 m ahead walking at the robot (or crossing), between two walls ±1.2 m off the path.
+ObstacleSet corridorWith(const Vec2& at, const Vec2& v) {
+  ObstacleSet s = mover(at, v);
+  s.clusters[0].radius = 0.15;
+  s.clusters[0].track = 7;
+  for (const double y : {-1.2, 1.2}) {
+    ObstacleCluster w;
+    w.begin = s.points.size();
+    w.seg_begin = s.segments.size();
+    for (double x = 0.0; x <= 3.0 + 1e-9; x += 0.05) {
+      s.points.push_back(Vec2(x, y));
+      s.segment.push_back(s.segments.size());
+      s.cluster.push_back(s.clusters.size());
+      s.seen.push_back(0.0);
+    }
+    w.end = s.points.size();
+    ObstacleSegment sg;
+    sg.first = w.begin;
+    sg.last = w.end - 1;
+    sg.a = Vec2(0.0, y);
+    sg.b = Vec2(3.0, y);
+    s.segments.push_back(sg);
+    w.seg_end = s.segments.size();
+    w.wall = true;
+    w.centre = Vec2(1.5, y);
+    s.clusters.push_back(w);
+  }
+  return s;
+}
+
+TEST(ForceFieldDynamic, GivesWayToAPersonWalkingAtTheRobot) {
+  // 2 m ahead, 5 cm left of the path, coming at 0.5 m/s: beyond D (and dpred) — the printed
+  // field would not act yet; paced gives way early, to the side with more room (right: the
+  // left leaves 0.10 m to spare, the right 0.20 m), and its point heads there.
+  const ObstacleSet s = corridorWith(Vec2(2.0, 0.05), Vec2(-0.5, 0.0));
+  const State x{0.0, 0.0, 0.0, 0.3, 0.0};
+  const ReferencePair ref{Vec2::Zero(), Vec2(0.03, 0.0)};
+  ForceField ff{ForceFieldParams{}};
+  ForceFieldOutput o;
+  for (int k = 0; k < 5; ++k) o = ff.step(0.1 * k, x, ref, Vec2(0.6, 0.0), s, 0.6, 0.1, 0.2);
+  ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
+  EXPECT_LT(o.give_way, -0.5);  // the place: at least give_way_width + its radius from it
+  EXPECT_GT(o.give_way, -(1.2 - ForceFieldParams{}.wall_margin) - 1e-9);  // room kept to the wall
+  EXPECT_FALSE(o.yield);
+  EXPECT_LT(o.reference.next.y(), o.reference.now.y());  // moving right
+  // The lane change is at most lane_angle off the way.
+  const Vec2 st = o.reference.next - o.reference.now;
+  EXPECT_LE(std::abs(std::atan2(st.y(), st.x())), ForceFieldParams{}.lane_angle + 1e-9);
+  // Without give_way, held, or for a person crossing the path: no giving way.
+  ForceFieldParams off;
+  off.give_way = false;
+  ForceFieldParams held;
+  held.variant = FieldVariant::kHeld;
+  for (const ForceFieldParams& fp : {off, held}) {
+    ForceField f2{fp};
+    const ForceFieldOutput q = f2.step(0.0, x, ref, Vec2(0.6, 0.0), s, 0.6, 0.1, 0.2);
+    EXPECT_EQ(q.mode, AvoidanceMode::kFree);
+    EXPECT_EQ(q.give_way, 0.0);
+  }
+  ForceField f3{ForceFieldParams{}};
+  const ForceFieldOutput c = f3.step(0.0, x, ref, Vec2(0.6, 0.0),
+                                     corridorWith(Vec2(2.0, -0.8), Vec2(0.0, 0.5)), 0.6, 0.1, 0.2);
+  EXPECT_EQ(c.give_way, 0.0);
+}
+
+TEST(ForceFieldDynamic, NoRoomToGiveWayYieldsSlowly) {
+  // The walls at ±0.6 m: no place keeps give_way_width from the person and wall_margin from a
+  // wall — as far aside as the room allows, and the point slows to yield_speed once there.
+  ObstacleSet s = corridorWith(Vec2(2.0, 0.0), Vec2(-0.5, 0.0));
+  for (std::size_t i = 1; i < s.points.size(); ++i) s.points[i].y() *= 0.5;
+  const State x{0.0, 0.0, 0.0, 0.3, 0.0};
+  const ReferencePair ref{Vec2::Zero(), Vec2(0.03, 0.0)};
+  ForceField ff{ForceFieldParams{}};
+  const ForceFieldOutput o = ff.step(0.0, x, ref, Vec2(0.6, 0.0), s, 0.6, 0.1, 0.2);
+  ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
+  EXPECT_TRUE(o.yield);
+  EXPECT_NEAR(std::abs(o.give_way), 0.6 - ForceFieldParams{}.wall_margin, 1e-9);
+}
+
 TEST(ForceFieldDynamic, PredictedDistanceIsEq21) {
   // An obstacle 1.0 m ahead coming straight at the robot at 0.3 m/s, robot at 0.4 m/s, Tp 1 s:
   // dpred = |(1.0 − 0.3) − 0.4| = 0.3 m, inside D although it is beyond it now.

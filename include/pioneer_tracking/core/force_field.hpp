@@ -55,6 +55,40 @@
 //  * After the avoidance the robot is "returning" until its error to the original reference is
 //    below return_distance and has stopped decreasing; the samples of avoiding and returning are
 //    the ones Remark 6 excludes from the tracking error.
+//
+// Two variants (`variant`). Everything above is common; "held" is the earlier reading, with which
+// Table I and the V shape were first reproduced: σ applied for the whole avoidance (also where
+// |F| = 0 — the robot crawled through clutter at 0.2 u_ref), |F| from every return including the
+// remembered ones, eq. (18) on the reference's step, no catch-up. "paced" (the default):
+//  * σ_k = 1 − (1 − σ) min(1, |F_k| / sigma_force), sigma_force = alpha_max by default: the
+//    paper's σ_k = 1 at |F_k| = 0, and σ_k = σ exactly where the deflection is largest (at d);
+//    linear in between, continuous in |F_k|. (Tried: sigma_force = π/2 — in the V the robot,
+//    slowed to σ at a turn of only π/2, slid along an arm for a minute.)
+//  * |F_k| from the current scan only (the returns the paper's laser sees now), within force_cone
+//    of the heading (π: the whole 180° scan); the remembered returns still take part in the
+//    cosine test and distn. force_memory brings them back into |F_k| (measured on the tuning
+//    seeds: +2 and −3 clutter successes of 100, no consistent difference, so the paper's reading).
+//  * The avoidance ends once |F_k| = 0 (dist > D, nothing within d now) and the cosine test passes.
+//  * Eq. (18) on the desired point: the step is x_d(k+1) − xdα(k), limited to catch_up·u_max·To —
+//    the reference's own step while xdα is on it, and while it lags (the avoidance starts at the
+//    robot) the time lost is made up at up to u_max (Remark 8) — but no faster than the reference
+//    while xdα is more than `leash` ahead of the robot.
+//  * While |F_k| > 0 the step never has a component toward the nearest return (it slides along
+//    it): α turns the way to x_d, not the way from the obstacle, and in clutter a robot that had
+//    turned round was sent back into what it had turned from (it stalled there).
+//  * (ux, uy) of eq. (21) are the controlled point's velocity, u(cos ψ, sin ψ) + aω(−sin ψ, cos ψ)
+//    (held: the axle's, u(cos ψ, sin ψ)).
+//  * Giving way (give_way): a mover heading within give_way_angle of straight at the robot's way
+//    whose closest approach (at the robot's own velocity) comes within give_way_time closer than
+//    give_way_width + its radius. A person does not avoid the robot, and eq. (16) only acts within
+//    D — too late to pass someone walking at you. The robot takes the side with more room (static
+//    returns of the scan ahead, kept wall_margin from), at the person's lateral place ± the
+//    width, in a lane change at most lane_angle off the way (a point moved straight aside left
+//    the robot standing across the corridor, its rear in the person's lane); the side is kept for
+//    that meeting, and held until the closest approach + 1.5 s (close by, a person beside a wall
+//    merges with it in the scan and stops being tracked). Without room: as far aside as there is,
+//    and the point slows to yield_speed ("stop out of its way"). While giving way a wall beside
+//    does not turn the point (outside the guard band), and there is no distn escape.
 #pragma once
 
 #include "pioneer_tracking/core/controller.hpp"
@@ -65,6 +99,15 @@
 #include "pioneer_tracking/core/types.hpp"
 
 namespace pioneer_tracking {
+
+/// Which reading of Section 4 the force field runs (ForceFieldParams::variant).
+enum class FieldVariant {
+  kPaced,  ///< σ_k of |F_k| (1 at |F_k| = 0), |F_k| from the current scan, leaves at |F| = 0 and
+           ///< cos φ ≥ 0, catches up at up to u_max (Remark 8), gives way to oncoming movers
+  kHeld,   ///< the earlier reading: σ for the whole avoidance, |F| from every return (also the
+           ///< remembered ones), the reference's step, no catch-up (Table I, V shape as printed)
+};
+const std::vector<std::string>& fieldVariantNames();
 
 struct ForceFieldParams {
   bool enabled = true;  ///< run the avoidance (false: track the reference, stop zone only)
@@ -85,12 +128,27 @@ struct ForceFieldParams {
   double zone_hysteresis = 0.1;     ///< [m] returns within D + this keep avoidance on
   double min_hold = 0.5;            ///< [s] shortest avoidance
   double tie_angle = 5.0 * M_PI / 180.0;  ///< [rad] "dead ahead" band of the side tie-break
-  double return_distance = 0.05;          ///< [m] returning ends when the error is below this
+  double return_distance = 0.01;          ///< [m] returning ends when the error is below this
   double min_speed = 0.1;     ///< [m/s] displacement of eq. (18) when the reference rests
   bool dynamic = true;        ///< moving obstacles: dpred (eq. 21) and pass behind them
   double predict_time = 1.0;  ///< [s] Tp of eq. (21)
-  ObstacleParams obstacles;   ///< scan → clusters → segments
-  TrackingParams tracking;    ///< clusters → tracks → velocities (eq. 20)
+  FieldVariant variant = FieldVariant::kPaced;  ///< paced (default) or held (see FieldVariant)
+  double sigma_force = M_PI;  ///< [rad] paced: σ_k = 1 − (1 − σ) min(1, |F_k| / this)
+  double force_cone = M_PI;   ///< [rad] paced: only current returns within this bearing
+                              ///< of the heading make |F_k| (π: the whole scan)
+  bool force_memory = false;  ///< paced: remembered returns (out of view) make |F_k| too
+  double catch_up = 1.0;      ///< paced: eq. (18)'s point makes up lost time at up to this × u_max
+  double leash = 0.3;         ///< [m] paced: ... but only while it is at most this far ahead
+  bool give_way = true;       ///< paced: give way to movers coming at the robot
+  double give_way_time = 5.0;          ///< [s] react to a meeting predicted within this time
+  double give_way_width = 0.55;        ///< [m] lateral distance of the robot from a mover's centre
+  double give_way_angle = M_PI / 6.0;  ///< [rad] … to movers heading this close to straight at it
+  double lane_angle = 0.5;             ///< [rad] … in a lane change at most this far off the way
+  double wall_margin = 0.35;
+  double yield_speed = 0.05;  ///< [m/s] … without the room for it: the point at most this fast ///<
+                              ///< [m] give way no closer than this to a static return
+  ObstacleParams obstacles;              ///< scan → clusters → segments
+  TrackingParams tracking;               ///< clusters → tracks → velocities (eq. 20)
   PotentialFieldParams potential_field;  ///< method potential_field (Khatib 1986)
   DwaParams dwa;                         ///< method dwa (Fox, Burgard, Thrun 1997)
 
@@ -125,6 +183,8 @@ struct ForceFieldOutput {
   int escape = 0;            ///< +1: +π/2 added (other obstacle right), −1: −π/2, 0: none
   double distn = kInf;       ///< distn_k [m]
   double sigma = 1.0;        ///< σ used (1 when not avoiding)
+  double give_way = 0.0;     ///< lateral offset given way to an oncoming mover [m] (0: none)
+  bool yield = false;        ///< no room to give way: waiting out of its way
   Vec2 look = Vec2::Zero();  ///< P_d of the cosine test [m]
 };
 
@@ -144,8 +204,9 @@ class ForceField {
   /// original references x_ref(k), x_ref(k+1), `look`
   /// the reference t_look ahead, `obstacles` the latest scan's obstacles (odom frame), `u_max`
   /// the controller's limit, `period` To.
+  /// `a` the controlled point's distance ahead of the axle (its velocity in eq. 21).
   ForceFieldOutput step(double t, const State& x, const ReferencePair& ref, const Vec2& look,
-                        const ObstacleSet& obstacles, double u_max, double period);
+                        const ObstacleSet& obstacles, double u_max, double period, double a = 0.0);
 
  private:
   ForceFieldParams params_;
@@ -156,6 +217,14 @@ class ForceField {
   bool pocket_ = false;       ///< the escape acted in this avoidance: side_ is kept
   double last_error_ = kInf;  ///< |x_ref − point| at the previous step
   double last_step_ = 0.0;    ///< the reference's last displacement per period while it moved
+  int gw_side_ = 0;           ///< giving way: +1 left, −1 right, 0 not
+  double gw_offset_ = 0.0;    ///< … to this lateral offset from the reference [m]
+  double gw_until_ = -kInf;   ///< … until this time (held after the last threat) [s]
+  bool gw_yield_ = false;     ///< … without room: waiting
+  int gw_track_ = -1;         ///< … to this mover's track
+  /// The give-way decision of one step (paced): updates gw_*; true while giving way.
+  bool giveWay(double t, const State& x, const ReferencePair& ref, const ObstacleSet& obs,
+               double period, const Vec2& vr);
 };
 
 /// Keeps the newest scan until the robot's pose at its stamp is known, then turns it into
