@@ -11,14 +11,20 @@ Episodes, the same for every method (scripts/episodes.py generates both families
            in the open, or coming along a corridor 2.5 m wide; N/2 of them;
   clutter  an open field with 10-20 random boxes and cylinders near a straight or S-curved 15 m
            reference, avoidable by construction (episodes.clutter_episode); N/2 of them.
+  oncoming a person walking at the robot in a corridor 1.8-2.6 m wide (episodes.oncoming_episode);
+           --oncoming of them (default 50);
+  doorway  a wall across the path with a gap 0.9-1.2 m wide, off the reference
+           (episodes.doorway_episode); --doorway of them (default 50).
 Default N = 200 per method, seed 1 (the seed of part 2's table); the baselines were tuned on
-seed 2 (scripts/tune_avoidance.py), so the seeds reported are not the seeds tuned on.
+seed 2 (scripts/tune_avoidance.py), the force field's paced variant on seeds 2 and 3, so the seed
+reported is not a seed tuned on.
 
 Metrics per episode, in the style of MRPB 1.0 (Wen et al. 2021, "MRPB 1.0: A unified benchmark
 for the evaluation of mobile robot local planning approaches", ICRA 2021: safety = minimum distance
 to obstacles and the share of time in the danger zone; efficiency = travel time, path length and
 computation time per cycle; smoothness = mean |dv/dt|), all from the runner's outputs:
   success      no collision with the robot at fault (closing speed > 0.05 m/s) and arrived;
+  no contact   no collision of any kind (also those the robot is not at fault for);
   arrived      within 0.25 m of the reference's end (where the tracker finishes) before the run ends;
   timeout      not arrived when the run ends (the trajectory's duration + 40 s);
   min clearance  footprint to the nearest obstacle over the run [m] (0: contact);
@@ -59,8 +65,9 @@ DOCS = os.path.join(ROOT, "docs", "benchmarks.md")
 PICTURE = os.path.join(ROOT, "docs", "images", "bench_avoid_clutter.png")
 
 
-def make_episodes(n, seed, scen_dir):
-    """[(name, family, path, params, obstacles)]: n/2 moving + n/2 clutter (rounded up)."""
+def make_episodes(n, seed, scen_dir, oncoming=0, doorway=0):
+    """[(name, family, path, params, obstacles)]: n/2 moving + n/2 clutter (rounded up), then
+    `oncoming` people walking at the robot and `doorway` walls with a gap."""
     os.makedirs(scen_dir, exist_ok=True)
     out = []
     n_moving = n // 2
@@ -70,6 +77,12 @@ def make_episodes(n, seed, scen_dir):
     for i in range(n - n_moving):
         name, world, text, params, obs = episodes.clutter_episode(i, seed, scen_dir)
         out.append((name, "clutter", text, params, obs))
+    for i in range(oncoming):
+        name, world, text, params = episodes.oncoming_episode(i, seed)
+        out.append((name, "oncoming", text, params, None))
+    for i in range(doorway):
+        name, world, text, params = episodes.doorway_episode(i, seed)
+        out.append((name, "doorway", text, params, None))
     rows = []
     for name, fam, text, params, obs in out:
         path = os.path.join(scen_dir, name + ".yaml")
@@ -120,6 +133,7 @@ def episode_metrics(run_dir, end_point, t_traj):
     at_fault = s["collisions_robot_at_fault"]
     arrived = arrive is not None
     return dict(success=int(at_fault == 0 and arrived), arrived=int(arrived),
+                no_contact=int(s["collisions"] == 0),
                 timeout=int(not arrived), at_fault=at_fault,
                 hit_not_at_fault=s["collisions"] - at_fault,
                 min_clearance_m=s["min_clearance_m"] if s["min_clearance_m"] is not None else
@@ -146,24 +160,40 @@ def median(v):
     return statistics.median(v) if v else float("nan")
 
 
-def table(rows, methods, seed, n):
+FAMILIES = ("moving", "clutter", "oncoming", "doorway")
+
+
+def table(rows, methods, seed, n, oncoming=0, doorway=0):
+    extra = ""
+    if oncoming or doorway:
+        extra = " + %d people walking at the robot in a corridor + %d doorways" % (oncoming, doorway)
     lines = ["%d episodes per method (seed %d: %d moving obstacles from part 2 + %d open field "
-             "with static clutter; `python3 scripts/bench_avoidance.py`), lab profile, the same "
-             "episodes for every method. Median over episodes unless said; danger zone: footprint "
-             "clearance < %.1f m; error outside avoidance from t = %.0f s to the trajectory's end, "
-             "on the samples the method does not exclude (its share of that time beside it); "
-             "travel time, path length and mean |du/dt| until within %.2f m of the end (arrived "
-             "episodes); time per call: mean wall time of one tracker cycle (obstacles + "
-             "avoidance + controller), not deterministic."
-             % (n, seed, n // 2, n - n // 2, SAFETY_DISTANCE, START_SKIP, episodes.ARRIVED), "",
+             "with static clutter%s; `python3 scripts/bench_avoidance.py`), lab profile, the same "
+             "episodes for every method. Median over episodes unless said; no contact: episodes "
+             "without any collision (also the ones the robot is not at fault for); danger zone: "
+             "footprint clearance < %.1f m; error outside avoidance from t = %.0f s to the "
+             "trajectory's end, on the samples the method does not exclude (its share of that "
+             "time beside it); travel time, its delay (also in %% of the reference's duration), "
+             "path length and mean |du/dt| until within %.2f m of the end (arrived episodes); time "
+             "per call: mean wall time of one tracker cycle (obstacles + avoidance + controller), "
+             "not deterministic."
+             % (n + oncoming + doorway, seed, n // 2, n - n // 2, extra, SAFETY_DISTANCE,
+                START_SKIP, episodes.ARRIVED), "",
              "| method | episodes | success | at-fault collisions (episodes) | hit while stopped / "
-             "retreating | timeouts | min clearance: min / median [m] | danger share | error "
-             "outside avoidance [mm] (share) | travel time [s] (delay) | path length [m] | mean "
-             "\\|du/dt\\| [m/s²] | time per call [µs] (p95 of runs) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for fam in ("all", "moving", "clutter"):
+             "retreating | no contact | timeouts | min clearance: min / median [m] | danger share "
+             "| error outside avoidance [mm] (share) | travel time [s] (delay, %) | path length "
+             "[m] | mean \\|du/dt\\| [m/s²] | time per call [µs] (p95 of runs) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    fams = ["all"] + [f for f in FAMILIES if any(r["family"] == f for r in rows)]
+    if any(r["family"] == "oncoming" and not r["room"] for r in rows):
+        fams.insert(fams.index("oncoming") + 1, "oncoming, room")
+    for fam in fams:
         for m in methods:
-            sel = [r for r in rows if r["method"] == m and (fam == "all" or r["family"] == fam)]
+            if fam == "oncoming, room":
+                sel = [r for r in rows if r["method"] == m and r["family"] == "oncoming" and
+                       r["room"]]
+            else:
+                sel = [r for r in rows if r["method"] == m and (fam == "all" or r["family"] == fam)]
             if not sel:
                 continue
             k = len(sel)
@@ -171,17 +201,21 @@ def table(rows, methods, seed, n):
             clear = sorted(r["min_clearance_m"] for r in sel)
             calls = sorted(r["call_us"] for r in sel)
             lines.append(
-                "| %s%s | %d | %d (%.0f %%) | %d (%d) | %d | %d | %.3f / %.3f | %.1f %% | %.1f (%.0f %%) "
-                "| %.1f (%+.1f) | %.2f | %.3f | %.0f (%.0f) |"
+                "| %s%s | %d | %d (%.0f %%) | %d (%d) | %d | %d (%.0f %%) | %d | %.3f / %.3f | "
+                "%.1f %% | %.1f (%.0f %%) | %.1f (%+.1f, %+.0f %%) | %.2f | %.3f | %.0f (%.0f) |"
                 % ("" if fam == "all" else fam + ": ", LABELS[m], k,
                    sum(r["success"] for r in sel), 100.0 * sum(r["success"] for r in sel) / k,
                    sum(r["at_fault"] for r in sel), sum(1 for r in sel if r["at_fault"]),
-                   sum(r["hit_not_at_fault"] for r in sel), sum(r["timeout"] for r in sel),
+                   sum(r["hit_not_at_fault"] for r in sel),
+                   sum(r["no_contact"] for r in sel), 100.0 * sum(r["no_contact"] for r in sel) / k,
+                   sum(r["timeout"] for r in sel),
                    clear[0], median(clear), 100.0 * median([r["danger_share"] for r in sel]),
                    median([r["rms_outside_mm"] for r in sel]),
                    100.0 * median([r["outside_share"] for r in sel]),
                    median([r["travel_time_s"] for r in arr]),
                    median([r["travel_time_s"] - r["nominal_time_s"] for r in arr]),
+                   100.0 * median([(r["travel_time_s"] - r["nominal_time_s"]) / r["nominal_time_s"]
+                                   for r in arr]),
                    median([r["path_length_m"] for r in arr]),
                    median([r["mean_abs_accel"] for r in arr]), median(calls),
                    calls[min(len(calls) - 1, int(math.ceil(0.95 * (len(calls) - 1))))]))
@@ -247,9 +281,9 @@ def picture(rows, eps, out_dir, path):
     return True
 
 
-def run_suite(n, seed, methods, sets, runner, jobs, out, quiet=False):
+def run_suite(n, seed, methods, sets, runner, jobs, out, quiet=False, oncoming=0, doorway=0):
     """Runs every episode for every method; returns (rows, episodes, failures)."""
-    eps = make_episodes(n, seed, os.path.join(out, "scenarios"))
+    eps = make_episodes(n, seed, os.path.join(out, "scenarios"), oncoming, doorway)
     calls = {}
     for m in methods:
         for name, fam, path, params, obs in eps:
@@ -267,7 +301,8 @@ def run_suite(n, seed, methods, sets, runner, jobs, out, quiet=False):
                 continue
             end, t_traj = trajectory_end(params, fam, path)
             met = episode_metrics(os.path.join(out, "runs", m, name), end, t_traj)
-            rows.append(dict(method=m, name=name, family=fam, u_ref=params["u_ref"], **met))
+            rows.append(dict(method=m, name=name, family=fam, u_ref=params["u_ref"],
+                             room=params.get("room", 1), **met))
     return rows, eps, failures
 
 
@@ -280,6 +315,9 @@ def main(argv=None):
     ap.add_argument("--runner", default=DEFAULT_RUNNER)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "bench_avoidance"))
+    ap.add_argument("--oncoming", type=int, default=50,
+                    help="episodes of people walking at the robot in a corridor")
+    ap.add_argument("--doorway", type=int, default=50, help="episodes of a wall with a doorway")
     ap.add_argument("--smoke", action="store_true")
     ap.add_argument("--no-docs", action="store_true")
     args = ap.parse_args(argv)
@@ -289,27 +327,29 @@ def main(argv=None):
         return 2
     tmp = None
     if args.smoke:
-        args.episodes, args.no_docs = 4, True
+        args.episodes, args.no_docs, args.oncoming, args.doorway = 4, True, 1, 1
         tmp = args.out = tempfile.mkdtemp(prefix="bench_avoidance_smoke_")
     if args.episodes < 2:
         print("bench_avoidance.py: --episodes must be >= 2", file=sys.stderr)
         return 2
     try:
         rows, eps, failures = run_suite(args.episodes, args.seed, methods, args.set, args.runner,
-                                        args.jobs, args.out)
+                                        args.jobs, args.out, oncoming=args.oncoming,
+                                        doorway=args.doorway)
         if failures or not rows:
             return 1
         with open(os.path.join(args.out, "episodes.csv"), "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
             w.writeheader()
             w.writerows(rows)
-        text = table(rows, methods, args.seed, args.episodes)
+        text = table(rows, methods, args.seed, args.episodes, args.oncoming, args.doorway)
         with open(os.path.join(args.out, "table.md"), "w") as f:
             f.write(text)
         print(text)
         if args.smoke:
             # The harness works: every run gave every metric, and they are sane.
-            assert len(rows) == len(methods) * args.episodes, len(rows)
+            assert len(rows) == len(methods) * (args.episodes + args.oncoming + args.doorway), \
+                len(rows)
             for r in rows:
                 assert 0.0 <= r["danger_share"] <= 1.0 and r["path_length_m"] >= 0.0, r
                 assert r["call_us"] > 0.0, r

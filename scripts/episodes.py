@@ -261,6 +261,64 @@ def clutter_episode(i, base_seed, out_dir):
     return name, "clutter", text, params, obstacles
 
 
+# --- People walking at the robot, and doorways (the avoidance benchmark's further families) ---
+# oncoming  a straight corridor 1.8-2.6 m wide whose middle is 0-0.2 m off the reference (a 10 m
+#           line along x at u_ref), no end walls; a person (circle, r 0.2-0.25 m) walks along it
+#           toward the robot at a constant 0.3-0.6 m/s in a lane within 0.25 m of the reference —
+#           at the robot — meeting it 3.5-7 m along the line at its nominal arrival there. The
+#           person does not avoid the robot: the robot must give way. `room`: the wider side of
+#           the person leaves at least ONCOMING_ROOM for the robot (its width 0.43 m + margins).
+# doorway   a wall across the path (x 4-7 m, from y = -4 to 4 m) with one gap 0.9-1.2 m wide whose
+#           middle is 0.1-0.35 m off the reference (either side; the line still passes through
+#           the gap), on the 10 m line at u_ref; no other obstacle.
+ONCOMING_ROOM = 0.65
+
+
+def oncoming_episode(i, base_seed):
+    """(name, world, yaml text, parameters) of oncoming-person episode i."""
+    rng = random.Random(base_seed * 100043 + 11 * i + 5)
+    name = "oncoming_%03d" % i
+    u_ref = rng.choice([0.2, 0.3, 0.4])
+    width = rng.uniform(1.8, 2.6)
+    mid = rng.uniform(-0.2, 0.2)
+    v = rng.uniform(0.3, 0.6)
+    r = rng.uniform(0.2, 0.25)
+    lane = rng.uniform(-0.25, 0.25)
+    x_meet = rng.uniform(3.5, 7.0)
+    x_start = x_meet + v * x_meet / u_ref
+    south, north = mid - 0.5 * width, mid + 0.5 * width
+    room = max(north - (lane + r), (lane - r) - south)
+    text = header(name, "oncoming", u_ref, round(10.0 / u_ref + 40.0, 1), base_seed * 1000 + 700 + i)
+    text += ("    - {name: wall_south, type: segment, points: [[-3.0, %.4f], [%.4f, %.4f]]}\n"
+             "    - {name: wall_north, type: segment, points: [[-3.0, %.4f], [%.4f, %.4f]]}\n"
+             % (south, x_start + 3.0, south, north, x_start + 3.0, north))
+    text += ("    - {name: person, type: circle, radius: %.4f, path: {type: loop, points: "
+             "[[%.4f, %.4f], [%.4f, %.4f]], speed: %.4f}}\n"
+             % (r, x_start, lane, x_start - 80.0, lane, v))
+    params = {"world": "oncoming", "u_ref": u_ref, "speed": round(v, 3), "width_m": round(width, 3),
+              "lane_m": round(lane, 3), "meet_x": round(x_meet, 2), "room": int(room >= ONCOMING_ROOM),
+              "room_m": round(room, 3), "end": (10.0, 0.0), "duration": 10.0 / u_ref}
+    return name, "oncoming", text, params
+
+
+def doorway_episode(i, base_seed):
+    """(name, world, yaml text, parameters) of doorway episode i."""
+    rng = random.Random(base_seed * 100057 + 13 * i + 1)
+    name = "doorway_%03d" % i
+    u_ref = rng.choice([0.2, 0.3, 0.4])
+    gap = rng.uniform(0.9, 1.2)
+    off = rng.choice([1, -1]) * rng.uniform(0.1, 0.35)
+    xw = rng.uniform(4.0, 7.0)
+    lo, hi = off - 0.5 * gap, off + 0.5 * gap
+    text = header(name, "doorway", u_ref, round(10.0 / u_ref + 40.0, 1), base_seed * 1000 + 900 + i)
+    text += ("    - {name: wall_right, type: segment, points: [[%.4f, -4.0], [%.4f, %.4f]]}\n"
+             "    - {name: wall_left, type: segment, points: [[%.4f, %.4f], [%.4f, 4.0]]}\n"
+             % (xw, xw, lo, xw, hi, xw))
+    params = {"world": "doorway", "u_ref": u_ref, "gap_m": round(gap, 3), "offset_m": round(off, 3),
+              "wall_x": round(xw, 2), "end": (10.0, 0.0), "duration": 10.0 / u_ref}
+    return name, "doorway", text, params
+
+
 def run(runner, path, out):
     run_runner(runner, path, out)
     with open(os.path.join(out, "summary.json")) as f:

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Tunes an avoidance baseline on the tuning seed (not the reported one) by a grid search.
+"""Tunes an avoidance method on the tuning seed (not the reported one) by a grid search.
 
 Usage: tune_avoidance.py --method potential_field|dwa --grid KEY=V1,V2,... [--grid ...]
                          [--episodes N] [--seed S] [--set KEY=VALUE]... [--jobs N] [--out DIR]
@@ -29,6 +29,8 @@ def main(argv=None):
     ap.add_argument("--grid", action="append", default=[])
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--episodes", type=int, default=40)
+    ap.add_argument("--oncoming", type=int, default=0, help="people walking at the robot")
+    ap.add_argument("--doorway", type=int, default=0, help="walls with a doorway")
     ap.add_argument("--seed", type=int, default=2)
     ap.add_argument("--runner", default=DEFAULT_RUNNER)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
@@ -49,13 +51,15 @@ def main(argv=None):
         tmp = tempfile.mkdtemp(prefix="tune_avoidance_")
         try:
             rows, _, failures = ba.run_suite(args.episodes, args.seed, [args.method], sets,
-                                             args.runner, args.jobs, tmp, quiet=True)
+                                             args.runner, args.jobs, tmp, quiet=True,
+                                             oncoming=args.oncoming, doorway=args.doorway)
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
         if failures:
             return 1
         arr = [r for r in rows if r["arrived"]]
         res = dict(zip(keys, combo), success=sum(r["success"] for r in rows),
+                   no_contact=sum(r["no_contact"] for r in rows),
                    at_fault=sum(r["at_fault"] for r in rows),
                    timeouts=sum(r["timeout"] for r in rows),
                    delay_s=round(ba.median([r["travel_time_s"] - r["nominal_time_s"]

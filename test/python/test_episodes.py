@@ -52,3 +52,34 @@ def test_episodes_are_avoidable_by_construction(tmp_path):
 def test_bad_count_is_refused():
     p = run("/tmp/never", n=0)
     assert p.returncode == 2 and "must be >= 1" in p.stderr
+
+
+def test_oncoming_and_doorway_episodes_are_as_promised():
+    """The families of people walking at the robot and of doorways: their parameters lie in the
+    documented ranges, and the scenario text says what the parameters say."""
+    import sys
+    sys.path.insert(0, os.path.join(ROOT, "scripts"))
+    import episodes
+    for i in range(40):
+        name, world, text, prm = episodes.oncoming_episode(i, 4)
+        sc = yaml.safe_load(text)
+        person = [o for o in sc["world"]["obstacles"] if o["name"] == "person"][0]
+        assert 0.3 <= person["path"]["speed"] <= 0.6
+        assert 0.2 <= person["radius"] <= 0.25
+        (x0, y0), (x1, y1) = person["path"]["points"]
+        assert y0 == y1 and abs(y0) <= 0.25 and x1 < x0  # along the corridor, at the robot
+        assert x0 - person["path"]["speed"] * prm["meet_x"] / prm["u_ref"] == \
+            pytest.approx(prm["meet_x"], abs=0.02)  # meets the robot at its nominal arrival
+        walls = sorted(o["points"][0][1] for o in sc["world"]["obstacles"] if o["type"] == "segment")
+        assert 1.8 - 1e-3 <= walls[1] - walls[0] <= 2.6 + 1e-3
+        assert abs(0.5 * (walls[0] + walls[1])) <= 0.2 + 1e-3
+        room = max(walls[1] - (y0 + person["radius"]), (y0 - person["radius"]) - walls[0])
+        assert prm["room"] == int(room >= episodes.ONCOMING_ROOM - 1e-3)
+        name, world, text, prm = episodes.doorway_episode(i, 4)
+        sc = yaml.safe_load(text)
+        right, left = [o["points"] for o in sc["world"]["obstacles"]]
+        lo, hi = right[1][1], left[0][1]
+        assert 0.9 - 1e-3 <= hi - lo <= 1.2 + 1e-3
+        mid = 0.5 * (lo + hi)
+        assert 0.1 - 1e-3 <= abs(mid) <= 0.35 + 1e-3  # not centred on the reference (y = 0) ...
+        assert lo < 0.0 < hi  # ... which still passes through the gap
