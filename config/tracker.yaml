@@ -162,11 +162,11 @@ avoidance:
   # paced: the returns remembered out of view make the force F_k too (false: the current scan only). bool
   force_memory: false
   # paced: the modified point makes up lost time toward x_d at up to this x u_max (Remark 8; 0: the reference's own step). range [0, 1]
-  catch_up: 1
+  catch_up: 0.7
   # paced: ... but faster than the reference only while at most this far ahead of the robot. [m] range (0, 10]
   leash: 0.3
   # paced: give way to a mover whose predicted path meets the robot's. bool
-  give_way: true
+  give_way: false
   # give way to a meeting predicted within this time. [s] range [0, 30]
   give_way_time: 5
   # giving way: lateral distance of the controlled point from the mover's centre. [m] range (0, 5]

@@ -537,13 +537,16 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
   // not the way from the obstacle, and once the robot has turned round in clutter a rotation by
   // up to π pointed the point back into what it had turned from (seen: stalled against it at the
   // stop zone). The component toward it is dropped: the point slides along it.
-  if (paced && out.have_obstacle && field_on) {
+  // (In proportion to |F| up to π/2: at rest η = 0 and |F| ≈ 0 within D, and a point that could
+  // move neither toward the return nor, unturned, anywhere else kept the robot at rest — a
+  // deadlock in front of line's box.)
+  if (paced && out.have_obstacle && field_on && out.force > 0.0) {
     const Vec2 to = out.obstacle - pr;
     const double n = to.norm();
     if (n > 1e-9) {
       const Vec2 u = to / n;
       const double toward = v.dot(u);
-      if (toward > 0.0) v -= toward * u;
+      if (toward > 0.0) v -= std::min(1.0, out.force / (M_PI / 2.0)) * toward * u;
     }
   }
   const Vec2 next = xd_alpha_ + v;

@@ -318,7 +318,7 @@ TEST(ForceField, PacedEndsOnlyOnceTheForceIsZero) {
 
 TEST(ForceField, PacedCatchesUpAtUpToUmax) {
   // The modified point lags the reference (the avoidance began at the robot, which is behind):
-  // with |F| = 0 it makes up the lag at u_max·To per step (Remark 8); the held variant moves at
+  // with |F| = 0 it makes up the lag at catch_up·u_max·To per step (Remark 8); held moves at
   // σ times the reference's step.
   for (const FieldVariant v : {FieldVariant::kPaced, FieldVariant::kHeld}) {
     Points start, far;
@@ -330,7 +330,9 @@ TEST(ForceField, PacedCatchesUpAtUpToUmax) {
     ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
     const double step = (o.reference.next - o.reference.now).norm();
     if (v == FieldVariant::kPaced) {
-      EXPECT_NEAR(step, 0.6 * 0.1, 1e-12);  // u_max · To, more than the reference's 0.04 m
+      // catch_up · u_max · To, more than the reference's 0.04 m
+      EXPECT_NEAR(step, ForceFieldParams{}.catch_up * 0.6 * 0.1, 1e-12);
+      EXPECT_GT(step, 0.04);
     } else {
       const ForceFieldParams fp;
       EXPECT_NEAR(step, fp.sigma * 0.04, 1e-12);

@@ -128,6 +128,12 @@ TEST(ForceFieldDynamic, PassesBehindACrossingObstacle) {
   EXPECT_GT(l2r.alpha, 0.0);
 }
 
+ForceFieldParams giveWay() {
+  ForceFieldParams p;
+  p.give_way = true;
+  return p;
+}
+
 // A person 2 m ahead walking at the robot (or crossing), between two walls ±1.2 m off the path.
 ObstacleSet corridorWith(const Vec2& at, const Vec2& v) {
   ObstacleSet s = mover(at, v);
@@ -165,7 +171,7 @@ TEST(ForceFieldDynamic, GivesWayToAPersonWalkingAtTheRobot) {
   const ObstacleSet s = corridorWith(Vec2(2.0, 0.05), Vec2(-0.5, 0.0));
   const State x{0.0, 0.0, 0.0, 0.3, 0.0};
   const ReferencePair ref{Vec2::Zero(), Vec2(0.03, 0.0)};
-  ForceField ff{ForceFieldParams{}};
+  ForceField ff{giveWay()};
   ForceFieldOutput o;
   for (int k = 0; k < 5; ++k) o = ff.step(0.1 * k, x, ref, Vec2(0.6, 0.0), s, 0.6, 0.1, 0.2);
   ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
@@ -177,9 +183,8 @@ TEST(ForceFieldDynamic, GivesWayToAPersonWalkingAtTheRobot) {
   const Vec2 st = o.reference.next - o.reference.now;
   EXPECT_LE(std::abs(std::atan2(st.y(), st.x())), ForceFieldParams{}.lane_angle + 1e-9);
   // Without give_way, held, or for a person crossing the path: no giving way.
-  ForceFieldParams off;
-  off.give_way = false;
-  ForceFieldParams held;
+  ForceFieldParams off;  // (the default)
+  ForceFieldParams held = giveWay();
   held.variant = FieldVariant::kHeld;
   for (const ForceFieldParams& fp : {off, held}) {
     ForceField f2{fp};
@@ -187,7 +192,7 @@ TEST(ForceFieldDynamic, GivesWayToAPersonWalkingAtTheRobot) {
     EXPECT_EQ(q.mode, AvoidanceMode::kFree);
     EXPECT_EQ(q.give_way, 0.0);
   }
-  ForceField f3{ForceFieldParams{}};
+  ForceField f3{giveWay()};
   const ForceFieldOutput c = f3.step(0.0, x, ref, Vec2(0.6, 0.0),
                                      corridorWith(Vec2(2.0, -0.8), Vec2(0.0, 0.5)), 0.6, 0.1, 0.2);
   EXPECT_EQ(c.give_way, 0.0);
@@ -200,7 +205,7 @@ TEST(ForceFieldDynamic, NoRoomToGiveWayYieldsSlowly) {
   for (std::size_t i = 1; i < s.points.size(); ++i) s.points[i].y() *= 0.5;
   const State x{0.0, 0.0, 0.0, 0.3, 0.0};
   const ReferencePair ref{Vec2::Zero(), Vec2(0.03, 0.0)};
-  ForceField ff{ForceFieldParams{}};
+  ForceField ff{giveWay()};
   const ForceFieldOutput o = ff.step(0.0, x, ref, Vec2(0.6, 0.0), s, 0.6, 0.1, 0.2);
   ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
   EXPECT_TRUE(o.yield);

@@ -71,24 +71,30 @@
 //  * The avoidance ends once |F_k| = 0 (dist > D, nothing within d now) and the cosine test passes.
 //  * Eq. (18) on the desired point: the step is x_d(k+1) − xdα(k), limited to catch_up·u_max·To —
 //    the reference's own step while xdα is on it, and while it lags (the avoidance starts at the
-//    robot) the time lost is made up at up to u_max (Remark 8) — but no faster than the reference
-//    while xdα is more than `leash` ahead of the robot.
-//  * While |F_k| > 0 the step never has a component toward the nearest return (it slides along
-//    it): α turns the way to x_d, not the way from the obstacle, and in clutter a robot that had
-//    turned round was sent back into what it had turned from (it stalled there).
+//    robot) the time lost is made up (Remark 8: at up to u_max) — but no faster than the reference
+//    while xdα is more than `leash` ahead of the robot. catch_up 0.7: with 1 the point outran the
+//    robot in the V and it grazed an arm's tip in 3 of 10 lab seeds; 0.7 also did better in
+//    clutter on a tuning seed (96 against 87 of 100).
+//  * While |F_k| > 0 the step loses its component toward the nearest return, in proportion to
+//    min(1, |F_k| / (π/2)) (it slides along it): α turns the way to x_d, not the way from the
+//    obstacle, and in clutter a robot that had turned round was sent back into what it had
+//    turned from (it stalled there). In proportion: at rest η = 0, so |F| ≈ 0 inside D, and a full
+//    slide then left the point unable to move at all — the robot stood before line's box.
 //  * (ux, uy) of eq. (21) are the controlled point's velocity, u(cos ψ, sin ψ) + aω(−sin ψ, cos ψ)
 //    (held: the axle's, u(cos ψ, sin ψ)).
-//  * Giving way (give_way): a mover heading within give_way_angle of straight at the robot's way
-//    whose closest approach (at the robot's own velocity) comes within give_way_time closer than
-//    give_way_width + its radius. A person does not avoid the robot, and eq. (16) only acts within
-//    D — too late to pass someone walking at you. The robot takes the side with more room (static
-//    returns of the scan ahead, kept wall_margin from), at the person's lateral place ± the
-//    width, in a lane change at most lane_angle off the way (a point moved straight aside left
-//    the robot standing across the corridor, its rear in the person's lane); the side is kept for
-//    that meeting, and held until the closest approach + 1.5 s (close by, a person beside a wall
-//    merges with it in the scan and stops being tracked). Without room: as far aside as there is,
-//    and the point slows to yield_speed ("stop out of its way"). While giving way a wall beside
-//    does not turn the point (outside the guard band), and there is no distn escape.
+//  * Giving way (give_way; off by default — in the paper's corridor it changed lanes for the
+//    Pioneers driving up and down theirs, which then ran into it in 6 of 10 lab seeds): a mover
+//    heading within give_way_angle of straight at the robot's way whose closest approach (at the
+//    robot's own velocity) comes within give_way_time closer than give_way_width + its radius. A
+//    person does not avoid the robot, and eq. (16) only acts within D — too late to pass someone
+//    walking at you. The robot takes the side with more room (static returns of the scan ahead,
+//    kept wall_margin from), at the person's lateral place ± the width, in a lane change at most
+//    lane_angle off the way (a point moved straight aside left the robot standing across the
+//    corridor, its rear in the person's lane); the side is kept for that meeting, and held until
+//    the closest approach + 1.5 s (close by, a person beside a wall merges with it in the scan and
+//    stops being tracked). Without room: as far aside as there is, and the point slows to
+//    yield_speed ("stop out of its way"). While giving way a wall beside does not turn the point
+//    (outside the guard band), and there is no distn escape.
 #pragma once
 
 #include "pioneer_tracking/core/controller.hpp"
@@ -137,9 +143,9 @@ struct ForceFieldParams {
   double force_cone = M_PI;   ///< [rad] paced: only current returns within this bearing
                               ///< of the heading make |F_k| (π: the whole scan)
   bool force_memory = false;  ///< paced: remembered returns (out of view) make |F_k| too
-  double catch_up = 1.0;      ///< paced: eq. (18)'s point makes up lost time at up to this × u_max
+  double catch_up = 0.7;      ///< paced: eq. (18)'s point makes up lost time at up to this × u_max
   double leash = 0.3;         ///< [m] paced: ... but only while it is at most this far ahead
-  bool give_way = true;       ///< paced: give way to movers coming at the robot
+  bool give_way = false;      ///< paced: give way to movers coming at the robot (README: why off)
   double give_way_time = 5.0;          ///< [s] react to a meeting predicted within this time
   double give_way_width = 0.55;        ///< [m] lateral distance of the robot from a mover's centre
   double give_way_angle = M_PI / 6.0;  ///< [rad] … to movers heading this close to straight at it
