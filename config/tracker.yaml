@@ -166,13 +166,15 @@ avoidance:
   # paced: ... but faster than the reference only while at most this far ahead of the robot. [m] range (0, 10]
   leash: 0.3
   # paced: give way to a mover whose predicted path meets the robot's. bool
-  give_way: false
+  give_way: true
   # give way to a meeting predicted within this time. [s] range [0, 30]
   give_way_time: 5
   # giving way: lateral distance of the controlled point from the mover's centre. [m] range (0, 5]
   give_way_width: 0.55
   # giving way: only to a mover heading within this of straight at the robot's way (crossing movers are passed behind). [rad] range [0, 1.5707963267948966]
   give_way_angle: 0.5235987755982988
+  # giving way without the room for it: wait as far aside as there is room (false: leave it to the force field). bool
+  yield: false
   # giving way without the room for it: the modified point moves at most this fast. [m/s] range [0, 5]
   yield_speed: 0.05
   # giving way: the lane change to the side at most this far off the way. [rad] range (0, 1.5707963267948966)

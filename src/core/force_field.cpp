@@ -84,6 +84,9 @@ const ParamTable<ForceFieldParams>& ForceFieldParams::params() {
         makeParam("give_way_angle", &P::give_way_angle, Range::closed(0.0, M_PI / 2.0), "rad",
                   "giving way: only to a mover heading within this of straight at the robot's "
                   "way (crossing movers are passed behind)"),
+        makeParam("yield", &P::yield, Range{}, "",
+                  "giving way without the room for it: wait as far aside as there is room "
+                  "(false: leave it to the force field)"),
         makeParam("yield_speed", &P::yield_speed, Range::closed(0.0, 5.0), "m/s",
                   "giving way without the room for it: the modified point moves at most this "
                   "fast"),
@@ -244,9 +247,9 @@ bool ForceField::giveWay(double t, const State& x, const ReferencePair& ref, con
     double room_l = kInf, room_r = kInf;
     const double ahead = std::max(vref, x.u) * best_t + 1.5;
     for (std::size_t i = 0; i < obs.points.size(); ++i) {
-      const std::size_t ci = i < obs.cluster.size() ? obs.cluster[i] : obs.clusters.size();
-      if (ci < obs.clusters.size() && obs.clusters[ci].moving) continue;
-      // (nor the mover itself, where it is not tracked as moving: merged with a wall close by)
+      // Not the mover given way to (also where it is not tracked as moving: merged with a wall
+      // close by); other movers do bound the room — giving way to one Pioneer in the paper's
+      // corridor took the robot into the other's lane.
       if ((obs.points[i] - mover_at).norm() < mover_reach) continue;
       const Vec2 v = obs.points[i] - pr;
       const double along = v.dot(dir);
@@ -271,6 +274,16 @@ bool ForceField::giveWay(double t, const State& x, const ReferencePair& ref, con
       side = hi - mover_lat > mover_lat - lo ? +1 : -1;
     }
     gw_yield_ = side > 0 ? !ok_l : !ok_r;
+    if (gw_yield_ && !p.yield) {
+      // No room on the side to give way to: left to the force field (eq. 16 with dpred, the
+      // pass-behind rule). Waiting as far aside as there was room stood the robot in the path of
+      // the Pioneers of the paper's corridor, which ran into it (6 of 10 lab seeds).
+      gw_side_ = 0;
+      gw_offset_ = 0.0;
+      gw_yield_ = false;
+      gw_until_ = -kInf;
+      return false;
+    }
     const double target = side > 0 ? std::min(yl, hi) : std::max(yr, lo);
     // Never less of a shift than already taken for this meeting (no creeping back into it).
     if (gw_side_ == side)

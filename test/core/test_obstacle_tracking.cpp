@@ -183,8 +183,9 @@ TEST(ForceFieldDynamic, GivesWayToAPersonWalkingAtTheRobot) {
   const Vec2 st = o.reference.next - o.reference.now;
   EXPECT_LE(std::abs(std::atan2(st.y(), st.x())), ForceFieldParams{}.lane_angle + 1e-9);
   // Without give_way, held, or for a person crossing the path: no giving way.
-  ForceFieldParams off;  // (the default)
-  ForceFieldParams held = giveWay();
+  ForceFieldParams off;
+  off.give_way = false;
+  ForceFieldParams held;
   held.variant = FieldVariant::kHeld;
   for (const ForceFieldParams& fp : {off, held}) {
     ForceField f2{fp};
@@ -200,12 +201,19 @@ TEST(ForceFieldDynamic, GivesWayToAPersonWalkingAtTheRobot) {
 
 TEST(ForceFieldDynamic, NoRoomToGiveWayYieldsSlowly) {
   // The walls at ±0.6 m: no place keeps give_way_width from the person and wall_margin from a
-  // wall — as far aside as the room allows, and the point slows to yield_speed once there.
+  // wall. By default that is left to the force field (no giving way, the person still beyond
+  // D); with `yield`, as far aside as the room allows, and the point slows to yield_speed.
   ObstacleSet s = corridorWith(Vec2(2.0, 0.0), Vec2(-0.5, 0.0));
   for (std::size_t i = 1; i < s.points.size(); ++i) s.points[i].y() *= 0.5;
   const State x{0.0, 0.0, 0.0, 0.3, 0.0};
   const ReferencePair ref{Vec2::Zero(), Vec2(0.03, 0.0)};
-  ForceField ff{giveWay()};
+  ForceField dflt{giveWay()};
+  const ForceFieldOutput q = dflt.step(0.0, x, ref, Vec2(0.6, 0.0), s, 0.6, 0.1, 0.2);
+  EXPECT_EQ(q.mode, AvoidanceMode::kFree);
+  EXPECT_EQ(q.give_way, 0.0);
+  ForceFieldParams yp = giveWay();
+  yp.yield = true;
+  ForceField ff{yp};
   const ForceFieldOutput o = ff.step(0.0, x, ref, Vec2(0.6, 0.0), s, 0.6, 0.1, 0.2);
   ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
   EXPECT_TRUE(o.yield);

@@ -82,19 +82,21 @@
 //    slide then left the point unable to move at all — the robot stood before line's box.
 //  * (ux, uy) of eq. (21) are the controlled point's velocity, u(cos ψ, sin ψ) + aω(−sin ψ, cos ψ)
 //    (held: the axle's, u(cos ψ, sin ψ)).
-//  * Giving way (give_way; off by default — in the paper's corridor it changed lanes for the
-//    Pioneers driving up and down theirs, which then ran into it in 6 of 10 lab seeds): a mover
-//    heading within give_way_angle of straight at the robot's way whose closest approach (at the
-//    robot's own velocity) comes within give_way_time closer than give_way_width + its radius. A
-//    person does not avoid the robot, and eq. (16) only acts within D — too late to pass someone
-//    walking at you. The robot takes the side with more room (static returns of the scan ahead,
-//    kept wall_margin from), at the person's lateral place ± the width, in a lane change at most
-//    lane_angle off the way (a point moved straight aside left the robot standing across the
-//    corridor, its rear in the person's lane); the side is kept for that meeting, and held until
-//    the closest approach + 1.5 s (close by, a person beside a wall merges with it in the scan and
-//    stops being tracked). Without room: as far aside as there is, and the point slows to
-//    yield_speed ("stop out of its way"). While giving way a wall beside does not turn the point
-//    (outside the guard band), and there is no distn escape.
+//  * Giving way (give_way): a mover heading within give_way_angle of straight at the robot's way
+//    whose closest approach (at the robot's own velocity) comes within give_way_time closer than
+//    give_way_width + its radius. A person does not avoid the robot, and eq. (16) only acts within
+//    D — too late to pass someone walking at you. The robot takes the side with more room (the
+//    returns of the scan ahead, the other movers' too, kept wall_margin from; without the others,
+//    giving way to one Pioneer of the paper's corridor took the robot into the other's lane), at
+//    the person's lateral place ± the width, in a lane change at most lane_angle off the way (a
+//    point moved straight aside left the robot standing across the corridor, its rear in the
+//    person's lane); the side is kept for that meeting, and held until the closest approach +
+//    1.5 s (close by, a person beside a wall merges with it in the scan and stops being tracked).
+//    Without the room on the side taken the force field alone answers (eq. 16 with dpred, the
+//    pass-behind rule): waiting as far aside as there was room (`yield`, then at yield_speed)
+//    stood the robot in the path of the corridor's Pioneers, which ran into it in 6 of 10 lab
+//    seeds. While giving way a wall beside does not turn the point (outside the guard band), and
+//    there is no distn escape.
 #pragma once
 
 #include "pioneer_tracking/core/controller.hpp"
@@ -145,12 +147,13 @@ struct ForceFieldParams {
   bool force_memory = false;  ///< paced: remembered returns (out of view) make |F_k| too
   double catch_up = 0.7;      ///< paced: eq. (18)'s point makes up lost time at up to this × u_max
   double leash = 0.3;         ///< [m] paced: ... but only while it is at most this far ahead
-  bool give_way = false;      ///< paced: give way to movers coming at the robot (README: why off)
+  bool give_way = true;       ///< paced: give way to movers coming at the robot
   double give_way_time = 5.0;          ///< [s] react to a meeting predicted within this time
   double give_way_width = 0.55;        ///< [m] lateral distance of the robot from a mover's centre
   double give_way_angle = M_PI / 6.0;  ///< [rad] … to movers heading this close to straight at it
   double lane_angle = 0.5;             ///< [rad] … in a lane change at most this far off the way
   double wall_margin = 0.35;
+  bool yield = false;         ///< … without room: wait aside (false: leave it to the field)
   double yield_speed = 0.05;  ///< [m/s] … without the room for it: the point at most this fast ///<
                               ///< [m] give way no closer than this to a static return
   ObstacleParams obstacles;              ///< scan → clusters → segments
