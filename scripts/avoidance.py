@@ -44,8 +44,10 @@ def run(runner, name, out, extra):
 def jobs(seeds):
     """(key, scenario, extra args) of every run."""
     out = []
+    held = ["--set", "avoidance.variant=held"]
     for name in ("line", "vshape"):
         out.append(((name, "ideal", 0), name, []))
+        out.append(((name + "-held", "ideal", 0), name, held))
         for s in range(1, seeds + 1):
             out.append(((name, "lab", s), name, ["--profile", "lab", "--seed", str(s)]))
     for name in MOVING:
@@ -55,9 +57,11 @@ def jobs(seeds):
     for i, (cf_, rho, _, _) in enumerate(TABLE1):
         sets = ["--set", "avoidance.c_f=%g" % cf_, "--set", "avoidance.rho=%g" % rho]
         out.append((("table1-%d" % (i + 1), "ideal", 0), "table1", sets))
-        # The printed law alone: no guard band before d (see force_field.hpp).
+        # The held variant (σ for the whole avoidance: Table I as first reproduced), and with it
+        # the printed law alone: no guard band before d (see force_field.hpp).
+        out.append((("table1-%d-held" % (i + 1), "ideal", 0), "table1", sets + held))
         out.append((("table1-%d-law" % (i + 1), "ideal", 0), "table1",
-                    sets + ["--set", "avoidance.guard_band=0"]))
+                    sets + held + ["--set", "avoidance.guard_band=0"]))
         for s in range(1, seeds + 1):
             out.append((("table1-%d" % (i + 1), "lab", s), "table1",
                         sets + ["--profile", "lab", "--seed", str(s)]))
@@ -173,33 +177,41 @@ def main(argv=None):
         coll = sum(1 for s in range(1, args.seeds + 1) if summ((run, "lab", s))["collisions"])
         clear = [summ((run, "lab", s))["min_clearance_m"] for s in range(1, args.seeds + 1)]
         end = [summ((run, "lab", s))["final_distance_to_end_m"] for s in range(1, args.seeds + 1)]
-        arrived = sum(1 for e in end if e < 0.1)
+        arrived = sum(1 for e in end if e <= 0.25)  # the tracker finished (finish_behind)
         return coll, min(clear), arrived
 
     rows = []
     head = ("| run | c_f·ρ | cover distance [m] (paper) | collision (paper) | min clearance [m] | "
             "ends from the end [m] | avoiding [s] | lab, %d seeds: collisions / min clearance / "
-            "arrived | printed law (guard band 0): cover / collision / min clearance |\n"
-            "|---|---|---|---|---|---|---|---|---|" % args.seeds)
+            "arrived | held variant: cover / collision / min clearance / avoiding [s] | printed "
+            "law (held, guard band 0): cover / collision / min clearance |\n"
+            "|---|---|---|---|---|---|---|---|---|---|" % args.seeds)
+
+    def held(run):
+        h = summ((run + "-held", "ideal", 0))
+        return "%.2f / %s / %.3f / %.1f" % (h["cover_distance_m"], "yes" if h["collisions"] else
+                                           "no", h["min_clearance_m"], h["avoiding_time_s"])
     for name, paper in (("line", "turns left, returns to the line, no collision"),
                         ("vshape", "escapes the V, no collision")):
         s = summ((name, "ideal", 0))
         c, mc, arr = lab_stats(name)
-        rows.append("| %s | %.3f | %.2f (—) | %s (no: %s) | %.3f | %.2f | %.1f | %d / %.3f / %d | — |"
+        rows.append("| %s | %.3f | %.2f (—) | %s (no: %s) | %.3f | %.2f | %.1f | %d / %.3f / %d | %s "
+                    "| — |"
                     % (name, 0.99 * 0.467, s["cover_distance_m"],
                        "yes" if s["collisions"] else "no", paper, s["min_clearance_m"],
-                       s["final_distance_to_end_m"], s["avoiding_time_s"], c, mc, arr))
+                       s["final_distance_to_end_m"], s["avoiding_time_s"], c, mc, arr,
+                       held(name)))
     for i, (cf_, rho, cover, coll) in enumerate(TABLE1):
         run_name = "table1-%d" % (i + 1)
         s = summ((run_name, "ideal", 0))
         c, mc, arr = lab_stats(run_name)
         law = summ((run_name + "-law", "ideal", 0))
         rows.append("| Table I row %d (c_f %.2f, ρ %.3f) | %.3f | %.2f (%.3f) | %s (%s) | %.3f | "
-                    "%.2f | %.1f | %d / %.3f / %d | %.2f / %s / %.3f |"
+                    "%.2f | %.1f | %d / %.3f / %d | %s | %.2f / %s / %.3f |"
                     % (i + 1, cf_, rho, cf_ * rho, s["cover_distance_m"], cover,
                        "yes" if s["collisions"] else "no", "yes" if coll else "no",
                        s["min_clearance_m"], s["final_distance_to_end_m"], s["avoiding_time_s"],
-                       c, mc, arr, law["cover_distance_m"], "yes" if law["collisions"] else "no",
+                       c, mc, arr, held(run_name), law["cover_distance_m"], "yes" if law["collisions"] else "no",
                        law["min_clearance_m"]))
     table = head + "\n" + "\n".join(rows) + "\n"
     mrows = ["", "Moving obstacles (lab profile, %d seeds; ideal in brackets): max error outside "
