@@ -147,6 +147,8 @@ avoidance:
   tie_angle: 0.08726646259971647
   # after avoiding, back on the trajectory when the error is below this. [m] range (0, 10]
   return_distance: 0.01
+  # paced: after the trajectory's end, back on it once the error is below this (settled or not: nothing is counted after the end). [m] range (0, 10]
+  end_distance: 0.05
   # moving obstacles: predicted distance (eq. 21) and passing behind them. bool
   dynamic: true
   # Tp of eq. (21): how far ahead a moving obstacle's distance is predicted. [s] range [0, 10]

@@ -47,6 +47,9 @@ const ParamTable<ForceFieldParams>& ForceFieldParams::params() {
                   "an obstacle this close to dead ahead keeps the side chosen (first: left)"),
         makeParam("return_distance", &P::return_distance, Range::openClosed(0.0, 10.0), "m",
                   "after avoiding, back on the trajectory when the error is below this"),
+        makeParam("end_distance", &P::end_distance, Range::openClosed(0.0, 10.0), "m",
+                  "paced: after the trajectory's end, back on it once the error is below this "
+                  "(settled or not: nothing is counted after the end)"),
         makeParam("dynamic", &P::dynamic, Range{}, "",
                   "moving obstacles: predicted distance (eq. 21) and passing behind them"),
         makeParam("predict_time", &P::predict_time, Range::closed(0.0, 10.0), "s",
@@ -412,6 +415,11 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
   // stopped decreasing — "reached" as the metrics define it, so the counted error starts settled).
   const double err = (ref.now - pr).norm();
   if (mode_ == AvoidanceMode::kReturning && err < p.return_distance && err >= last_error_ - 1e-4)
+    mode_ = AvoidanceMode::kFree;
+  // Paced: after the trajectory's end (the reference rests) nothing is counted any more, and a
+  // robot catching up is stopped by the tracker before it has settled: back within end_distance.
+  if (paced && mode_ == AvoidanceMode::kReturning && (ref.next - ref.now).norm() < 1e-12 &&
+      err < p.end_distance)
     mode_ = AvoidanceMode::kFree;
   last_error_ = err;
   out.mode = mode_;

@@ -137,9 +137,10 @@ struct ForceFieldParams {
   double min_hold = 0.5;            ///< [s] shortest avoidance
   double tie_angle = 5.0 * M_PI / 180.0;  ///< [rad] "dead ahead" band of the side tie-break
   double return_distance = 0.01;          ///< [m] returning ends when the error is below this
-  double min_speed = 0.1;     ///< [m/s] displacement of eq. (18) when the reference rests
-  bool dynamic = true;        ///< moving obstacles: dpred (eq. 21) and pass behind them
-  double predict_time = 1.0;  ///< [s] Tp of eq. (21)
+  double end_distance = 0.05;  ///< [m] paced: after the end, back on it within this (unsettled)
+  double min_speed = 0.1;      ///< [m/s] displacement of eq. (18) when the reference rests
+  bool dynamic = true;         ///< moving obstacles: dpred (eq. 21) and pass behind them
+  double predict_time = 1.0;   ///< [s] Tp of eq. (21)
   FieldVariant variant = FieldVariant::kPaced;  ///< paced (default) or held (see FieldVariant)
   double sigma_force = M_PI;  ///< [rad] paced: σ_k = 1 − (1 − σ) min(1, |F_k| / this)
   double force_cone = M_PI;   ///< [rad] paced: only current returns within this bearing
