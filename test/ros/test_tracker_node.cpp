@@ -250,11 +250,11 @@ TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
   // a line's abrupt stop makes the law overshoot 6-9 cm even without any obstacle).
   EXPECT_TRUE(finished) << "the tracker never finished";
   EXPECT_LE(to_end, TrackerParams{}.finish_behind);
-  // Moving obstacles (pingpong paths across the robot's): wherever the robot crosses such a path,
-  // it passes *behind* the obstacle — at that instant the obstacle is ahead of the crossing
-  // point in its own direction of motion (Section 4.2; the paper's field only: the baselines have
-  // no such rule).
-  int crossings = 0;
+  // Moving obstacles (pingpong paths across the robot's): wherever the robot crosses such a path
+  // near the obstacle, it passes *behind* it — at that instant the obstacle is ahead of the
+  // crossing point in its own direction of motion (Section 4.2; the paper's field only: the
+  // baselines have no such rule).
+  int crossings = 0, far_crossings = 0;
   const bool paper_field = sc.avoidance.method == AvoidanceMethod::kForceField;
   for (const Obstacle& ob : sc.world.obstacles) {
     if (!paper_field) break;
@@ -270,12 +270,21 @@ TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
         continue;
       const double t = 0.1 * nx->first;
       const Vec2 po = ob.path.at(t).position(), vo = ob.path.velocity(t);
+      // An encounter only: the mover within kEncounter of where the robot crosses. A robot on
+      // schedule may cross a person's line while the person is still metres away (seen: 2.2 m);
+      // that is no crossing in front of anybody.
+      constexpr double kEncounter = 1.0;  // [m]
+      if ((nx->second - po).norm() > kEncounter) {
+        ++far_crossings;
+        continue;
+      }
       ++crossings;
       EXPECT_LT((nx->second - po).dot(vo), 0.0)
           << "crossed " << ob.name << "'s path in front of it at t = " << t;
     }
   }
   RecordProperty("moving_path_crossings", std::to_string(crossings));
+  RecordProperty("moving_path_crossings_far", std::to_string(far_crossings));
   // The runner on the same scenario. The tracker pairs each odometry with the scan of its stamp
   // (~pair_wait), so the ROS loop takes the runner's decisions; what differs is round-off in the
   // messages (quaternions, stamps in ns: ~1e-8 m), which the avoidance, a strongly non-linear
