@@ -11,7 +11,8 @@ Methods (all through the same runner, limits and plant): linear_algebra with the
 each of those switched off in turn, with the latency told instead of estimated, with online theta,
 with velocity_ramp and with the delta observer; the baselines: the paper's kinematic part only (kinematic_only),
 Kanayama et al. (1990), the same through the default's inverse dynamics (kanayama_dynamic) and
-through eq. (7) as printed, and pure pursuit (Coulter 1992), with the gains tuned by
+through eq. (7) as printed, with the latency told to its Smith predictor, and pure pursuit
+(Coulter 1992), with the gains tuned by
 scripts/tune_baselines.py on seeds 1000-1009 (the ControllerParams defaults).
 Trajectories: the paper's circle and eight (config/scenarios, their own start states) and a
 family of random smooth trajectories, one per seed (random_trajectory() below: written as CSV
@@ -70,6 +71,9 @@ METHODS = [
       "controller.mid_heading=false", "--set", "controller.predict_step=false"]),
     ("kanayama", ["--preset", "default", "--set", "controller.method=kanayama"]),
     ("kanayama_dynamic", ["--preset", "default", "--set", "controller.method=kanayama_dynamic"]),
+    ("kanayama_dynamic + latency told",
+     ["--preset", "default", "--set", "controller.method=kanayama_dynamic", "--set",
+      "controller.latency={latency}"]),
     ("kanayama_dynamic, eq. 7 as printed",
      ["--preset", "default", "--set", "controller.method=kanayama_dynamic", "--set",
       "controller.exact_inverse=false"]),
@@ -77,7 +81,8 @@ METHODS = [
 ]
 OURS = "linear_algebra, default"
 BASELINES = ["kinematic-only (linear_algebra without eq. 7)", "kanayama", "kanayama_dynamic",
-             "kanayama_dynamic, eq. 7 as printed", "pure_pursuit"]
+             "kanayama_dynamic + latency told", "kanayama_dynamic, eq. 7 as printed",
+             "pure_pursuit"]
 PLOTTED = ["linear_algebra, paper preset", OURS] + BASELINES
 # name -> (runner arguments, the profile's latency a told compensation uses [s])
 PROFILES = [

@@ -132,21 +132,42 @@ ControllerOutput KanayamaController::law(const State& x, const Vec2& p_r, const 
 
 ControllerOutput KanayamaController::step(const State& x, const Trajectory& traj, double t,
                                           const Vec2& offset) {
-  const TrajectorySample smp = traj.sample(t);
+  const double L = params_.latency;
+  const TrajectorySample smp = traj.sample(t + L);
   if (!x.isFinite() || !std::isfinite(t) || !smp.p.allFinite() || !smp.v.allFinite() ||
       !offset.allFinite())
-    return ControllerOutput{};
-  ref_.advance(traj, t, params_.model.a, x.psi);
+    return remember(ControllerOutput{});
+  const State xp = predictAhead(params_.model, sent_, x, L, params_.period);
+  ref_.advance(traj, t + L, params_.model.a, xp.psi);
   ref_.setLastVelocity(smp.v);
-  return law(x, smp.p + offset, smp.v, ref_.psi());
+  ControllerOutput out = law(xp, smp.p + offset, smp.v, ref_.psi());
+  out.predicted = xp;
+  return remember(out);
 }
 
 ControllerOutput KanayamaController::step(const State& x, const ReferencePair& ref) {
-  if (!x.isFinite() || !ref.now.allFinite() || !ref.next.allFinite()) return ControllerOutput{};
+  // The pair is the reference `latency` ahead already (TrackerCore takes it at latencyInUse()).
+  if (!x.isFinite() || !ref.now.allFinite() || !ref.next.allFinite())
+    return remember(ControllerOutput{});
+  const State xp = predictAhead(params_.model, sent_, x, params_.latency, params_.period);
   const Vec2 v = (ref.next - ref.now) / params_.period;
-  ref_.advance(v, params_.period, params_.model.a, x.psi);
+  ref_.advance(v, params_.period, params_.model.a, xp.psi);
   ref_.setLastVelocity(v);
-  return law(x, ref.now, v, ref_.psi());
+  ControllerOutput out = law(xp, ref.now, v, ref_.psi());
+  out.predicted = xp;
+  return remember(out);
+}
+
+ControllerOutput KanayamaController::remember(ControllerOutput out) {
+  sent_.push_back(out.command);
+  const std::size_t keep =
+      static_cast<std::size_t>(std::ceil(params_.latency / params_.period + 1e-9)) + 2;
+  while (sent_.size() > keep) sent_.pop_front();
+  return out;
+}
+
+void KanayamaController::sent(const Command& c) {
+  if (!sent_.empty() && c.isFinite()) sent_.back() = c;
 }
 
 // --- Pure pursuit ---------------------------------------------------------------------------

@@ -123,10 +123,14 @@ ParamErrors ControllerParams::validate() const {
   ParamErrors e = validateTable(*this, params());
   // The Smith predictor and the online identifier belong to the linear-algebra law.
   // (estimate_latency, on by default, is the linear-algebra law's: the baselines ignore it.)
-  if (e.empty() && method != TrackingMethod::kLinearAlgebra && (latency > 0.0 || adaptive)) {
+  const bool kanayama =
+      method == TrackingMethod::kKanayama || method == TrackingMethod::kKanayamaDynamic;
+  if (e.empty() && method != TrackingMethod::kLinearAlgebra &&
+      ((latency > 0.0 && !kanayama) || adaptive)) {
     e.push_back({"method", toString(method), "linear_algebra",
-                 latency > 0.0 ? "latency compensation is implemented for linear_algebra only"
-                               : "adaptive is implemented for linear_algebra only"});
+                 !adaptive ? "latency compensation is implemented for linear_algebra and the "
+                             "kanayama laws only"
+                           : "adaptive is implemented for linear_algebra only"});
   }
   if (e.empty() && method != TrackingMethod::kLinearAlgebra && kinematic_only) {
     e.push_back({"kinematic_only", "true", "false with a baseline method",
@@ -320,25 +324,29 @@ std::optional<ThetaEstimate> LinearAlgebraController::thetaEstimate() const {
   return identifier_->estimate();
 }
 
-State LinearAlgebraController::predict(const State& x) const {
-  const double To = params_.period, L = latency_;
+State predictAhead(const ModelParams& model_params, const std::deque<Command>& sent, const State& x,
+                   double L, double To, const Disturbance& delta) {
   if (!(L > 0.0)) return x;
   // L = n To + f: the command sent n+1 samples ago acts for the first f, then those sent n … 1
   // samples ago for To each (commands before the first step: zero, the robot at rest).
   const int n = static_cast<int>(std::floor(L / To + 1e-9));
   const double f = L - n * To;
   auto sentAgo = [&](int j) {  // the command sent j samples ago (j ≥ 1)
-    const int i = static_cast<int>(sent_.size()) - j;
-    return i >= 0 ? sent_[static_cast<std::size_t>(i)] : Command{};
+    const int i = static_cast<int>(sent.size()) - j;
+    return i >= 0 ? sent[static_cast<std::size_t>(i)] : Command{};
   };
-  const DynamicModel model(params_.model);
+  const DynamicModel model(model_params);
   State s = x;
   constexpr int kSub = 10;  // the plant's default RK4 sub-steps per period
   if (f > 1e-12)
     s = model.rk4Step(s, sentAgo(n + 1), f,
-                      std::max(1, static_cast<int>(std::ceil(kSub * f / To - 1e-9))), delta_);
-  for (int j = n; j >= 1; --j) s = model.rk4Step(s, sentAgo(j), To, kSub, delta_);
+                      std::max(1, static_cast<int>(std::ceil(kSub * f / To - 1e-9))), delta);
+  for (int j = n; j >= 1; --j) s = model.rk4Step(s, sentAgo(j), To, kSub, delta);
   return s;
+}
+
+State LinearAlgebraController::predict(const State& x) const {
+  return predictAhead(params_.model, sent_, x, latency_, params_.period, delta_);
 }
 
 void LinearAlgebraController::sent(const Command& c) {

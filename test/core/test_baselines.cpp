@@ -200,6 +200,35 @@ TEST(Kanayama, PairAndTrajectoryAgreeOnALine) {
   }
 }
 
+// kanayama_dynamic with the same Smith predictor as the linear-algebra law: on the paper's eight
+// behind one sample of actuation latency (the controller's own model as plant otherwise), told
+// the latency, it tracks as it does without any latency (the predictor is exact on a perfect
+// model), and better than untold. (Not on a circle: at constant velocity the latency does not
+// show in Kanayama's law, whose feedforward is the reference's velocity.)
+TEST(Kanayama, LatencyPredictorRestoresTheTrackingOfNoLatency) {
+  const TrajectoryPtr eight = makeEight(EightSpec{});
+  auto run = [&](int plant_latency, double told) {
+    ControllerParams p = ControllerParams::defaults();
+    p.method = TrackingMethod::kKanayamaDynamic;
+    p.latency = told;
+    KanayamaController c(p);
+    ClosedLoopConfig cfg;
+    cfg.profile.latency_samples = plant_latency;
+    cfg.initial = State{0.5, 0.0, 0.0, 0.0, 0.0};
+    const ClosedLoopResult r = runClosedLoop(*eight, c, cfg);
+    double late = 0.0;
+    for (const auto& s : r.log)
+      if (s.t >= 15.0 && s.t <= 32.0) late = std::max(late, s.error);
+    return late;
+  };
+  const double none = run(0, 0.0), untold = run(1, 0.0), told = run(1, 0.1);
+  EXPECT_NEAR(told, none, 0.02 * none);
+  EXPECT_GT(untold, told + 1e-3);  // untold, the latency costs more than a millimetre
+  RecordProperty("no_latency_um", std::to_string(none * 1e6));
+  RecordProperty("untold_um", std::to_string(untold * 1e6));
+  RecordProperty("told_um", std::to_string(told * 1e6));
+}
+
 TEST(MakeController, BuildsTheMethodsLaw) {
   EXPECT_NE(dynamic_cast<LinearAlgebraController*>(
                 makeController(withMethod(TrackingMethod::kLinearAlgebra)).get()),

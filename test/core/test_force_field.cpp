@@ -227,22 +227,40 @@ TEST(ForceField, DeadAheadTurnsLeftAndKeepsItsSide) {
   EXPECT_GT(o.alpha, 0.0);
 }
 
-TEST(ForceField, AlphaIsBoundedAndMaximalInsideD) {
-  ForceFieldParams fp;
-  fp.alpha_max = M_PI / 2;
-  for (double dist = 0.05; dist <= 0.7; dist += 0.01) {
+// Eqs. (16)-(17) against values worked out by hand, and the bounds around them. Defaults: c_f
+// 0.99, ρ 0.467, d 0.3 m, D 0.7 m, guard band 0.1 m, alpha_max π. A return straight ahead of the
+// controlled point at dist; u = u_max = 0.6 m/s so η = ρ:
+//   |F| = c_f ρ / (dist − d) = 0.46233 / (dist − 0.3): 2.311650 at 0.5 m, 1.320943 at 0.65 m;
+//   at u = 0.3 m/s η halves: 1.155825 at 0.5 m. Inside d: alpha_max; beyond D: no field.
+TEST(ForceField, ForceIsEq16ByHandAndBoundedInsideD) {
+  const ForceFieldParams fp;
+  ASSERT_DOUBLE_EQ(fp.c_f, 0.99);
+  ASSERT_DOUBLE_EQ(fp.rho, 0.467);
+  ASSERT_DOUBLE_EQ(fp.d, 0.3);
+  ASSERT_DOUBLE_EQ(fp.D, 0.7);
+  ASSERT_LE(fp.guard_band, 0.15);
+  auto force = [&](double dist, double u) {
     Points p;
-    p.add({Vec2(dist, 0.05)});
+    p.add({Vec2(dist, 0.0)});
     ForceField ff(fp);
-    const State x{0.0, 0.0, 0.0, 0.6, 0.0};
-    const ForceFieldOutput o =
-        ff.step(0.0, x, {Vec2::Zero(), Vec2(0.06, 0.0)}, Vec2(1.2, 0.0), p.set, 0.6, 0.1);
-    ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding) << dist;
+    const State x{0.0, 0.0, 0.0, u, 0.0};
+    return ff.step(0.0, x, {Vec2::Zero(), Vec2(0.06, 0.0)}, Vec2(1.2, 0.0), p.set, 0.6, 0.1);
+  };
+  const ForceFieldOutput a = force(0.5, 0.6), b = force(0.65, 0.6), c = force(0.5, 0.3);
+  ASSERT_EQ(a.mode, AvoidanceMode::kAvoiding);
+  EXPECT_NEAR(a.dist, 0.5, 1e-12);
+  EXPECT_NEAR(a.force, 2.311650, 1e-6);
+  EXPECT_NEAR(b.force, 1.320943, 1e-6);
+  EXPECT_NEAR(c.force, 1.155825, 1e-6);
+  EXPECT_NEAR(std::abs(a.alpha), a.force, 1e-12);  // eq. (19): |α| = |F| (no escape here)
+  // Inside d the deflection is the bound, whatever the speed (the printed formula shrinks there).
+  for (double dist : {0.1, 0.2, 0.29}) {
+    const ForceFieldOutput o = force(dist, 0.6);
+    EXPECT_EQ(o.force, fp.alpha_max) << dist;
     EXPECT_LE(std::abs(o.alpha), fp.alpha_max + 1e-12) << dist;
-    if (o.dist <= fp.d + 1e-12) {
-      EXPECT_EQ(o.force, fp.alpha_max) << dist;
-    }
   }
+  // Beyond D the field does not act.
+  EXPECT_NE(force(0.9, 0.6).mode, AvoidanceMode::kAvoiding);
 }
 
 TEST(ForceField, EndsWhenAvoidedThenReturns) {

@@ -327,21 +327,30 @@ TEST(RealtimeRun, SummaryIsTheTrackersOwnView) {
   // sample for sample: on the noisy odometry its settle test fires earlier while the true error
   // still converges smoothly (default law: tracker 5.7 s, truth 7.5 s). The maxima are compared
   // over the same samples instead: the tracker's own view from the simulator's reach time on.
+  // The same for the RMS (a fresh-clone run: truth 2.0 mm from 8.3 s, the tracker's own view
+  // 7.0 mm from its earlier reach, most of it the approach's tail).
   const double sim_reach = jsonNumber(text, "reach_time_s");
-  double own_max = 0.0;
-  for (const auto& [t, err] : own_errors)
-    if (t >= sim_reach - 1e-9) own_max = std::max(own_max, err);
-  EXPECT_NEAR(jsonNumber(text, "rms_error_m"), o.rms_error, tol) << text;
+  double own_max = 0.0, own_sq = 0.0;
+  long own_n = 0;
+  for (const auto& [t, err] : own_errors) {
+    if (t < sim_reach - 1e-9) continue;
+    own_max = std::max(own_max, err);
+    own_sq += err * err;
+    ++own_n;
+  }
+  ASSERT_GT(own_n, 0);
+  const double own_rms = std::sqrt(own_sq / static_cast<double>(own_n));
+  EXPECT_NEAR(jsonNumber(text, "rms_error_m"), own_rms, tol) << text;
   EXPECT_NEAR(jsonNumber(text, "max_error_m"), own_max, 2.0 * tol) << text;
   // The whole run's path and where it ended are reported (never 0 / null).
   EXPECT_GT(jsonNumber(text, "cover_distance_m"), 0.9 * o.path_length);
   EXPECT_LT(jsonNumber(text, "final_distance_to_end_m"), 0.1);
   std::printf(
       "restart at %.2f s; simulator: reach %.2f s, max %.1f mm, RMS %.1f mm; tracker: "
-      "reach %.2f s, max %.1f mm (%.1f mm from the simulator's reach time on), RMS %.1f mm\n",
+      "reach %.2f s, max %.1f mm, RMS %.1f mm (from the simulator's reach time on: %.1f, %.1f)\n",
       restart, jsonNumber(text, "reach_time_s"), 1e3 * jsonNumber(text, "max_error_m"),
-      1e3 * jsonNumber(text, "rms_error_m"), o.reach_time, 1e3 * o.max_error, 1e3 * own_max,
-      1e3 * o.rms_error);
+      1e3 * jsonNumber(text, "rms_error_m"), o.reach_time, 1e3 * o.max_error, 1e3 * o.rms_error,
+      1e3 * own_max, 1e3 * own_rms);
 }
 
 int main(int argc, char** argv) {

@@ -473,7 +473,7 @@ TEST(TrackerReconfigure, ValidUpdateAppliedInvalidRefused) {
   dynamic_reconfigure::Client<pioneer_tracking::ControllerConfig> client("tracker/controller");
   pioneer_tracking::ControllerConfig cfg;
   ASSERT_TRUE(client.getCurrentConfiguration(cfg, ros::Duration(30.0)));
-  EXPECT_DOUBLE_EQ(cfg.k_x, 0.9);  // tracker.yaml's default
+  EXPECT_DOUBLE_EQ(cfg.k_x, ControllerParams::defaults().k_x);  // tracker.yaml's default
   cfg.k_x = 0.5;
   ASSERT_TRUE(client.setConfiguration(cfg));
   pioneer_tracking::ControllerConfig now;

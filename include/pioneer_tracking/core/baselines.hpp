@@ -46,6 +46,7 @@
 // non-finite input gives a zero command with valid == false and leaves the memory untouched.
 #pragma once
 
+#include <deque>
 #include <memory>
 
 #include "pioneer_tracking/core/controller.hpp"
@@ -85,18 +86,27 @@ class KanayamaController : public TrackingController {
   explicit KanayamaController(const ControllerParams& params);
   const ControllerParams& params() const override { return params_; }
   ParamErrors setParams(const ControllerParams& params) override;
-  void reset() override { ref_.reset(); }
+  void reset() override {
+    ref_.reset();
+    sent_.clear();
+  }
   ControllerOutput step(const State& x, const Trajectory& traj, double t,
                         const Vec2& offset) override;
   ControllerOutput step(const State& x, const ReferencePair& ref) override;
   using TrackingController::step;
+  /// The command actually sent (the latency predictor's memory).
+  void sent(const Command& c) override;
 
   /// The law itself for a reference point p_r, its velocity v and the axle heading ψ_r.
   ControllerOutput law(const State& x, const Vec2& p_r, const Vec2& v, double psi_r) const;
 
  private:
+  /// With `latency` > 0: the law on the state predicted that far ahead (predictAhead(), the same
+  /// Smith predictor as the linear-algebra law's) — against the reference of that instant.
+  ControllerOutput remember(ControllerOutput out);
   ControllerParams params_;
   AxleReference ref_;
+  std::deque<Command> sent_;  ///< the last commands sent, newest last
 };
 
 /// Pure pursuit (Coulter 1992) on the time-parameterised reference (method pure_pursuit).

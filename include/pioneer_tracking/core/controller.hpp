@@ -224,6 +224,12 @@ Command dynamicCompensation(const Theta& theta, double To, double ud, double wd,
 /// interval's mean, reach (ud, ωd) at the next sample from (u, ω) of `x`.
 Command exactCompensation(const Theta& theta, double To, double ud, double wd, const State& x);
 
+/// The Smith predictor: the state `L` seconds ahead of `x` under the commands `sent` (newest last;
+/// the newest was sent one sample ago), with the model of `model_params` (eq. 1, RK4) and the
+/// uncertainty `delta`; `x` itself when L is 0. Shared by the linear-algebra law and Kanayama's.
+State predictAhead(const ModelParams& model_params, const std::deque<Command>& sent, const State& x,
+                   double L, double To, const Disturbance& delta = {});
+
 /// The limits (A2) on the desired velocities out.u_d, out.omega_d (u in [u_min, u_max]), then
 /// eq. (7) with `theta` when `dynamic` (else the limited velocities are the command), then the
 /// same limits on the command: fills out.raw, out.command and the saturation flags. Shared by the
