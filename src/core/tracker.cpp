@@ -245,9 +245,15 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   mode_ = TrackerMode::kTracking;
   // With latency compensation the law runs on the state predicted `latency` ahead, so it is given
   // the reference of that instant (controller.hpp).
+  // The field works on the measured robot and the reference of now; with latency compensation
+  // the law runs on the state predicted `latency` ahead, so the field's two-point reference is
+  // handed to it shifted by the reference's own motion over that time (controller.hpp). (Given
+  // the reference of t + latency, the field compared the robot of now with a reference one
+  // latency ahead — 4 cm at 0.4 m/s — and never saw it back on the trajectory.)
   const double tl = t + controller_->latencyInUse();
-  const ReferencePair ref{trajectory_->position(tl) + anchor_,
-                          trajectory_->position(tl + period) + anchor_};
+  const ReferencePair ref{trajectory_->position(t) + anchor_,
+                          trajectory_->position(t + period) + anchor_};
+  const Vec2 shift = trajectory_->position(tl) - trajectory_->position(t);
   const ForceFieldParams& ap = field_.params();
   Command c;
   if (!ap.enabled || ap.method == AvoidanceMethod::kForceField) {
@@ -256,8 +262,10 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
                               period, controller_->params().model.a);
     // The field's two-point reference while it avoids; the trajectory itself otherwise (the same
     // for the linear-algebra law; the tracking baselines use its velocity and look further ahead).
+    const ReferencePair field_ref{s.avoidance.reference.now + shift,
+                                  s.avoidance.reference.next + shift};
     s.output = s.avoidance.mode == AvoidanceMode::kAvoiding
-                   ? controller_->step(x, s.avoidance.reference)
+                   ? controller_->step(x, field_ref)
                    : controller_->step(x, *trajectory_, t, anchor_);
     c = s.output.command;
   } else {

@@ -461,6 +461,37 @@ TEST(ForceFieldLoop, ADrivenWallAlongsideIsNeverAvoided) {
   EXPECT_EQ(r.summary.excluded_time, 0.0);
 }
 
+// Behind one sample of actuation latency, with the latency compensated (the law runs on the state
+// one sample ahead): the field still sees the robot back on the trajectory after the avoidance.
+// (It was handed the reference one latency ahead and compared the robot of now with it: 4 cm
+// at 0.4 m/s, never below return_distance, "returning" until the end.)
+TEST(ForceFieldLoop, BackOnTheLineWithLatencyCompensation) {
+  LineSpec ls;
+  ls.start = Vec2(0.0, 0.0);
+  ls.end = Vec2(20.0, 0.0);
+  ls.speed = 0.4;
+  const TrajectoryPtr tr = makeLine(ls);
+  ClosedLoopConfig c;
+  c.laser = true;
+  c.duration = 60.0;
+  c.profile.latency_samples = 1;
+  c.world.obstacles.push_back({"bin", Shape::circle(Vec2(2.5, 0.05), 0.15), false, {}});
+  ControllerParams cp = ControllerParams::defaults();
+  cp.latency = 0.1;
+  cp.estimate_latency = false;
+  LinearAlgebraController ctl(cp);
+  const ClosedLoopResult r = runClosedLoop(*tr, ctl, c);
+  EXPECT_TRUE(r.collisions.empty());
+  std::size_t last_avoiding = 0;
+  for (std::size_t i = 0; i < r.log.size(); ++i)
+    if (r.log[i].avoidance.mode == AvoidanceMode::kAvoiding) last_avoiding = i;
+  ASSERT_GT(last_avoiding, 0u);
+  std::size_t back = last_avoiding;
+  while (back < r.log.size() && r.log[back].avoidance.mode != AvoidanceMode::kFree) ++back;
+  ASSERT_LT(back, r.log.size()) << "never back on the line";
+  EXPECT_LT(r.log[back].t, tr->duration() - 2.0);
+}
+
 TEST(ForceFieldLoop, AnObstacleOnTheLineIsAvoidedAndTheLineRegained) {
   LineSpec ls;
   ls.start = Vec2(0.0, 0.0);
