@@ -2,8 +2,10 @@
 // (eqs. 16–19, the end-of-avoidance test, the distn escape) on synthetic input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "pioneer_tracking/core/closed_loop.hpp"
 #include "pioneer_tracking/core/force_field.hpp"
@@ -461,63 +463,69 @@ TEST(ForceFieldLoop, ADrivenWallAlongsideIsNeverAvoided) {
   EXPECT_EQ(r.summary.excluded_time, 0.0);
 }
 
+namespace {
+// A 20 m line at 0.4 m/s with a bin on it at 2.5 m, 60 s of the loop with the laser (50 s of
+// trajectory: σ = 0.2 in the held reading left the robot ~5 m behind).
+struct BinOnTheLine {
+  LineSpec ls;
+  TrajectoryPtr tr;
+  ClosedLoopConfig c;
+  BinOnTheLine() {
+    ls.start = Vec2(0.0, 0.0);
+    ls.end = Vec2(20.0, 0.0);
+    ls.speed = 0.4;
+    tr = makeLine(ls);
+    c.laser = true;
+    c.duration = 60.0;
+    c.world.obstacles.push_back({"bin", Shape::circle(Vec2(2.5, 0.05), 0.15), false, {}});
+  }
+  /// The index of the last avoiding sample (0: none) and of the first "free" one after it
+  /// (r.log.size(): never).
+  static std::pair<std::size_t, std::size_t> lastAvoidingAndBack(const ClosedLoopResult& r) {
+    std::size_t last = 0;
+    for (std::size_t i = 0; i < r.log.size(); ++i)
+      if (r.log[i].avoidance.mode == AvoidanceMode::kAvoiding) last = i;
+    std::size_t back = last;
+    while (back < r.log.size() && r.log[back].avoidance.mode != AvoidanceMode::kFree) ++back;
+    return {last, back};
+  }
+};
+}  // namespace
+
 // Behind one sample of actuation latency, with the latency compensated (the law runs on the state
 // one sample ahead): the field still sees the robot back on the trajectory after the avoidance.
 // (It was handed the reference one latency ahead and compared the robot of now with it: 4 cm
 // at 0.4 m/s, never below return_distance, "returning" until the end.)
 TEST(ForceFieldLoop, BackOnTheLineWithLatencyCompensation) {
-  LineSpec ls;
-  ls.start = Vec2(0.0, 0.0);
-  ls.end = Vec2(20.0, 0.0);
-  ls.speed = 0.4;
-  const TrajectoryPtr tr = makeLine(ls);
-  ClosedLoopConfig c;
-  c.laser = true;
-  c.duration = 60.0;
-  c.profile.latency_samples = 1;
-  c.world.obstacles.push_back({"bin", Shape::circle(Vec2(2.5, 0.05), 0.15), false, {}});
+  BinOnTheLine b;
+  b.c.profile.latency_samples = 1;
   ControllerParams cp = ControllerParams::defaults();
   cp.latency = 0.1;
   cp.estimate_latency = false;
   LinearAlgebraController ctl(cp);
-  const ClosedLoopResult r = runClosedLoop(*tr, ctl, c);
+  const ClosedLoopResult r = runClosedLoop(*b.tr, ctl, b.c);
   EXPECT_TRUE(r.collisions.empty());
-  std::size_t last_avoiding = 0;
-  for (std::size_t i = 0; i < r.log.size(); ++i)
-    if (r.log[i].avoidance.mode == AvoidanceMode::kAvoiding) last_avoiding = i;
+  const auto [last_avoiding, back] = BinOnTheLine::lastAvoidingAndBack(r);
   ASSERT_GT(last_avoiding, 0u);
-  std::size_t back = last_avoiding;
-  while (back < r.log.size() && r.log[back].avoidance.mode != AvoidanceMode::kFree) ++back;
   ASSERT_LT(back, r.log.size()) << "never back on the line";
-  EXPECT_LT(r.log[back].t, tr->duration() - 2.0);
+  EXPECT_LT(r.log[back].t, b.tr->duration() - 2.0);
 }
 
 TEST(ForceFieldLoop, AnObstacleOnTheLineIsAvoidedAndTheLineRegained) {
-  LineSpec ls;
-  ls.start = Vec2(0.0, 0.0);
-  ls.end = Vec2(20.0, 0.0);
-  ls.speed = 0.4;
-  const TrajectoryPtr tr = makeLine(ls);  // 50 s: σ = 0.2 leaves the robot ~5 m behind
-  ClosedLoopConfig c;
-  c.laser = true;
-  c.duration = 60.0;
-  c.world.obstacles.push_back({"bin", Shape::circle(Vec2(2.5, 0.05), 0.15), false, {}});
+  BinOnTheLine b;
+  const LineSpec& ls = b.ls;
+  const TrajectoryPtr& tr = b.tr;
   LinearAlgebraController ctl(ControllerParams::defaults());
-  const ClosedLoopResult r = runClosedLoop(*tr, ctl, c);
+  const ClosedLoopResult r = runClosedLoop(*tr, ctl, b.c);
   EXPECT_TRUE(r.collisions.empty());
   EXPECT_GT(r.min_clearance, 0.05);
   double max_lateral = 0.0;
-  std::size_t last_avoiding = 0;
-  for (std::size_t i = 0; i < r.log.size(); ++i) {
-    max_lateral = std::max(max_lateral, std::abs(r.log[i].state.y));
-    if (r.log[i].avoidance.mode == AvoidanceMode::kAvoiding) last_avoiding = i;
-  }
+  for (const auto& smp : r.log) max_lateral = std::max(max_lateral, std::abs(smp.state.y));
   EXPECT_GT(max_lateral, 0.3);  // it left the line to pass the bin …
+  const auto [last_avoiding, back] = BinOnTheLine::lastAvoidingAndBack(r);
   ASSERT_GT(last_avoiding, 0u);
   // … caught up with the reference (which never waited) before the line's end, and tracked it
   // from then on.
-  std::size_t back = last_avoiding;
-  while (back < r.log.size() && r.log[back].avoidance.mode != AvoidanceMode::kFree) ++back;
   ASSERT_LT(back, r.log.size());
   EXPECT_LT(r.log[back].t, tr->duration() - 2.0);
   for (std::size_t i = back; i < r.log.size() && r.log[i].t <= tr->duration(); ++i)
