@@ -24,5 +24,10 @@ controller:
   preset: default      # never reverses; the paper's law as printed: --preset paper / preset:=paper
   theta: nominal
   period: 0.1
+  # The two-robot rostest replays this run in-process with the law alone (no TrackerCore); with
+  # the latency estimator on, that replica and the ROS loop adopt the latency at different
+  # samples and part by 46 mm (the single-robot loop tests, runner against ROS through
+  # TrackerCore, agree with it on). Off here until the replica runs the tracker core.
+  estimate_latency: false
 metrics:
   reach_threshold: 0.05
