@@ -487,9 +487,11 @@ TEST(ScenarioLoader, ControllerMethod) {
             "kanayama_dynamic, pure_pursuit");
   EXPECT_NE(error(std::string(kMinimal) + "controller: {method: 1}").find("controller.method"),
             std::string::npos);
-  EXPECT_NE(error(std::string(kMinimal) + "controller: {method: pure_pursuit, latency: 0.1}")
-                .find("latency compensation is implemented for linear_algebra and the kanayama laws only"),
-            std::string::npos);
+  EXPECT_NE(
+      error(std::string(kMinimal) + "controller: {method: pure_pursuit, latency: 0.1}")
+          .find(
+              "latency compensation is implemented for linear_algebra and the kanayama laws only"),
+      std::string::npos);
   EXPECT_NE(error(std::string(kMinimal) + "controller: {method: pure_pursuit, pursuit_k_v: -1}")
                 .find("controller.pursuit_k_v"),
             std::string::npos);
