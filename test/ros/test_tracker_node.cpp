@@ -186,12 +186,6 @@ TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
   long finished_at = -1;
   double theta1 = 0.0;  // the θ1 the law uses, from the status
   bool adaptive = false;
-  auto truth_sub = nh.subscribe<nav_msgs::Odometry>(
-      "base_pose_ground_truth", 100000, [&](const nav_msgs::Odometry::ConstPtr& m) {
-        const double yaw = 2.0 * std::atan2(m->pose.pose.orientation.z, m->pose.pose.orientation.w);
-        truth[index(m->header.stamp)] = Vec2(m->pose.pose.position.x + a * std::cos(yaw),
-                                             m->pose.pose.position.y + a * std::sin(yaw));
-      });
   auto status_sub = nh.subscribe<pioneer_tracking::TrackerStatus>(
       "tracker/status", 100000, [&](const pioneer_tracking::TrackerStatus::ConstPtr& s) {
         mode[index(s->header.stamp)] = s->avoidance;
@@ -210,6 +204,17 @@ TEST(TrackerAvoidance, AvoidsReturnsAndArrives) {
         for (const auto& st : d->status)
           for (const auto& kv : st.values)
             if (kv.key == "pairing timeouts") pair_timeouts = std::stol(kv.value);
+      });
+  // The simulator starts once the ground truth has a subscriber (wait_for): subscribe to it only
+  // when the status is connected, or the first seconds of statuses (a whole avoidance, at the
+  // lockstep's pace) can pass before that connection is up.
+  ASSERT_TRUE(spinUntil([&] { return status_sub.getNumPublishers() > 0; }, 30.0))
+      << "no tracker/status publisher";
+  auto truth_sub = nh.subscribe<nav_msgs::Odometry>(
+      "base_pose_ground_truth", 100000, [&](const nav_msgs::Odometry::ConstPtr& m) {
+        const double yaw = 2.0 * std::atan2(m->pose.pose.orientation.z, m->pose.pose.orientation.w);
+        truth[index(m->header.stamp)] = Vec2(m->pose.pose.position.x + a * std::cos(yaw),
+                                             m->pose.pose.position.y + a * std::sin(yaw));
       });
   const long last = static_cast<long>(std::floor(sc.duration / 0.1 + 1e-9));
   ASSERT_TRUE(spinUntil([&] { return finished || truth.count(last) > 0; }, 200.0))
