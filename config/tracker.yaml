@@ -97,6 +97,8 @@ controller:
   estimate_latency: true
   # the largest latency estimate_latency considers. [s] range [0, 1]
   latency_max: 0.3
+  # with estimate_latency: estimate how fast the robot answers too (theta1, theta2 scaled 0.2x to 3.3x) and run the law on it. bool
+  estimate_response: true
   # estimate eq. (3)'s uncertainty delta online (Remark 1 sets it to 0) from the miss of the predicted velocity, and compensate it: integral action against a plant that differs from theta (false in the paper preset). bool
   estimate_disturbance: false
   # gain per sample of the delta observer (smaller: slower, less noise). range (0, 1]

@@ -19,7 +19,7 @@ ControllerParams ControllerParams::paperPreset() {
   p.allow_reverse = true;  // (A2) is symmetric: |u| <= u_max
   p.kinematic_only = false;
   p.mid_heading = p.predict_step = p.exact_inverse = false;  // the law as printed
-  p.estimate_latency = false;
+  p.estimate_latency = p.estimate_response = false;
   p.velocity_ramp = false;
   p.estimate_disturbance = false;
   return p;
@@ -94,6 +94,9 @@ const ParamTable<ControllerParams>& ControllerParams::params() {
                   "data decide (false in the paper preset)"),
         makeParam("latency_max", &P::latency_max, Range::closed(0.0, 1.0), "s",
                   "the largest latency estimate_latency considers"),
+        makeParam("estimate_response", &P::estimate_response, Range{}, "",
+                  "with estimate_latency: estimate how fast the robot answers too (theta1, "
+                  "theta2 scaled 0.2x to 3.3x) and run the law on it"),
         makeParam("estimate_disturbance", &P::estimate_disturbance, Range{}, "",
                   "estimate eq. (3)'s uncertainty delta online (Remark 1 sets it to 0) from the "
                   "miss of the predicted velocity, and compensate it: integral action against a "
@@ -214,11 +217,10 @@ ParamErrors LinearAlgebraController::setParams(const ControllerParams& params) {
         params.model.theta.theta5 == prior_.theta5 && params.model.theta.theta6 == prior_.theta6);
   const Theta in_use = params_.model.theta;
   if (params.latency != params_.latency || params.estimate_latency != params_.estimate_latency ||
-      params.latency_max != params_.latency_max || params.period != params_.period) {
+      params.estimate_response != params_.estimate_response ||
+      params.latency_max != params_.latency_max || params.period != params_.period || restart) {
     latency_ = params.latency;  // a new prior: the estimate starts over
-    latency_decided_ = false;
-    latency_miss_.clear();
-    latency_excitation_ = 0.0;
+    forgetResponse();
   }
   params_ = params;
   if (restart) {
@@ -240,9 +242,7 @@ void LinearAlgebraController::reset() {
   params_.model.theta = prior_;
   if (identifier_) identifier_->reset();
   latency_ = params_.latency;
-  latency_miss_.clear();
-  latency_excitation_ = 0.0;
-  latency_decided_ = false;
+  forgetResponse();
   delta_ = Disturbance{};
 }
 
@@ -278,45 +278,110 @@ std::vector<double> LinearAlgebraController::latencyEvidence() const {
   return r;
 }
 
+void LinearAlgebraController::forgetResponse() {
+  latency_decided_ = false;
+  latency_miss_.clear();
+  latency_excitation_ = 0.0;
+  observe_u_.clear();
+  observe_w_.clear();
+  scale_u_ = scale_w_ = kPriorScale;
+}
+
+Theta LinearAlgebraController::scaledTheta() const {
+  Theta th = prior_;
+  th.theta1 *= kResponseScales[static_cast<std::size_t>(scale_u_)];
+  th.theta2 *= kResponseScales[static_cast<std::size_t>(scale_w_)];
+  return th;
+}
+
 void LinearAlgebraController::updateLatency(const State& measured) {
   const double To = params_.period;
   const int n_max = static_cast<int>(std::floor(params_.latency_max / To + 1e-9));
-  if (latency_miss_.size() != static_cast<std::size_t>(n_max + 1))
-    latency_miss_.assign(static_cast<std::size_t>(n_max + 1), 0.0);
+  const std::size_t n_count = static_cast<std::size_t>(n_max + 1);
+  // The candidate scales: all of them with estimate_response, else θ as configured.
+  const int lo = params_.estimate_response ? 0 : kPriorScale;
+  const int hi = params_.estimate_response ? kScales - 1 : kPriorScale;
+  if (observe_u_.size() != n_count) {
+    // Every observer starts at the previous measurement, no offset, no score.
+    RowObserver u0, w0;
+    u0.v = prev_.u;
+    w0.v = prev_.omega;
+    std::array<RowObserver, kScales> us, ws;
+    us.fill(u0);
+    ws.fill(w0);
+    observe_u_.assign(n_count, us);
+    observe_w_.assign(n_count, ws);
+    latency_miss_.assign(n_count, 0.0);
+  }
   // sent_.back() was sent one sample ago; the command sent n samples before that acted over the
   // last period if the latency is n samples.
   auto sentAgo = [&](int j) {
     const int i = static_cast<int>(sent_.size()) - j;
     return i >= 0 ? sent_[static_cast<std::size_t>(i)] : Command{};
   };
-  const Theta& th = params_.model.theta;
-  // The exact one-period solution with the coupling terms frozen at the previous sample (the
-  // identifier's form): what tells the candidates apart is which command acted, not the
-  // coupling's second-order remainder.
-  const double zu = th.theta4 * To / th.theta1;
-  const double Au = std::exp(-zu), bu = To * phi1(zu) / th.theta1;
-  const double zw = (th.theta5 * prev_.u + th.theta6) * To / th.theta2;
-  const double Aw = std::exp(-zw), bw = To * phi1(zw) / th.theta2;
+  const Theta& th = prior_;
+  const double a = params_.model.a;
+  // The exact one-period solution of each velocity row with the coupling terms frozen at the
+  // previous sample (the identifier's form), per scale: v(k) = A v(k−1) + b (c + coupling).
+  auto advance = [&](RowObserver& o, double A, double b, double input, double meas) {
+    const double pred = A * o.v + b * input + o.offset;
+    const double r = meas - pred;
+    o.miss = kLatencyForgetting * o.miss + r * r;
+    o.v = pred + kObserverGain * r;
+    o.offset += kOffsetGain * r;
+  };
   const double coupling = th.theta3 * prev_.omega * prev_.omega;
-  for (int n = 0; n <= n_max; ++n) {
-    const Command c = sentAgo(n + 1);
-    const Vec2 v(Au * prev_.u + bu * (c.u + coupling), Aw * prev_.omega + bw * c.omega);
-    // The ω channel in m/s at the controlled point's lever arm, so that both weigh alike.
-    const double du = v.x() - measured.u, dw = params_.model.a * (v.y() - measured.omega);
-    double& m = latency_miss_[static_cast<std::size_t>(n)];
-    m = kLatencyForgetting * m + du * du + dw * dw;
+  for (int i = lo; i <= hi; ++i) {
+    const double s = kResponseScales[static_cast<std::size_t>(i)];
+    const double zu = th.theta4 * To / (s * th.theta1);
+    const double Au = std::exp(-zu), bu = To * phi1(zu) / (s * th.theta1);
+    const double zw = (th.theta5 * prev_.u + th.theta6) * To / (s * th.theta2);
+    const double Aw = std::exp(-zw), bw = To * phi1(zw) / (s * th.theta2);
+    for (std::size_t n = 0; n < n_count; ++n) {
+      const Command c = sentAgo(static_cast<int>(n) + 1);
+      advance(observe_u_[n][static_cast<std::size_t>(i)], Au, bu, c.u + coupling, measured.u);
+      advance(observe_w_[n][static_cast<std::size_t>(i)], Aw, bw, c.omega, measured.omega);
+    }
+  }
+  // Each latency's score: its best scale per row, the ω row in m/s at the controlled point's
+  // lever arm so that both weigh alike.
+  auto bestScale = [&](const std::array<RowObserver, kScales>& row) {
+    int b = lo;
+    for (int i = lo; i <= hi; ++i)
+      if (row[static_cast<std::size_t>(i)].miss < row[static_cast<std::size_t>(b)].miss) b = i;
+    return b;
+  };
+  for (std::size_t n = 0; n < n_count; ++n) {
+    latency_miss_[n] =
+        observe_u_[n][static_cast<std::size_t>(bestScale(observe_u_[n]))].miss +
+        a * a * observe_w_[n][static_cast<std::size_t>(bestScale(observe_w_[n]))].miss;
   }
   const Command c1 = sentAgo(1), c2 = sentAgo(2);
-  const double dc = c1.u - c2.u, dcw = params_.model.a * (c1.omega - c2.omega);
+  const double dc = c1.u - c2.u, dcw = a * (c1.omega - c2.omega);
   latency_excitation_ = kLatencyForgetting * latency_excitation_ + dc * dc + dcw * dcw;
   // A candidate is adopted when it explains the data clearly better than every other one (its
   // miss below kLatencyMargin times theirs) and the commands have changed enough to tell.
   if (latency_excitation_ < kLatencyExcitation) return;
   const auto best = std::min_element(latency_miss_.begin(), latency_miss_.end());
+  bool clear = true;
   for (auto it = latency_miss_.begin(); it != latency_miss_.end(); ++it)
-    if (it != best && !(*best < kLatencyMargin * *it)) return;
-  latency_ = static_cast<double>(best - latency_miss_.begin()) * To;
-  latency_decided_ = true;
+    if (it != best && !(*best < kLatencyMargin * *it)) clear = false;
+  if (clear) {
+    latency_ = static_cast<double>(best - latency_miss_.begin()) * To;
+    latency_decided_ = true;
+  }
+  if (!latency_decided_ || !params_.estimate_response) return;
+  // At the latency in use, each row's scale moves to its best candidate once that one explains
+  // the data clearly better than the scale in use.
+  const std::size_t n = std::min(n_count - 1, static_cast<std::size_t>(std::lround(latency_ / To)));
+  auto rescale = [&](const std::array<RowObserver, kScales>& row, int& in_use) {
+    const int b = bestScale(row);
+    if (row[static_cast<std::size_t>(b)].miss <
+        kScaleMargin * row[static_cast<std::size_t>(in_use)].miss)
+      in_use = b;
+  };
+  rescale(observe_u_[n], scale_u_);
+  rescale(observe_w_[n], scale_w_);
 }
 
 std::optional<ThetaEstimate> LinearAlgebraController::thetaEstimate() const {
@@ -393,6 +458,8 @@ ControllerOutput LinearAlgebraController::step(const State& measured, const Refe
   if (params_.estimate_disturbance && have_prev_ && !params_.kinematic_only &&
       (!params_.estimate_latency || latency_decided_))
     updateDisturbance(measured);
+  // The θ the law runs on: the configured one with the response's scales, or the identifier's.
+  if (params_.estimate_latency && params_.estimate_response) params_.model.theta = scaledTheta();
   if (identifier_) {
     if (have_prev_) {
       const int n = static_cast<int>(std::lround(latency_ / params_.period));
@@ -401,7 +468,10 @@ ControllerOutput LinearAlgebraController::step(const State& measured, const Refe
       identifier_->add(prev_.u, prev_.omega, acting, measured.u, measured.omega);
     }
     const ThetaEstimate e = identifier_->estimate();
-    params_.model.theta = e.trusted ? e.theta : prior_;
+    if (e.trusted)
+      params_.model.theta = e.theta;
+    else if (!(params_.estimate_latency && params_.estimate_response))
+      params_.model.theta = prior_;
     out.adapted = e.trusted;
   }
   prev_ = measured;

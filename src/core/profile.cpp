@@ -23,20 +23,35 @@ ProfileParams ProfileParams::labJitter() {
   return p;
 }
 
+ProfileParams ProfileParams::driver() {
+  ProfileParams p = lab();
+  p.latency_samples = 3;
+  p.default_plant = "nominal";  // θ is not used by the driver dynamics
+  p.dynamics = PlantDynamics::kDriver;
+  p.command_step_u = 0.001;                   // VEL in mm/s
+  p.command_step_omega = M_PI / 180.0;        // RVEL in whole degrees per second
+  p.odom_step_position = 0.001;               // the status packet: x, y in mm
+  p.odom_step_heading = 2.0 * M_PI / 4096.0;  // heading in 4096ths of a turn
+  p.odom_step_velocity = 0.001;               // wheel speeds in mm/s
+  p.odom_step_omega = 0.001 / 0.33;           // (1 mm/s) over the wheel separation
+  return p;
+}
+
 std::string joinNames(const std::vector<std::string>& names) {
   std::string out;
   for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
   return out;
 }
 
-std::vector<std::string> ProfileParams::names() { return {"ideal", "lab", "lab_jitter"}; }
+std::vector<std::string> ProfileParams::names() { return {"ideal", "lab", "lab_jitter", "driver"}; }
 
 ProfileParams ProfileParams::named(const std::string& name) {
   if (name == "ideal") return ideal();
   if (name == "lab") return lab();
   if (name == "lab_jitter") return labJitter();
+  if (name == "driver") return driver();
   throw InvalidParameter(
-      {{"profile", "'" + name + "'", "one of ideal, lab, lab_jitter", "unknown profile"}});
+      {{"profile", "'" + name + "'", "one of " + joinNames(names()), "unknown profile"}});
 }
 
 const ParamTable<ProfileParams>& ProfileParams::params() {
@@ -54,6 +69,29 @@ const ParamTable<ProfileParams>& ProfileParams::params() {
                 "actuation latency: a command computed at k acts from k + latency_samples"),
       makeParam("latency_jitter", &P::latency_jitter, Range::closed(0.0, 1.0), "s",
                 "each command's latency varies uniformly by +- this (in order)"),
+      makeEnumParam("dynamics", &P::dynamics, {"theta", "driver"},
+                    "the plant: theta = eq. (1) with the plant's theta; driver = the velocity "
+                    "follows the set-point ramped at the driver_* limits (theta unused)"),
+      makeParam("driver_accel", &P::driver_accel, Range::positive(), "m/s^2",
+                "driver: the firmware's ramp of u while speeding up"),
+      makeParam("driver_decel", &P::driver_decel, Range::positive(), "m/s^2",
+                "driver: the ramp of u while slowing down"),
+      makeParam("driver_rot_accel", &P::driver_rot_accel, Range::positive(), "rad/s^2",
+                "driver: the ramp of omega while speeding up"),
+      makeParam("driver_rot_decel", &P::driver_rot_decel, Range::positive(), "rad/s^2",
+                "driver: the ramp of omega while slowing down"),
+      makeParam("command_step_u", &P::command_step_u, Range::closed(0.0, 1.0), "m/s",
+                "commands reach the robot rounded to this (driver: 1 mm/s); 0: exactly"),
+      makeParam("command_step_omega", &P::command_step_omega, Range::closed(0.0, 1.0), "rad/s",
+                "the same for omega (driver: 1 deg/s)"),
+      makeParam("odom_step_position", &P::odom_step_position, Range::closed(0.0, 1.0), "m",
+                "odometry reports base_link's x, y rounded to this (driver: 1 mm); 0: exactly"),
+      makeParam("odom_step_heading", &P::odom_step_heading, Range::closed(0.0, 1.0), "rad",
+                "the same for the heading (driver: 1/4096 turn)"),
+      makeParam("odom_step_velocity", &P::odom_step_velocity, Range::closed(0.0, 1.0), "m/s",
+                "the same for u (driver: 1 mm/s)"),
+      makeParam("odom_step_omega", &P::odom_step_omega, Range::closed(0.0, 1.0), "rad/s",
+                "the same for omega (driver: 1 mm/s over the wheel separation)"),
   };
   return table;
 }
@@ -62,7 +100,10 @@ ParamErrors ProfileParams::validate() const { return validateTable(*this, params
 
 bool ProfileParams::isIdeal() const {
   return position_noise == 0.0 && heading_noise == 0.0 && velocity_noise == 0.0 &&
-         angular_velocity_noise == 0.0 && latency_samples == 0 && latency_jitter == 0.0;
+         angular_velocity_noise == 0.0 && latency_samples == 0 && latency_jitter == 0.0 &&
+         dynamics == PlantDynamics::kTheta && command_step_u == 0.0 && command_step_omega == 0.0 &&
+         odom_step_position == 0.0 && odom_step_heading == 0.0 && odom_step_velocity == 0.0 &&
+         odom_step_omega == 0.0;
 }
 
 NoiseSource::NoiseSource(std::uint64_t seed) : gen_(seed) {}

@@ -87,6 +87,21 @@ double slew(double current, double target, double accel, double decel, double h)
   const double limit = (speeding_up ? accel : decel) * h;
   return current + std::clamp(target - current, -limit, limit);
 }
+
+// The driver model over h: the velocities ramp toward the set-point at the loop's limits; the
+// controlled point moves with the mean velocities over h at the mid heading (eq. 1's kinematic
+// rows, second order in h).
+State driverStep(const State& s, const Command& sp, const DriverLoop& loop, double a, double h) {
+  State n = s;
+  n.u = slew(s.u, sp.u, loop.accel, loop.decel, h);
+  n.omega = slew(s.omega, sp.omega, loop.rot_accel, loop.rot_decel, h);
+  const double u = 0.5 * (s.u + n.u), w = 0.5 * (s.omega + n.omega);
+  const double mid = s.psi + 0.5 * w * h;
+  n.x = s.x + h * (u * std::cos(mid) - a * w * std::sin(mid));
+  n.y = s.y + h * (u * std::sin(mid) + a * w * std::cos(mid));
+  n.psi = s.psi + w * h;
+  return n;
+}
 }  // namespace
 
 void SimRobot::step(double t, double dt, const std::vector<Shape>& shapes,
@@ -112,7 +127,8 @@ void SimRobot::step(double t, double dt, const std::vector<Shape>& shapes,
     const Pose2 pose_before = truePose();
     Shape fp_before, fp;
     if (anything) fp_before = have_fp ? std::move(fp_next) : footprintNow();
-    state_ = model_.rk4Step(state_, setpoint_, h, 1);
+    state_ = driver_ ? driverStep(state_, setpoint_, *driver_, model_.params().a, h)
+                     : model_.rk4Step(state_, setpoint_, h, 1);
     const Pose2 pose_after = truePose();
     if (anything) fp = footprintNow();
 

@@ -49,6 +49,10 @@ std::size_t Simulator::addRobot(const std::string& name, const ModelParams& mode
           {},
           model.theta};
   e.robot->resetState(initial);
+  if (profile_.dynamics == PlantDynamics::kDriver) {
+    e.robot->setDriverLoop(DriverLoop{profile_.driver_accel, profile_.driver_decel,
+                                      profile_.driver_rot_accel, profile_.driver_rot_decel});
+  }
   robots_.push_back(std::move(e));
   return robots_.size() - 1;
 }
@@ -68,7 +72,10 @@ bool Simulator::command(std::size_t i, const Command& c) {
     due = std::max(time_, due + profile_.latency_jitter * latency_noise_.uniform());
     if (!e.queue.empty()) due = std::max(due, e.queue.back().first);  // in order
   }
-  e.queue.emplace_back(due, c);
+  // The protocol's resolution (the Pioneer's VEL in mm/s, RVEL in degrees per second).
+  const Command sent{quantise(c.u, profile_.command_step_u),
+                     quantise(c.omega, profile_.command_step_omega)};
+  e.queue.emplace_back(due, sent);
   return true;
 }
 
@@ -136,7 +143,28 @@ Measurement Simulator::measure(std::size_t i) {
   const double yaw = odom.yaw + (m.measured.psi - m.truth.psi);
   const Vec2 base = cp_odom - a * Vec2(std::cos(yaw), std::sin(yaw));
   m.odom_base = Pose2{base.x(), base.y(), yaw};
+  quantiseOdometry(m, a);
   return m;
+}
+
+void Simulator::quantiseOdometry(Measurement& m, double a) const {
+  const ProfileParams& p = profile_;
+  if (p.odom_step_position > 0.0 || p.odom_step_heading > 0.0) {
+    // The robot reports its base_link pose; the controlled point follows from the rounded pose.
+    auto round = [&](Pose2 pose) {
+      return Pose2{quantise(pose.x, p.odom_step_position), quantise(pose.y, p.odom_step_position),
+                   quantise(pose.yaw, p.odom_step_heading)};
+    };
+    const Vec2 axle = axleFromControlledPoint(m.measured, a);
+    const Pose2 base = round(Pose2{axle.x(), axle.y(), m.measured.psi});
+    const Vec2 cp = controlledPointFromAxle(base.position(), base.yaw, a);
+    m.measured.x = cp.x();
+    m.measured.y = cp.y();
+    m.measured.psi = base.yaw;
+    m.odom_base = round(m.odom_base);
+  }
+  m.measured.u = quantise(m.measured.u, p.odom_step_velocity);
+  m.measured.omega = quantise(m.measured.omega, p.odom_step_omega);
 }
 
 void Simulator::scanExact(std::size_t i, std::vector<double>& ranges) const {

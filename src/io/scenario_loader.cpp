@@ -926,6 +926,12 @@ Scenario loadScenario(const std::string& path, const ScenarioOverrides& override
       if (!next.IsDefined() || next.IsNull()) {
         chain.back()[part] = YAML::Node(YAML::NodeType::Map);
         next = chain.back()[part];
+      } else if (!next.IsMap()) {
+        // e.g. controller.theta.theta1 where the file says `theta: nominal`: no key to set.
+        const std::string at = key.substr(0, key.size() - rest.size() + part.size());
+        throw ScenarioError(path, next.Mark().line >= 0 ? next.Mark().line + 1 : 0, key,
+                            "--set: '" + at + "' is not a map in the scenario; set it whole, " +
+                                "e.g. --set '" + at + "={...}'");
       }
       chain.push_back(next);
       rest = rest.substr(dot + 1);

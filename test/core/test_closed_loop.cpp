@@ -68,6 +68,95 @@ TEST(ClosedLoop, DefaultLawTracksTheEightTwiceAsWellOnEveryPlant) {
   }
 }
 
+// estimate_response: on robots three times faster and three times slower than θ says, behind
+// three samples of latency, with lab's noise, the default law finds the latency and the scale of
+// θ1 and θ2 (the nearest candidate, 0.3 and 3.3) on the eight, and tracks within 1.5× of the law
+// told the true θ — where without the estimate it saturates into a limit cycle (fast) or lags
+// (slow) at least twice as far off.
+TEST(ClosedLoop, ResponseEstimateFindsAFastAndASlowRobot) {
+  const TrajectoryPtr e = makeEight(EightSpec{});
+  for (const double scale : {0.3, 3.0}) {
+    Theta plant = Theta::nominal();
+    plant.theta1 *= scale;
+    plant.theta2 *= scale;
+    auto runWith = [&](const ControllerParams& cp, double* found_u, double* found_w) {
+      LinearAlgebraController c(cp);
+      ClosedLoopConfig cfg;
+      cfg.plant.theta = plant;
+      cfg.initial = State{0.5, 0.0, 0.0, 0.0, 0.0};
+      cfg.profile = ProfileParams::lab();
+      cfg.profile.latency_samples = 3;
+      cfg.seed = 7;
+      const ClosedLoopResult r = runClosedLoop(*e, c, cfg);
+      EXPECT_TRUE(r.summary.reached) << scale;
+      if (found_u) {
+        *found_u = c.responseScale().x();
+        *found_w = c.responseScale().y();
+        EXPECT_NEAR(c.latencyInUse(), 0.3, 1e-9) << scale;
+      }
+      double steady = 0.0;
+      for (const auto& smp : r.log)
+        if (smp.t >= 20.0) steady = std::max(steady, smp.error);
+      return steady;
+    };
+    double su = 0.0, sw = 0.0;
+    const double estimated = runWith(ControllerParams::defaults(), &su, &sw);
+    ControllerParams told = ControllerParams::defaults();
+    told.model.theta = plant;
+    told.estimate_response = false;
+    const double with_truth = runWith(told, nullptr, nullptr);
+    ControllerParams blind = ControllerParams::defaults();
+    blind.estimate_response = false;
+    const double without = runWith(blind, nullptr, nullptr);
+    const double nearest = scale < 1.0 ? 0.3 : 3.3;
+    EXPECT_DOUBLE_EQ(su, nearest) << scale;
+    EXPECT_DOUBLE_EQ(sw, nearest) << scale;
+    EXPECT_LT(estimated, 1.5 * with_truth) << scale;
+    EXPECT_GT(without, 2.0 * estimated) << scale;
+    RecordProperty("estimated_mm_x" + std::to_string(scale), std::to_string(estimated * 1e3));
+    RecordProperty("told_mm_x" + std::to_string(scale), std::to_string(with_truth * 1e3));
+    RecordProperty("without_mm_x" + std::to_string(scale), std::to_string(without * 1e3));
+  }
+}
+
+// The driver-model robot (its velocity follows the set-point ramped at 2.5 m/s², no lag, three
+// samples of latency, quantised commands and odometry): the default law does not fall into the
+// limit cycle — once on the path fewer than a fifth of its commands are at a limit, and the eight
+// stays within 50 mm — where the law without the response estimate saturates more than twice as
+// often.
+TEST(ClosedLoop, DriverRobotNoLimitCycle) {
+  const TrajectoryPtr e = makeEight(EightSpec{});
+  auto saturated = [&](bool estimate, double* max_error) {
+    ControllerParams cp = ControllerParams::defaults();
+    cp.estimate_response = estimate;
+    LinearAlgebraController c(cp);
+    ClosedLoopConfig cfg;
+    cfg.initial = State{0.5, 0.0, 0.0, 0.0, 0.0};
+    cfg.profile = ProfileParams::driver();
+    cfg.seed = 3;
+    const ClosedLoopResult r = runClosedLoop(*e, c, cfg);
+    EXPECT_TRUE(r.summary.reached) << estimate;
+    int n = 0, sat = 0;
+    for (const auto& smp : r.log) {
+      if (smp.t < r.summary.reach_time) continue;
+      ++n;
+      if (smp.output.saturated_u || smp.output.saturated_omega) ++sat;
+    }
+    *max_error = r.summary.max_error;
+    return n > 0 ? static_cast<double>(sat) / n : 1.0;
+  };
+  double with_max = 0.0, without_max = 0.0;
+  const double with = saturated(true, &with_max);
+  const double without = saturated(false, &without_max);
+  EXPECT_LT(with, 0.2);
+  EXPECT_LT(with_max, 0.05);
+  EXPECT_GT(without, 2.0 * with);
+  RecordProperty("saturated_fraction", std::to_string(with));
+  RecordProperty("saturated_fraction_without_estimate", std::to_string(without));
+  RecordProperty("max_error_mm", std::to_string(with_max * 1e3));
+  RecordProperty("max_error_mm_without_estimate", std::to_string(without_max * 1e3));
+}
+
 // velocity_ramp removes what predict_step leaves on the eight (the velocity changing within a
 // period): on the ideal plant, once settled, below the 2 mm the project aims at (without it
 // ≈ 7 mm, periodic where the curvature is highest).

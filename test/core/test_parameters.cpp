@@ -70,11 +70,12 @@ TEST(ParamTable, PaperPresetIsAsPinned) {
   EXPECT_NEAR(p.omega_max, 60.0 * M_PI / 180.0, 1e-15);
   // The law as printed: none of the options beyond the paper.
   EXPECT_FALSE(p.mid_heading || p.predict_step || p.exact_inverse || p.estimate_latency ||
-               p.estimate_disturbance || p.adaptive);
+               p.estimate_response || p.estimate_disturbance || p.adaptive);
   EXPECT_EQ(p.latency, 0.0);
   // The default runs the improved law, and does not reverse.
   const ControllerParams d = ControllerParams::defaults();
-  EXPECT_TRUE(d.mid_heading && d.predict_step && d.exact_inverse && d.estimate_latency);
+  EXPECT_TRUE(d.mid_heading && d.predict_step && d.exact_inverse && d.estimate_latency &&
+              d.estimate_response);
   EXPECT_FALSE(d.allow_reverse);
 }
 

@@ -161,6 +161,58 @@ TEST(SimRobot, AccelerationLimitsSlewTheSetpoint) {
   EXPECT_NEAR(r.setpoint().u, 0.6 - 0.6 * 0.1, 1e-12);  // trans_decel 0.6 m/s²
 }
 
+// The driver model: the velocity is the set-point ramped at the loop's limits — no lag once the
+// ramp has arrived — and the controlled point moves by the ramp's exact area (trapezoids are
+// exact for linear ramps).
+TEST(SimRobot, DriverLoopVelocityFollowsTheRampedSetpoint) {
+  SimRobot r = makeRobot({});
+  r.setDriverLoop(DriverLoop{2.5, 2.0, 5.0, 5.0});
+  std::vector<Collision> col;
+  double t = 0.0;
+  drive(r, t, Command{0.5, 0.0}, 1, {}, col);
+  EXPECT_NEAR(r.trueState().u, 0.25, 1e-12);  // 2.5 m/s² for 0.1 s
+  drive(r, t, Command{0.5, 0.0}, 2, {}, col);
+  EXPECT_NEAR(r.trueState().u, 0.5, 1e-12);  // arrived after 0.2 s, and stays: no lag
+  // Distance: the ramp's triangle (0.5 × 0.2 / 2) and 0.1 s at 0.5 m/s.
+  EXPECT_NEAR(r.truePose().x, 0.1, 1e-12);
+  drive(r, t, Command{0.1, 0.0}, 1, {}, col);
+  EXPECT_NEAR(r.trueState().u, 0.3, 1e-12);  // slowing down at 2.0 m/s²
+  drive(r, t, Command{0.1, 0.6}, 1, {}, col);
+  EXPECT_NEAR(r.trueState().u, 0.1, 1e-12);
+  EXPECT_NEAR(r.trueState().omega, 0.5, 1e-12);  // 5 rad/s² for 0.1 s
+  // Back to eq. (1): the velocity lags the set-point again.
+  r.setDriverLoop(std::nullopt);
+  drive(r, t, Command{0.5, 0.0}, 1, {}, col);
+  EXPECT_GT(r.trueState().u, 0.1);
+  EXPECT_LT(r.trueState().u, 0.3);
+}
+
+// The driver profile's pipeline: commands reach the robot three samples later, in whole mm/s and
+// whole degrees per second; odometry in whole mm, 4096ths of a turn and mm/s.
+TEST(Simulator, DriverProfileQuantisesAndDelays) {
+  ProfileParams prof = ProfileParams::driver();
+  prof.position_noise = prof.velocity_noise = prof.angular_velocity_noise = 0.0;
+  Simulator sim(World{}, SimulatorParams{}, prof, 1);
+  sim.addRobot("r", ModelParams{Theta::nominal(), 0.2}, SimRobotParams{}, RobotGeometry{},
+               LaserParams{}, State{});
+  ASSERT_TRUE(sim.robot(0).driverLoop().has_value());
+  for (int k = 0; k < 8; ++k) {
+    sim.command(0, Command{0.12345, 0.1});
+    sim.step();
+    if (k == 2) {
+      EXPECT_EQ(sim.robot(0).setpoint().u, 0.0) << "acted before three samples";
+    }
+  }
+  EXPECT_DOUBLE_EQ(sim.robot(0).setpoint().u, 0.123);
+  EXPECT_DOUBLE_EQ(sim.robot(0).setpoint().omega, 6.0 * M_PI / 180.0);  // 5.73 deg/s -> 6
+  const Measurement m = sim.measure(0);
+  const double mm = m.odom_base.x * 1000.0, turn = m.odom_base.yaw * 4096.0 / (2.0 * M_PI);
+  EXPECT_NEAR(mm, std::round(mm), 1e-9);
+  EXPECT_NEAR(turn, std::round(turn), 1e-9);
+  EXPECT_NEAR(m.measured.u * 1000.0, std::round(m.measured.u * 1000.0), 1e-9);
+  EXPECT_NEAR(m.measured.psi, m.odom_base.yaw, 1e-12);  // the same rounded heading
+}
+
 TEST(SimRobot, InvalidParametersRejected) {
   SimRobotParams p;
   p.watchdog_timeout = 0.0;

@@ -452,7 +452,7 @@ TEST(ScenarioLoader, RejectsUnknownChoicesAndMissingKeys) {
   EXPECT_EQ(error("trajectory: {type: spiral}"),
             "s.yaml:1: trajectory.type: 'spiral' is not one of circle, eight, line, polyline, csv");
   EXPECT_EQ(error(std::string(kMinimal) + "profile: {name: field}"),
-            "s.yaml:2: profile.name: 'field' is not one of ideal, lab, lab_jitter");
+            "s.yaml:2: profile.name: 'field' is not one of ideal, lab, lab_jitter, driver");
   EXPECT_EQ(error(std::string(kMinimal) + "controller: {preset: fast}"),
             "s.yaml:2: controller.preset: 'fast' is not one of paper, default");
   EXPECT_EQ(error(std::string(kMinimal) + "robot: {theta: heavy}"),
@@ -537,6 +537,47 @@ TEST(ScenarioLoader, OverridesApplyAtTheirStage) {
   ov = ScenarioOverrides{};
   ov.profile = "lab";
   EXPECT_NE(error(std::string(kMinimal) + "profile: {name: foo}", ov).find("profile.name"),
+            std::string::npos);
+}
+
+TEST(ScenarioLoader, SetIntoAScalarIsAClearError) {
+  // --set controller.theta.theta1=0.1 where the file names a set (theta: nominal): there is no
+  // map to put the key in; it was an uncaught yaml-cpp exception (the runner aborted).
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "pt_set_into_scalar.yaml").string();
+  {
+    std::ofstream f(path);
+    f << kMinimal << "controller: {theta: nominal}\n";
+  }
+  try {
+    loadScenario(path, ScenarioOverrides{}, {"controller.theta.theta1=0.1"});
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'controller.theta' is not a map"), std::string::npos) << m;
+  }
+  // Set whole, it applies.
+  const Scenario s = loadScenario(
+      path, ScenarioOverrides{},
+      {"controller.theta={theta1: 0.1, theta2: 0.1, theta3: 0, theta4: 1, theta5: 0, theta6: 1}"});
+  EXPECT_EQ(s.controller.model.theta.theta1, 0.1);
+  std::filesystem::remove(path);
+}
+
+TEST(ScenarioLoader, DriverProfile) {
+  const Scenario s =
+      parseScenario(std::string(kMinimal) + "profile: {name: driver}", "d.yaml", ".");
+  EXPECT_EQ(s.profile.dynamics, PlantDynamics::kDriver);
+  EXPECT_EQ(s.profile.latency_samples, 3);
+  EXPECT_FALSE(s.profile.isIdeal());
+  // Its keys override like any profile key.
+  const Scenario o = parseScenario(
+      std::string(kMinimal) + "profile: {name: driver, driver_accel: 0.3, dynamics: theta}",
+      "o.yaml", ".");
+  EXPECT_EQ(o.profile.driver_accel, 0.3);
+  EXPECT_EQ(o.profile.dynamics, PlantDynamics::kTheta);
+  EXPECT_NE(error(std::string(kMinimal) + "profile: {name: driver, dynamics: ramp}")
+                .find("profile.dynamics"),
             std::string::npos);
 }
 

@@ -49,6 +49,21 @@
 //      A_ω)/(θ2 λ)
 //    (b → To/θ when the damping → 0), so that the model reaches (ud, ωd) exactly at k+1; eq. (7)
 //    reaches ≈ 82 % of a velocity step on the nominal plant.
+//  * `estimate_latency` and `estimate_response` — the robot's pipeline and its velocity loop are
+//    not the paper's: RosAria adds samples of latency, another firmware or driver ramps the
+//    set-point instead of lagging it, a load slows it. Eq. (7) inverts θ; a plant three times
+//    faster than θ says is over-driven about threefold (the law then saturates and limit-cycles),
+//    one three times slower is under-driven. Every step, each candidate model — latency n = 0 …
+//    latency_max/To samples × θ1 (for u) or θ2 (for ω) scaled by s ∈ kResponseScales — predicts
+//    the velocity just measured with its own observer (the exact one-period solution of the
+//    velocity row from its previous estimate, under the command it says acted, corrected by a
+//    fraction of each miss and by a slowly adapting offset so that a steady-state gain error does
+//    not count as dynamics); the discounted squared miss scores it. The latency with the clearly
+//    smallest score (kLatencyMargin) is adopted once the commands have changed enough
+//    (kLatencyExcitation); then, at that latency, the scale of each channel moves to the best
+//    candidate when it explains the data clearly better than the scale in use (kScaleMargin).
+//    Observers rather than one-step predictions from the measured velocity: the measurement's
+//    noise then weighs alike on every candidate instead of favouring the fastest model.
 //  * Angle wrapping: only the heading difference ψez(k) − ψ_k is wrapped. Δψ is left alone: with
 //    k_ψ = 0 it is a lateral step divided by a, not an angle difference, and wrapping it would
 //    reverse the turn once the lateral error exceeds π·a.
@@ -67,6 +82,7 @@
 //    `valid == false`, and leaves the controller's memory (ψez) untouched.
 #pragma once
 
+#include <array>
 #include <deque>
 #include <limits>
 #include <optional>
@@ -117,6 +133,11 @@ struct ControllerParams {
   /// the commands sent; `latency` is the value used until the data decide (see below).
   bool estimate_latency = true;
   double latency_max = 0.3;  ///< [s] the largest latency estimate_latency considers
+  /// With estimate_latency: estimate too how fast the robot answers — θ1 and θ2 each scaled by
+  /// one of kResponseScales (0.2× … 3.3×) — from the same velocity data, and run the law (eq. 7,
+  /// the predictors) on the scaled θ: a robot (or driver) faster or slower than θ says is not
+  /// over- or under-driven into a limit cycle (see below).
+  bool estimate_response = true;
   /// Estimate eq. (3)'s uncertainty δ (Remark 1 sets it to 0) online as a slowly varying
   /// acceleration on the velocity rows, from the miss of the velocity the model predicted, and
   /// compensate it in eq. (7) and in the predictors: integral action against a plant that is not
@@ -294,9 +315,33 @@ class LinearAlgebraController : public TrackingController {
   static constexpr int kArcIterations = 3;            ///< mid_heading's fixed-point passes
   static constexpr int kPredictPasses = 2;            ///< predict_step's fixed-point passes
   static constexpr int kPredictSubsteps = 2;  ///< RK4 sub-steps of predict_step's one period
+  static constexpr int kScales = 8;           ///< estimate_response's candidate scales of θ1, θ2
+  static constexpr std::array<double, kScales> kResponseScales = {0.2, 0.3, 0.45, 0.67,
+                                                                  1.0, 1.5, 2.2,  3.3};
+  static constexpr int kPriorScale = 4;         ///< the index of 1.0: θ as configured
+  static constexpr double kObserverGain = 0.3;  ///< fraction of a miss fed back per sample
+  static constexpr double kOffsetGain = 0.05;   ///< the offset's adaptation per sample
+  static constexpr double kScaleMargin = 0.7;   ///< a new scale's score below this × the old
+  /// One candidate's observer of one velocity row: estimate, offset, discounted squared miss.
+  struct RowObserver {
+    double v = 0.0, offset = 0.0, miss = 0.0;
+  };
+  /// Per latency candidate n, per scale: the u row's and the ω row's observers.
+  std::vector<std::array<RowObserver, kScales>> observe_u_, observe_w_;
+  int scale_u_ = kPriorScale;  ///< the scale of θ1 in use (index into kResponseScales)
+  int scale_w_ = kPriorScale;  ///< the scale of θ2 in use
+ public:
+  /// The scales of θ1 and θ2 in use (1, 1 unless estimate_response found otherwise).
+  Vec2 responseScale() const { return Vec2(kResponseScales[scale_u_], kResponseScales[scale_w_]); }
+
+ private:
   /// One step of the latency estimator (estimate_latency): each candidate predicts (u, ω) at k
   /// from the previous measurement and the command it says acted; the clear winner is adopted.
   void updateLatency(const State& measured);
+  /// Forgets the latency's and the response's estimates (a restart, a new prior).
+  void forgetResponse();
+  /// θ as configured with θ1, θ2 scaled by the response's estimate.
+  Theta scaledTheta() const;
   ControllerParams params_;
   double latency_ = 0.0;              ///< the latency in use [s]
   std::vector<double> latency_miss_;  ///< per candidate: discounted squared miss

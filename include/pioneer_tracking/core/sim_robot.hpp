@@ -7,6 +7,9 @@
 //  * Optional acceleration limits on the velocity set-point (RosAria's trans_accel/decel,
 //    rot_accel/decel). Off by default: the identified model (θ) already contains the robot's own
 //    response to a set-point step, so limiting again would count it twice.
+//  * The velocity loop: eq. (1) with the plant's θ by default; a driver-model robot
+//    (setDriverLoop(), the profile's `dynamics: driver`) has its velocities follow the set-point
+//    ramped at the driver's limits with no lag, θ unused (the firmware's loop seen on AMRISim).
 //  * Optional odometry drift (a scale error on distance and a heading drift per metre): the
 //    odometry pose integrates the true motion with those errors; the ground truth is kept apart.
 //  * Collisions of the footprint with any obstacle are detected at every integration sub-step:
@@ -16,6 +19,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +57,15 @@ struct SimRobotParams {
 
   static const ParamTable<SimRobotParams>& params();
   ParamErrors validate() const;
+};
+
+/// The firmware's velocity loop of a driver-model robot: u and ω follow the set-point, each
+/// ramped at these limits (speeding up: away from zero), with no first-order lag.
+struct DriverLoop {
+  double accel = 2.5;      ///< [m/s²]
+  double decel = 2.5;      ///< [m/s²]
+  double rot_accel = 5.0;  ///< [rad/s²]
+  double rot_decel = 5.0;  ///< [rad/s²]
 };
 
 /// One recorded contact.
@@ -93,6 +106,10 @@ class SimRobot {
   /// Changes the plant's θ now (a load put on or taken off: mass and inertia change, eq. 1), the
   /// state and `a` unchanged. Throws InvalidParameter for an invalid θ.
   void setTheta(const Theta& theta);
+  /// Makes the robot a driver-model one (its velocities follow the set-point through `loop`);
+  /// nullopt: eq. (1) with θ again.
+  void setDriverLoop(const std::optional<DriverLoop>& loop) { driver_ = loop; }
+  const std::optional<DriverLoop>& driverLoop() const { return driver_; }
 
   /// Ground truth: base_link pose in the world, and the state of eq. (1) (controlled point).
   Pose2 truePose() const;
@@ -113,6 +130,7 @@ class SimRobot {
  private:
   std::string name_;
   DynamicModel model_;
+  std::optional<DriverLoop> driver_;
   SimRobotParams params_;
   RobotGeometry geometry_;
   State state_;

@@ -105,6 +105,8 @@ class Simulator {
   World world_;
   World initial_world_;
   SimulatorParams params_;
+  /// The profile's odometry resolution applied to a measurement (nothing when its steps are 0).
+  void quantiseOdometry(Measurement& m, double a) const;
   ProfileParams profile_;
   std::uint64_t seed_;
   NoiseSource odom_noise_;
