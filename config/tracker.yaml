@@ -97,6 +97,8 @@ controller:
   estimate_latency: true
   # the largest latency estimate_latency considers. [s] range [0, 1]
   latency_max: 0.3
+  # a limit cycle (over 30 % of the last 5 s of commands at a limit on the path, swinging through 20 u_max): theta1, theta2 halved (the third time: eq. 7 off) until the next start. bool
+  limit_cycle_guard: true
   # with estimate_latency: estimate how fast the robot answers too (theta1, theta2 scaled 0.2x to 3.3x) and run the law on it. bool
   estimate_response: true
   # estimate eq. (3)'s uncertainty delta online (Remark 1 sets it to 0) from the miss of the predicted velocity, and compensate it: integral action against a plant that differs from theta (false in the paper preset). bool

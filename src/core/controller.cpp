@@ -19,7 +19,7 @@ ControllerParams ControllerParams::paperPreset() {
   p.allow_reverse = true;  // (A2) is symmetric: |u| <= u_max
   p.kinematic_only = false;
   p.mid_heading = p.predict_step = p.exact_inverse = false;  // the law as printed
-  p.estimate_latency = p.estimate_response = false;
+  p.estimate_latency = p.estimate_response = p.limit_cycle_guard = false;
   p.velocity_ramp = false;
   p.estimate_disturbance = false;
   return p;
@@ -94,6 +94,10 @@ const ParamTable<ControllerParams>& ControllerParams::params() {
                   "data decide (false in the paper preset)"),
         makeParam("latency_max", &P::latency_max, Range::closed(0.0, 1.0), "s",
                   "the largest latency estimate_latency considers"),
+        makeParam("limit_cycle_guard", &P::limit_cycle_guard, Range{}, "",
+                  "a limit cycle (over 30 % of the last 5 s of commands at a limit on the path, "
+                  "swinging through 20 u_max): theta1, theta2 halved (the third time: eq. 7 off) "
+                  "until the next start"),
         makeParam("estimate_response", &P::estimate_response, Range{}, "",
                   "with estimate_latency: estimate how fast the robot answers too (theta1, "
                   "theta2 scaled 0.2x to 3.3x) and run the law on it"),
@@ -244,6 +248,8 @@ void LinearAlgebraController::reset() {
   latency_ = params_.latency;
   forgetResponse();
   delta_ = Disturbance{};
+  guard_.clear();
+  degrade_level_ = 0;
 }
 
 void LinearAlgebraController::updateDisturbance(const State& measured) {
@@ -458,8 +464,9 @@ ControllerOutput LinearAlgebraController::step(const State& measured, const Refe
   if (params_.estimate_disturbance && have_prev_ && !params_.kinematic_only &&
       (!params_.estimate_latency || latency_decided_))
     updateDisturbance(measured);
-  // The θ the law runs on: the configured one with the response's scales, or the identifier's.
-  if (params_.estimate_latency && params_.estimate_response) params_.model.theta = scaledTheta();
+  // The θ the law runs on: the configured one (with the response's scales), or the identifier's
+  // while trusted; each trip of the limit-cycle guard halves θ1 and θ2 (less inverse dynamics).
+  Theta in_use = params_.estimate_latency && params_.estimate_response ? scaledTheta() : prior_;
   if (identifier_) {
     if (have_prev_) {
       const int n = static_cast<int>(std::lround(latency_ / params_.period));
@@ -468,12 +475,13 @@ ControllerOutput LinearAlgebraController::step(const State& measured, const Refe
       identifier_->add(prev_.u, prev_.omega, acting, measured.u, measured.omega);
     }
     const ThetaEstimate e = identifier_->estimate();
-    if (e.trusted)
-      params_.model.theta = e.theta;
-    else if (!(params_.estimate_latency && params_.estimate_response))
-      params_.model.theta = prior_;
+    if (e.trusted) in_use = e.theta;
     out.adapted = e.trusted;
   }
+  const double soften = std::ldexp(1.0, -degrade_level_);
+  in_use.theta1 *= soften;
+  in_use.theta2 *= soften;
+  params_.model.theta = in_use;
   prev_ = measured;
   have_prev_ = true;
   const State predicted = predict(measured);  // (RK4 over the latency: once per step)
@@ -482,6 +490,28 @@ ControllerOutput LinearAlgebraController::step(const State& measured, const Refe
                              : law(predicted, predicted, ref.now, ref.next);
   out.predicted = predicted;
   out.adapted = adapted;
+  if (params_.limit_cycle_guard && out.valid && degrade_level_ < kGuardLevels &&
+      (ref.now - predicted.position()).norm() < kGuardError) {
+    const Command before = sent_.empty() ? Command{} : sent_.back();  // the previous command
+    const double swing = std::abs(out.command.u - before.u) +
+                         params_.model.a * std::abs(out.command.omega - before.omega);
+    guard_.emplace_back(out.saturated_u || out.saturated_omega, swing);
+    if (guard_.size() > static_cast<std::size_t>(kGuardWindow)) guard_.pop_front();
+    int at_limit = 0;
+    double swung = 0.0;
+    for (const auto& g : guard_) {
+      at_limit += g.first;
+      swung += g.second;
+    }
+    if (guard_.size() == static_cast<std::size_t>(kGuardWindow) &&
+        at_limit > kGuardFraction * kGuardWindow && swung > kGuardSwing * params_.u_max) {
+      ++degrade_level_;  // from the next step on; the next level needs a new window of evidence
+      guard_.clear();
+    }
+  }
+  out.degraded = degrade_level_ > 0;
+  out.latency = latency_;
+  out.response_scale = responseScale();
   // The predictor's memory: what this step sends (zero when the law could not run).
   sent_.push_back(out.command);
   const double longest = std::max(latency_, params_.estimate_latency ? params_.latency_max : 0.0);
@@ -531,7 +561,8 @@ ControllerOutput LinearAlgebraController::law(const State& x, const State& from,
   }
 
   // (A2) the desired velocities must be reachable; then (7) unless kinematic-only
-  limitAndCompensate(p, th, uMin(), !p.kinematic_only, x, out, delta_);
+  limitAndCompensate(p, th, uMin(), !p.kinematic_only && degrade_level_ < kGuardLevels, x, out,
+                     delta_);
 
   if (!out.command.isFinite() || !std::isfinite(out.psi_ez)) {  // cannot happen for finite input
     return ControllerOutput{};
@@ -586,7 +617,8 @@ ControllerOutput LinearAlgebraController::lawPredicted(const State& x, const Ref
   out.u_d -= w * change.x();
   out.omega_d -= w * change.y();
   out.saturated_u = out.saturated_omega = false;
-  limitAndCompensate(params_, th, uMin(), !params_.kinematic_only, x, out, delta_);
+  limitAndCompensate(params_, th, uMin(), !params_.kinematic_only && degrade_level_ < kGuardLevels,
+                     x, out, delta_);
   if (!out.command.isFinite()) return ControllerOutput{};
   return out;
 }

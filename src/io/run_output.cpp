@@ -67,7 +67,8 @@ std::string runCsvHeader() {
          "u_c,omega_c,u_applied,omega_applied,u_d,omega_d,error,valid,saturated_u,"
          "saturated_omega,counted,excluded,min_range,avoidance,x_alpha,y_alpha,force,alpha,dist,"
          "escape,"
-         "obstacle_ahead,obstacle_moving,obstacle_vx,obstacle_vy,adapted,clearance";
+         "obstacle_ahead,obstacle_moving,obstacle_vx,obstacle_vy,adapted,clearance,latency,"
+         "scale_theta1,scale_theta2,degraded";
 }
 
 void writeRunCsv(std::ostream& os, const ClosedLoopResult& r) {
@@ -89,7 +90,8 @@ void writeRunCsv(std::ostream& os, const ClosedLoopResult& r) {
        << f(a.reference.now.y()) << ',' << f(a.force) << ',' << f(a.alpha) << ',' << f(a.dist)
        << ',' << a.escape << ',' << s.obstacle_ahead << ',' << a.moving << ','
        << f(a.obstacle_velocity.x()) << ',' << f(a.obstacle_velocity.y()) << ',' << o.adapted << ','
-       << f(s.clearance) << '\n';
+       << f(s.clearance) << ',' << f(o.latency) << ',' << f(o.response_scale.x()) << ','
+       << f(o.response_scale.y()) << ',' << o.degraded << '\n';
   }
 }
 
@@ -139,6 +141,25 @@ void writeRunSummaryJson(std::ostream& os, const Scenario& sc, const ClosedLoopR
   os << "  \"rms_error_m\": " << (m.reached ? jnum(m.rms_error) : "null") << ",\n";
   os << "  \"integral_error_m_s\": " << (m.reached ? jnum(m.integral_error) : "null") << ",\n";
   os << "  \"final_error_m\": " << jnum(m.final_error) << ",\n";
+  // The commands at a limit once on the path (a limit cycle saturates), and how the law adapted.
+  std::size_t on_path = 0, at_limit = 0;
+  bool degraded = false;
+  for (const auto& smp : r.log) {
+    degraded = degraded || smp.output.degraded;
+    if (!m.reached || smp.t < m.reach_time) continue;
+    ++on_path;
+    at_limit += smp.output.saturated_u || smp.output.saturated_omega;
+  }
+  os << "  \"saturated_fraction\": "
+     << (on_path ? jnum(static_cast<double>(at_limit) / static_cast<double>(on_path)) : "null")
+     << ",\n";
+  os << "  \"limit_cycle_guard_tripped\": " << (degraded ? "true" : "false") << ",\n";
+  if (!r.log.empty()) {
+    const ControllerOutput& last = r.log.back().output;
+    os << "  \"latency_in_use_s\": " << jnum(last.latency) << ",\n";
+    os << "  \"response_scale\": [" << jnum(last.response_scale.x()) << ", "
+       << jnum(last.response_scale.y()) << "],\n";
+  }
   os << "  \"excluded_time_s\": " << jnum(m.excluded_time) << ",\n";
   os << "  \"excluded_intervals\": [";
   for (size_t i = 0; i < m.excluded.size(); ++i) {

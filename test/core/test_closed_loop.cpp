@@ -157,6 +157,56 @@ TEST(ClosedLoop, DriverRobotNoLimitCycle) {
   RecordProperty("max_error_mm_without_estimate", std::to_string(without_max * 1e3));
 }
 
+// limit_cycle_guard, the safety net: with the response estimate off, the law over-drives the
+// driver robot into a limit cycle on the circle; the guard sees it (a third of the commands at a
+// limit, swinging) and softens eq. (7) — the saturated share falls at least threefold. On the
+// θ-model plants it does not trip (a turn onto the path holds a limit; it does not swing).
+TEST(ClosedLoop, LimitCycleGuardTripsOnlyOnALimitCycle) {
+  CircleSpec cs;
+  cs.duration = 40.0;
+  const TrajectoryPtr circle = makeCircle(cs);
+  auto run = [&](bool guard, const ProfileParams& prof, const Theta& plant, const Trajectory& tr,
+                 const State& x0, bool estimate, bool* tripped) {
+    ControllerParams cp = ControllerParams::defaults();
+    cp.estimate_response = estimate;
+    cp.limit_cycle_guard = guard;
+    LinearAlgebraController c(cp);
+    ClosedLoopConfig cfg;
+    cfg.plant.theta = plant;
+    cfg.initial = x0;
+    cfg.profile = prof;
+    cfg.seed = 5;
+    const ClosedLoopResult r = runClosedLoop(tr, c, cfg);
+    int n = 0, sat = 0;
+    *tripped = false;
+    for (const auto& smp : r.log) {
+      *tripped = *tripped || smp.output.degraded;
+      if (smp.t < 20.0) continue;
+      ++n;
+      sat += smp.output.saturated_u || smp.output.saturated_omega;
+    }
+    return static_cast<double>(sat) / std::max(1, n);
+  };
+  bool tripped = false;
+  const double off = run(false, ProfileParams::driver(), Theta::nominal(), *circle,
+                         State{0.6, 0.0, M_PI / 2, 0.0, 0.0}, false, &tripped);
+  EXPECT_FALSE(tripped);
+  const double on = run(true, ProfileParams::driver(), Theta::nominal(), *circle,
+                        State{0.6, 0.0, M_PI / 2, 0.0, 0.0}, false, &tripped);
+  EXPECT_TRUE(tripped);
+  EXPECT_GT(off, 0.3);
+  EXPECT_LT(on, off / 3.0);
+  RecordProperty("saturated_without_guard", std::to_string(off));
+  RecordProperty("saturated_with_guard", std::to_string(on));
+  const TrajectoryPtr eight = makeEight(EightSpec{});
+  for (const auto& plant : Theta::names()) {
+    for (const auto& prof : {ProfileParams::ideal(), ProfileParams::lab()}) {
+      run(true, prof, Theta::named(plant), *eight, State{0.5, 0.0, 0.0, 0.0, 0.0}, true, &tripped);
+      EXPECT_FALSE(tripped) << plant;
+    }
+  }
+}
+
 // velocity_ramp removes what predict_step leaves on the eight (the velocity changing within a
 // period): on the ideal plant, once settled, below the 2 mm the project aims at (without it
 // ≈ 7 mm, periodic where the curvature is highest).

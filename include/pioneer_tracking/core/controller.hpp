@@ -87,6 +87,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pioneer_tracking/core/dynamic_model.hpp"
@@ -138,6 +139,14 @@ struct ControllerParams {
   /// the predictors) on the scaled θ: a robot (or driver) faster or slower than θ says is not
   /// over- or under-driven into a limit cycle (see below).
   bool estimate_response = true;
+  /// The safety net: when more than kGuardFraction of the commands of the last kGuardWindow
+  /// samples were at a limit while the robot was on the path (within kGuardError), and the
+  /// command swung meanwhile through more than kGuardSwing × u_max (a turn onto the path holds a
+  /// limit, a limit cycle swings between them), the law is in a limit cycle (a plant the
+  /// estimates cannot describe): θ1 and θ2 are halved — less inverse dynamics — and after
+  /// kGuardLevels trips eq. (7) is off (the kinematic law, which cannot over-drive), until the
+  /// next reset; the output says so.
+  bool limit_cycle_guard = true;
   /// Estimate eq. (3)'s uncertainty δ (Remark 1 sets it to 0) online as a slowly varying
   /// acceleration on the velocity rows, from the miss of the velocity the model predicted, and
   /// compensate it in eq. (7) and in the predictors: integral action against a plant that is not
@@ -200,6 +209,9 @@ struct ControllerOutput {
   bool saturated_omega = false;  ///< a limit acted on the angular channel
   State predicted;               ///< the state the law was run on (x_k, or x̂(t + latency))
   bool adapted = false;          ///< the law used the identified θ (adaptive, estimate trusted)
+  bool degraded = false;         ///< limit_cycle_guard tripped: θ1, θ2 halved (or eq. 7 off)
+  double latency = 0.0;          ///< [s] the latency compensated (estimate_latency: the estimate)
+  Vec2 response_scale = Vec2::Ones();  ///< the scales of θ1, θ2 in use (estimate_response)
 };
 
 /// What every tracking law offers, so that each runs in the same places (runClosedLoop,
@@ -231,6 +243,8 @@ class TrackingController {
   virtual std::optional<ThetaEstimate> thetaEstimate() const { return std::nullopt; }
   /// The limits of the linear channel: [0 or −u_max, u_max] [m/s].
   double uMin() const { return params().allow_reverse ? -params().u_max : 0.0; }
+  /// The scales of θ1, θ2 the law runs on (estimate_response; 1, 1 otherwise).
+  virtual Vec2 responseScale() const { return Vec2(1.0, 1.0); }
   /// The actuation latency the law compensates now [s]: `latency`, or its online estimate. The
   /// reference the law is given must be taken that far ahead (TrackerCore).
   virtual double latencyInUse() const { return params().latency; }
@@ -332,7 +346,20 @@ class LinearAlgebraController : public TrackingController {
   int scale_w_ = kPriorScale;  ///< the scale of θ2 in use
  public:
   /// The scales of θ1 and θ2 in use (1, 1 unless estimate_response found otherwise).
-  Vec2 responseScale() const { return Vec2(kResponseScales[scale_u_], kResponseScales[scale_w_]); }
+  Vec2 responseScale() const override {
+    return Vec2(kResponseScales[static_cast<std::size_t>(scale_u_)],
+                kResponseScales[static_cast<std::size_t>(scale_w_)]);
+  }
+  static constexpr int kGuardWindow = 50;        ///< limit_cycle_guard: samples watched (5 s)
+  static constexpr double kGuardFraction = 0.3;  ///< ... at a limit in more than this of them
+  static constexpr double kGuardError = 0.1;     ///< [m] ... counted while this close to the path
+  static constexpr double kGuardSwing = 20.0;    ///< ... and the command swinging through more than
+                                                 ///< this × u_max in them (|Δu_c| + a |Δω_c|)
+  /// The last samples on the path: at a limit or not, and the command's swing since the one
+  /// before (a start-up turn is at a limit too, but holds it).
+  std::deque<std::pair<bool, double>> guard_;
+  static constexpr int kGuardLevels = 3;  ///< trips until eq. (7) is off (θ1, θ2 halved before)
+  int degrade_level_ = 0;                 ///< the guard's trips since the reset
 
  private:
   /// One step of the latency estimator (estimate_latency): each candidate predicts (u, ω) at k
