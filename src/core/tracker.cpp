@@ -40,6 +40,9 @@ const ParamTable<TrackerParams>& TrackerParams::params() {
                 "... or, not reversing, stopped just past it with the end this close behind"),
       makeParam("finish_timeout", &P::finish_timeout, Range::closed(0.0, 3600.0), "s",
                 "... or this long after the end (when an avoidance delayed the robot)"),
+      makeParam("finish_stall_time", &P::finish_stall_time, Range::closed(0.0, 3600.0), "s",
+                "... or once the error has not fallen (by 10 %, at least 5 mm) for this long "
+                "after the end: hunting the end point, stop (0: off)"),
   };
   return table;
 }
@@ -201,6 +204,8 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
     baseline_last_error_ = kInf;
     anchor_ = params_.anchor_at_robot ? Vec2(cp - trajectory_->position(0.0)) : Vec2::Zero();
     mode_ = TrackerMode::kTracking;
+    end_best_error_ = kInf;
+    finish_reason_.clear();
   }
   if (mode_ == TrackerMode::kWaiting || mode_ == TrackerMode::kStopped ||
       mode_ == TrackerMode::kFinished) {
@@ -213,10 +218,28 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   s.reference = trajectory_->position(t) + anchor_;
   s.error = (s.reference - cp).norm();
   const double t_end = trajectory_->duration();
-  if (t >= t_end - 1e-9 &&
-      ((std::abs(in.u) <= params_.finish_speed &&
-        (s.error <= params_.finish_distance || passedEnd(s.reference, cp, yaw))) ||
-       t >= t_end + params_.finish_timeout - 1e-9)) {
+  if (t >= t_end - 1e-9) {
+    // After the end: arrived (slow and close, or stopped just past it), timed out, or stalled —
+    // the error no longer falling, a robot hunting the end point rather than arriving.
+    if (!(end_best_error_ < kInf) ||
+        s.error < end_best_error_ - std::max(0.005, 0.1 * end_best_error_)) {
+      end_best_error_ = s.error;
+      end_best_time_ = t;
+    }
+    const bool slow = std::abs(in.u) <= params_.finish_speed;
+    if (slow && s.error <= params_.finish_distance) {
+      finish_reason_ = "arrived";
+    } else if (slow && passedEnd(s.reference, cp, yaw)) {
+      finish_reason_ = "passed_end";
+    } else if (!slow && params_.finish_stall_time > 0.0 &&
+               t >= end_best_time_ + params_.finish_stall_time - 1e-9) {
+      // (moving: a robot waiting for a person to pass is slow, and still arrives)
+      finish_reason_ = "stalled";
+    } else if (t >= t_end + params_.finish_timeout - 1e-9) {
+      finish_reason_ = "timeout";
+    }
+  }
+  if (!finish_reason_.empty()) {
     mode_ = TrackerMode::kFinished;
     s.mode = mode_;
     last_cmd_ = s.command = Command{};

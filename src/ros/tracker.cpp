@@ -775,6 +775,17 @@ void Tracker::publish(const TrackerStep& s) {
   last_step_ = s;
   have_last_step_ = true;
   if (markers_pub_.getNumSubscribers() > 0) markers_pub_.publish(markers_->build(*core_, s));
+  reportAdaptation(s);
+  if (s.mode == TrackerMode::kFinished && last_mode_ != TrackerMode::kFinished) {
+    if (core_->finishReason() == "stalled" || core_->finishReason() == "timeout") {
+      ROS_WARN("tracker: finished (%s) %.3f m from the end: stopped rather than hunting it",
+               core_->finishReason().c_str(), s.error);
+    } else {
+      ROS_INFO("tracker: finished (%s) %.3f m from the end", core_->finishReason().c_str(),
+               s.error);
+    }
+  }
+  last_mode_ = s.mode;
   if (s.fault != last_fault_) {
     if (!s.fault.empty()) ROS_WARN("tracker: %s: decelerating to zero", s.fault.c_str());
     last_fault_ = s.fault;
@@ -823,7 +834,33 @@ void Tracker::publish(const TrackerStep& s) {
     st.theta1_error = est->error_theta1;
     st.theta2_error = est->error_theta2;
   }
+  st.latency = s.output.latency;
+  st.response_scale = {s.output.response_scale.x(), s.output.response_scale.y()};
+  st.degraded = s.output.degraded;
   status_pub_.publish(st);
+}
+
+std::string Tracker::adaptationWarning(const ControllerOutput& o) {
+  const Vec2 sc = o.response_scale;
+  std::string w;
+  if (o.degraded) w = "limit cycle at the limits: inverse dynamics softened (limit_cycle_guard)";
+  if (sc.x() < 0.5 || sc.x() > 2.0 || sc.y() < 0.5 || sc.y() > 2.0) {
+    char b[200];
+    std::snprintf(b, sizeof(b),
+                  "the robot answers unlike theta: running on theta1 x%.2f, theta2 x%.2f, "
+                  "latency %.1f s; calibrate it for the best tracking",
+                  sc.x(), sc.y(), o.latency);
+    w += (w.empty() ? "" : "; ") + std::string(b);
+  }
+  return w;
+}
+
+void Tracker::reportAdaptation(const TrackerStep& s) {
+  if (s.mode != TrackerMode::kTracking) return;
+  const std::string w = adaptationWarning(s.output);
+  if (w != adaptation_warning_ && !w.empty()) ROS_WARN("tracker: %s", w.c_str());
+  adaptation_warning_ = w;
+  last_output_ = s.output;
 }
 
 std::string Tracker::waitingFor() const {
@@ -896,6 +933,8 @@ void Tracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "stopping: " + last_fault_);
   } else if (!missing.empty()) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "waiting for " + missing);
+  } else if (!adaptation_warning_.empty()) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, adaptation_warning_);
   } else {
     stat.summary(diagnostic_msgs::DiagnosticStatus::OK, toString(m));
   }
@@ -923,6 +962,10 @@ void Tracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
     stat.add("theta1 identified", est->theta.theta1);
     stat.add("theta1 relative error", est->error_theta1);
   }
+  stat.addf("latency in use [s]", "%.2f", last_output_.latency);
+  stat.addf("response scale theta1, theta2", "%.2f, %.2f", last_output_.response_scale.x(),
+            last_output_.response_scale.y());
+  stat.add("limit cycle guard tripped", last_output_.degraded ? "yes" : "no");
   stat.add("avoidance", toString(last_avoidance_));
   stat.add("avoidances started", avoidances_);
   stat.add("obstacle clusters in the latest scan", core_->obstacles().clusters.size());

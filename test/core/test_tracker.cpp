@@ -138,6 +138,43 @@ TEST(TrackerCore, NothingMovesBeforeAScanThenTracksAndFinishes) {
   EXPECT_EQ(s.command.omega, 0.0);
 }
 
+// After the trajectory's end a robot that hunts the end point (a limit cycle: back and forth
+// through it at 0.4 m/s) is stopped once its error has not fallen for finish_stall_time — not
+// after finish_timeout (60 s); a robot held up and still closing in steadily is not.
+TEST(TrackerCore, HuntingTheEndStopsAfterTheStallTime) {
+  for (const bool hunting : {true, false}) {
+    TrackerCore tr = makeTracker();
+    tr.onScan(freeScan(0.0), Pose2{0.02, 0, 0});
+    tr.onOdometry(odom(0.0, 0.0, 0.0, 0.0));  // starts: the line ends at t = 16 s (4.8 m, 0.3 m/s)
+    double finished_at = -1.0;
+    for (int k = 1; k <= 400 && finished_at < 0.0; ++k) {
+      const double t = 0.1 * k;
+      // The controlled point (0.2 m ahead of base_link): on the line until the end, then
+      // through the end point and back (±0.3 m, 0.4 m/s), or closing in from 1.5 m at 0.1 m/s.
+      double cp = std::min(0.2 + 0.3 * t, 5.0);
+      double u = 0.3;
+      if (hunting && t > 16.0) {
+        cp = 5.0 + 0.3 * std::sin(4.0 / 3.0 * (t - 16.0));
+        u = 0.4;
+      } else if (!hunting && t > 10.0) {  // held up from 10 s on: 1.2 m behind at the end
+        cp = 3.2 + 0.1 * (t - 10.0);
+        u = 0.1;
+      }
+      tr.onScan(freeScan(t), Pose2{0.02, 0, 0});
+      tr.onOdometry(odom(t, cp - 0.2, 0.0, 0.0, u));
+      if (tr.mode() == TrackerMode::kFinished) finished_at = t;
+    }
+    if (hunting) {
+      EXPECT_EQ(tr.finishReason(), "stalled");
+      EXPECT_GT(finished_at, 16.0 + 5.0 - 1e-9);
+      EXPECT_LT(finished_at, 16.0 + 5.0 + 0.5);
+    } else {
+      EXPECT_TRUE(finished_at < 0.0 || finished_at > 28.0)  // it reaches the end at 28 s
+          << tr.finishReason() << " at " << finished_at;
+    }
+  }
+}
+
 TEST(TrackerCore, StopAndStart) {
   TrackerCore tr = makeTracker();
   tr.onScan(freeScan(0.0), Pose2{});

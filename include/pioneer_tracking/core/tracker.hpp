@@ -47,6 +47,9 @@ struct TrackerParams {
   double arrival_decel = 1.0;    ///< [m/s²] after the end: u ≤ √(2 · this · error) (braking)
   double finish_behind = 0.25;   ///< [m] … or stopped with the end this close behind it
   double finish_timeout = 60.0;  ///< [s] … or this long after the end (an avoidance delayed it)
+  /// [s] … or when, moving, the error has not fallen (by a tenth, at least 5 mm) for this long
+  /// after the end: the robot hunts the end point (a limit cycle) instead of arriving — stop it.
+  double finish_stall_time = 5.0;
 
   static const ParamTable<TrackerParams>& params();
   ParamErrors validate() const;
@@ -127,6 +130,8 @@ class TrackerCore {
   /// [s] the stamp at which the trajectory's clock started (t_trajectory = stamp − this); valid
   /// once the mode has been kTracking. Each (re)start sets it anew and counts in starts().
   double startStamp() const { return start_stamp_; }
+  /// Why the last trajectory finished: "" (not finished), arrived, passed_end, stalled, timeout.
+  const std::string& finishReason() const { return finish_reason_; }
   std::uint64_t starts() const { return starts_; }
 
  private:
@@ -152,6 +157,9 @@ class TrackerCore {
   TrackerMode mode_ = TrackerMode::kWaiting;
   bool start_requested_ = false;
   double start_stamp_ = 0.0;
+  double end_best_error_ = kInf;  ///< after the end: the smallest error so far …
+  double end_best_time_ = 0.0;    ///< … and when it was reached (finish_stall_time)
+  std::string finish_reason_;
   std::uint64_t starts_ = 0;
   Vec2 anchor_ = Vec2::Zero();
   bool have_odom_ = false, have_scan_ = false;

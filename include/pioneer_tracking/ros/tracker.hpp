@@ -57,6 +57,11 @@ class Tracker {
   /// Before the start: what the tracker still waits for, by topic name, with counts and ages (""
   /// when nothing is missing or the trajectory has started). With mutex_ held.
   std::string waitingFor() const;
+  /// What the operator must know about how the law adapted to the robot ("" when nothing): a
+  /// limit cycle softened, or a robot unlike θ (a response scale outside 0.5 … 2).
+  static std::string adaptationWarning(const ControllerOutput& o);
+  /// Logs a new adaptation warning once, and keeps the last output for the diagnostics.
+  void reportAdaptation(const TrackerStep& s);
   bool onStart(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool onStop(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   void publish(const TrackerStep& s);
@@ -103,6 +108,9 @@ class Tracker {
   std::uint64_t odom_count_ = 0, scan_count_ = 0, cmd_count_ = 0;
   double last_odom_stamp_ = -1.0, max_jitter_ = 0.0, last_jitter_ = 0.0;
   std::string last_fault_;
+  TrackerMode last_mode_ = TrackerMode::kWaiting;  ///< of the last step (the finish is logged)
+  std::string adaptation_warning_;                 ///< the last adaptationWarning() while tracking
+  ControllerOutput last_output_;  ///< the law's last output while tracking (diagnostics)
   AvoidanceMode last_avoidance_ = AvoidanceMode::kFree;
   std::uint64_t avoidances_ = 0;
   nav_msgs::Odometry::ConstPtr held_odom_;  ///< an odometry waiting for its scan
