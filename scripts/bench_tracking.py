@@ -18,7 +18,9 @@ Trajectories: the paper's circle and eight (config/scenarios, their own start st
 family of random smooth trajectories, one per seed (random_trajectory() below: written as CSV
 and scenario files into DIR/scenarios).
 Profiles: ideal (nominal plant), lab (laser plant), lab+loaded (lab with the loaded plant),
-lab_jitter+loaded (the latency jittering 80-120 ms, loaded plant).
+lab_jitter+loaded (the latency jittering 80-120 ms, loaded plant), driver (a robot that is not the
+theta model: the velocity follows the set-point ramped at the driver's acceleration limits, three
+samples of latency, quantised commands and odometry, as RosAria drives AMRISim).
 Seeds 1..20 by default (the tuning used 1000-1009).
 
 Writes DIR/runs.csv (every run), DIR/bench_tracking.md (the tables), and unless --no-docs the
@@ -56,6 +58,8 @@ METHODS = [
                                       "controller.predict_step=false"]),
     ("default without exact_inverse", ["--preset", "default", "--set",
                                        "controller.exact_inverse=false"]),
+    ("default without estimate_response", ["--preset", "default", "--set",
+                                           "controller.estimate_response=false"]),
     ("default, latency told instead of estimated",
      ["--preset", "default", "--set", "controller.estimate_latency=false", "--set",
       "controller.latency={latency}"]),
@@ -90,6 +94,7 @@ PROFILES = [
     ("lab", ["--set", "profile.name=lab"], 0.1),
     ("lab+loaded", ["--set", "profile.name=lab", "--plant", "loaded"], 0.1),
     ("lab_jitter+loaded", ["--set", "profile.name=lab_jitter", "--plant", "loaded"], 0.1),
+    ("driver", ["--set", "profile.name=driver"], 0.3),
 ]
 TRAJECTORIES = ["circle", "eight", "random"]
 
@@ -186,7 +191,8 @@ def run_cell(runner, method, trajectory, profile, seed, tmp, scenario_dir, extra
         s = json.load(f)
     return dict(method=method, trajectory=trajectory, profile=profile, seed=seed,
                 reached=s["reached"], max_error_m=s["max_error_m"], rms_error_m=s["rms_error_m"],
-                reach_time_s=s["reach_time_s"], final_error_m=s["final_error_m"])
+                reach_time_s=s["reach_time_s"], final_error_m=s["final_error_m"],
+                saturated_fraction=s.get("saturated_fraction"))
 
 
 def stats(rows):
@@ -232,6 +238,21 @@ def tables(rows, seeds):
             if total == 0:
                 continue
             out.append("| %s | %s | %s | %d/%d |" % (tr, m, " | ".join(cells), reached, total))
+    out.append("")
+    # A limit cycle shows as commands at a limit: the share of them once on the path.
+    out.append("Commands at a limit once on the path (a limit cycle saturates), `driver` profile, "
+               "median / max over the seeds [%]:")
+    out.append("")
+    out.append("| method | " + " | ".join(TRAJECTORIES) + " |")
+    out.append("|---|" + "---|" * len(TRAJECTORIES))
+    for m, _ in METHODS:
+        cells = []
+        for tr in TRAJECTORIES:
+            v = sorted(100.0 * r["saturated_fraction"] for r in by.get((tr, m, "driver"), [])
+                       if r.get("saturated_fraction") is not None)
+            cells.append("%.0f / %.0f" % (median(v), v[-1]) if v else "—")
+        if any(c != "—" for c in cells):
+            out.append("| %s | %s |" % (m, " | ".join(cells)))
     out.append("")
     # Headline: ours against the best baseline by p95 of the max error.
     out.append("Headline, p95 of the max error [mm]: ours (`%s`) against the best baseline "
@@ -374,7 +395,10 @@ def from_csv(args):
         for r in csv.DictReader(f):
             r["seed"] = int(r["seed"])
             r["reached"] = r["reached"] == "True"
-            for k in ("max_error_m", "rms_error_m", "reach_time_s", "final_error_m"):
+            for k in ("max_error_m", "rms_error_m", "reach_time_s", "final_error_m",
+                      "saturated_fraction"):
+                if k not in r:
+                    continue
                 r[k] = float(r[k]) if r[k] not in ("", "None") else None
             rows.append(r)
     seeds = sorted({r["seed"] for r in rows})

@@ -46,6 +46,9 @@ catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 run_tests -j1 || true
 # The tracking suite's harness (docs/benchmarks.md): 1 seed of a few cells, docs untouched.
 /usr/bin/python3 "$here/junit_check.py" "$results/check-bench_tracking.xml" checks bench_tracking_smoke \
   -- /usr/bin/python3 "$here/bench_tracking.py" --smoke
+# The robustness benchmark's harness (plants unlike the model; a few cells, docs untouched).
+/usr/bin/python3 "$here/junit_check.py" "$results/check-bench_robustness.xml" checks bench_robustness_smoke \
+  -- /usr/bin/python3 "$here/bench_robustness.py" --smoke
 # The avoidance benchmark's harness (a few episodes per method, temp dir, docs untouched).
 /usr/bin/python3 "$here/junit_check.py" "$results/check-bench_avoidance.xml" checks bench_avoidance_smoke \
   -- /usr/bin/python3 "$here/bench_avoidance.py" --smoke
