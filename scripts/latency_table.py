@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Latency compensation and online θ (issue 12): the paper preset as printed, + the Smith
+"""Latency compensation and online θ: the paper preset as printed, + the Smith
 predictor, + online identification of θ, and both, on the circle and the eight, 20 seeds, under `lab_jitter` (the true latency jitters
 between 80 and 120 ms; the controller assumes 100 ms) with the laser and the loaded plant — and,
 to show where the predictor matters, with 3 samples (300 +- 20 ms) of latency.
@@ -140,7 +140,7 @@ def main(argv=None):
     with open(os.path.join(args.out, "latency.csv"), "w", newline="") as f:
         csv.writer(f).writerows(csv_rows)
     md = ["Paper preset, %d seeds (`python3 scripts/latency_table.py`, %d runs), circle 9 laps "
-          "(%.0f s), eight 3 eights (%.0f s). Aim of issue 12 (lab + loaded): p95 <= 10 mm circle, "
+          "(%.0f s), eight 3 eights (%.0f s). The aim set for it (lab + loaded): p95 <= 10 mm circle, "
           "<= 15 mm eight." % (args.seeds, len(calls), DURATION["circle"], DURATION["eight"]), "",
           "**1. Max error after reaching the path** (the issue's metric):", ""] + table(t1) + [
           "", "**2. Max error from t = %g s on** (settled; online theta is trusted by then in most "
