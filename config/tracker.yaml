@@ -56,7 +56,7 @@ finish_behind: 0.25
 # ... or this long after the end (when an avoidance delayed the robot). [s] range [0, 3600]
 finish_timeout: 60
 # ... or once the error has not fallen (by 10 %, at least 5 mm) for this long after the end: hunting the end point, stop (0: off). [s] range [0, 3600]
-finish_stall_time: 5
+finish_stall_time: 10
 
 controller:
   # paper or default: the base values the keys below override. (string)

@@ -28,12 +28,15 @@ ProfileParams ProfileParams::driver() {
   p.latency_samples = 3;
   p.default_plant = "nominal";  // θ is not used by the driver dynamics
   p.dynamics = PlantDynamics::kDriver;
-  p.command_step_u = 0.001;                   // VEL in mm/s
-  p.command_step_omega = M_PI / 180.0;        // RVEL in whole degrees per second
-  p.odom_step_position = 0.001;               // the status packet: x, y in mm
-  p.odom_step_heading = 2.0 * M_PI / 4096.0;  // heading in 4096ths of a turn
-  p.odom_step_velocity = 0.001;               // wheel speeds in mm/s
-  p.odom_step_omega = 0.001 / 0.33;           // (1 mm/s) over the wheel separation
+  // As measured behind RosAria on AMRISim (docs/integration.md): VEL in whole mm/s, RVEL in whole
+  // degrees per second; the twist's u in 0.5 mm/s (the mean of two wheel speeds in whole mm/s),
+  // its ω in whole degrees per second, positions in ≈ 0.5 mm steps, the heading on no coarse grid.
+  p.command_step_u = 0.001;
+  p.command_step_omega = M_PI / 180.0;
+  p.odom_step_position = 0.0005;
+  p.odom_step_heading = 0.0;
+  p.odom_step_velocity = 0.0005;
+  p.odom_step_omega = M_PI / 180.0;
   return p;
 }
 
@@ -85,13 +88,13 @@ const ParamTable<ProfileParams>& ProfileParams::params() {
       makeParam("command_step_omega", &P::command_step_omega, Range::closed(0.0, 1.0), "rad/s",
                 "the same for omega (driver: 1 deg/s)"),
       makeParam("odom_step_position", &P::odom_step_position, Range::closed(0.0, 1.0), "m",
-                "odometry reports base_link's x, y rounded to this (driver: 1 mm); 0: exactly"),
+                "odometry reports base_link's x, y rounded to this (driver: 0.5 mm); 0: exactly"),
       makeParam("odom_step_heading", &P::odom_step_heading, Range::closed(0.0, 1.0), "rad",
-                "the same for the heading (driver: 1/4096 turn)"),
+                "the same for the heading (driver: 0, no coarse grid)"),
       makeParam("odom_step_velocity", &P::odom_step_velocity, Range::closed(0.0, 1.0), "m/s",
-                "the same for u (driver: 1 mm/s)"),
+                "the same for u (driver: 0.5 mm/s)"),
       makeParam("odom_step_omega", &P::odom_step_omega, Range::closed(0.0, 1.0), "rad/s",
-                "the same for omega (driver: 1 mm/s over the wheel separation)"),
+                "the same for omega (driver: 1 deg/s)"),
   };
   return table;
 }

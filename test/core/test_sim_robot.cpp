@@ -188,7 +188,7 @@ TEST(SimRobot, DriverLoopVelocityFollowsTheRampedSetpoint) {
 }
 
 // The driver profile's pipeline: commands reach the robot three samples later, in whole mm/s and
-// whole degrees per second; odometry in whole mm, 4096ths of a turn and mm/s.
+// whole degrees per second; odometry in 0.5 mm, 0.5 mm/s and whole degrees per second.
 TEST(Simulator, DriverProfileQuantisesAndDelays) {
   ProfileParams prof = ProfileParams::driver();
   prof.position_noise = prof.velocity_noise = prof.angular_velocity_noise = 0.0;
@@ -206,11 +206,12 @@ TEST(Simulator, DriverProfileQuantisesAndDelays) {
   EXPECT_DOUBLE_EQ(sim.robot(0).setpoint().u, 0.123);
   EXPECT_DOUBLE_EQ(sim.robot(0).setpoint().omega, 6.0 * M_PI / 180.0);  // 5.73 deg/s -> 6
   const Measurement m = sim.measure(0);
-  const double mm = m.odom_base.x * 1000.0, turn = m.odom_base.yaw * 4096.0 / (2.0 * M_PI);
-  EXPECT_NEAR(mm, std::round(mm), 1e-9);
-  EXPECT_NEAR(turn, std::round(turn), 1e-9);
-  EXPECT_NEAR(m.measured.u * 1000.0, std::round(m.measured.u * 1000.0), 1e-9);
-  EXPECT_NEAR(m.measured.psi, m.odom_base.yaw, 1e-12);  // the same rounded heading
+  auto onGrid = [](double v, double step) { return std::abs(v / step - std::round(v / step)); };
+  EXPECT_LT(onGrid(m.odom_base.x, 0.0005), 1e-6);
+  EXPECT_LT(onGrid(m.odom_base.y, 0.0005), 1e-6);
+  EXPECT_LT(onGrid(m.measured.u, 0.0005), 1e-6);
+  EXPECT_LT(onGrid(m.measured.omega, M_PI / 180.0), 1e-6);
+  EXPECT_NEAR(m.measured.psi, m.odom_base.yaw, 1e-12);  // the same heading
 }
 
 TEST(SimRobot, InvalidParametersRejected) {

@@ -166,8 +166,9 @@ TEST(TrackerCore, HuntingTheEndStopsAfterTheStallTime) {
     }
     if (hunting) {
       EXPECT_EQ(tr.finishReason(), "stalled");
-      EXPECT_GT(finished_at, 16.0 + 5.0 - 1e-9);
-      EXPECT_LT(finished_at, 16.0 + 5.0 + 0.5);
+      const double stall = TrackerParams{}.finish_stall_time;
+      EXPECT_GT(finished_at, 16.0 + stall - 1e-9);
+      EXPECT_LT(finished_at, 16.0 + stall + 0.5);
     } else {
       EXPECT_TRUE(finished_at < 0.0 || finished_at > 28.0)  // it reaches the end at 28 s
           << tr.finishReason() << " at " << finished_at;

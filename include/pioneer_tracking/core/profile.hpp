@@ -10,9 +10,9 @@
 //           itself, ramped at acceleration limits, with no first-order lag (what RosAria drives
 //           on AMRISim, the open MobileSim); commands quantised as the Pioneer protocol sends them
 //           (translation in whole mm/s, rotation in whole degrees per second), odometry reported
-//           in whole mm, 4096ths of a turn and mm/s, lab's noise, and three samples between a
-//           command and its action (tracker → RosAria → the ARIA cycle → the robot → its status
-//           packet). The paper's θ then over-states the robot's lag: identified on such a
+//           in 0.5 mm, 0.5 mm/s and whole degrees per second, lab's noise, and three samples
+//           between a command and its action (tracker → RosAria → the ARIA cycle → the robot → its
+//           status packet). The paper's θ then over-states the robot's lag: identified on such a
 //           robot, θ1 ≈ θ2 ≈ 0.1 s against the nominal 0.24 s.
 //
 // Noise is added to what the controller measures, never to the plant's true state (the metrics

@@ -49,7 +49,8 @@ struct TrackerParams {
   double finish_timeout = 60.0;  ///< [s] … or this long after the end (an avoidance delayed it)
   /// [s] … or when, moving, the error has not fallen (by a tenth, at least 5 mm) for this long
   /// after the end: the robot hunts the end point (a limit cycle) instead of arriving — stop it.
-  double finish_stall_time = 5.0;
+  /// (Long enough for a robot that overshot the end to turn round: DWA does.)
+  double finish_stall_time = 10.0;
 
   static const ParamTable<TrackerParams>& params();
   ParamErrors validate() const;
