@@ -33,7 +33,3 @@ bool theta_trusted                   # its estimate is in use (excited, within b
 float64[6] theta                     # theta1..theta6 in use by the law (the estimate, or the prior)
 float64 theta1_error                 # relative standard errors of the estimate's theta1, theta2
 float64 theta2_error
-# How the law adapted to the robot (the default law; zeros / 1 / false otherwise)
-float64 latency                      # [s] the actuation latency compensated (estimated or set)
-float64[2] response_scale            # theta1, theta2 scaled by this (estimate_response)
-bool degraded                        # limit_cycle_guard tripped: inverse dynamics softened

@@ -834,9 +834,6 @@ void Tracker::publish(const TrackerStep& s) {
     st.theta1_error = est->error_theta1;
     st.theta2_error = est->error_theta2;
   }
-  st.latency = s.output.latency;
-  st.response_scale = {s.output.response_scale.x(), s.output.response_scale.y()};
-  st.degraded = s.output.degraded;
   status_pub_.publish(st);
 }
 
