@@ -59,6 +59,7 @@ endfunction()
 # in /usr/include, so the include path alone would not stop one).
 add_library(${PROJECT_NAME}_core
   src/core/baselines.cpp
+  src/core/calibration.cpp
   src/core/closed_loop.cpp
   src/core/controller.cpp
   src/core/dynamic_model.cpp
@@ -90,6 +91,7 @@ strict_warnings(${PROJECT_NAME}_core)
 # Eigen + std only).
 add_library(${PROJECT_NAME}_io
   src/io/robot_description.cpp
+  src/io/calibration_file.cpp
   src/io/run_output.cpp
   src/io/scenario_loader.cpp
 )
@@ -102,7 +104,7 @@ add_executable(${PROJECT_NAME}_run src/tools/run.cpp)
 target_link_libraries(${PROJECT_NAME}_run ${PROJECT_NAME}_io)
 strict_warnings(${PROJECT_NAME}_run)
 add_executable(${PROJECT_NAME}_identify src/tools/identify.cpp)
-target_link_libraries(${PROJECT_NAME}_identify ${PROJECT_NAME}_core)
+target_link_libraries(${PROJECT_NAME}_identify ${PROJECT_NAME}_io)
 strict_warnings(${PROJECT_NAME}_identify)
 
 
@@ -129,6 +131,12 @@ add_executable(tracker_node src/ros/tracker_node.cpp)
 target_include_directories(tracker_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(tracker_node ${PROJECT_NAME}_ros)
 strict_warnings(tracker_node)
+
+# Calibration in one command: excitation, θ and latency, the calibration file.
+add_executable(calibrate_node src/ros/calibrate_node.cpp)
+target_include_directories(calibrate_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(calibrate_node ${PROJECT_NAME}_ros)
+strict_warnings(calibrate_node)
 
 # Breaks odometry, scans and /clock on a schedule (faults.md; the fault rostests use it).
 add_executable(fault_injector src/ros/fault_injector.cpp)
@@ -164,7 +172,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_io ${PROJECT_NAME}_nodelets
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
 install(TARGETS fault_injector ${PROJECT_NAME}_bag2run ${PROJECT_NAME}_identify ${PROJECT_NAME}_run
-  simulator_node tracker_node
+  simulator_node tracker_node calibrate_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -180,14 +188,14 @@ install(DIRECTORY include/${PROJECT_NAME}/
 # clang-formatted. scripts/test.sh runs them all and counts the result files.
 if(CATKIN_ENABLE_TESTING)
   foreach(name parameters dynamic_model trajectory controller metrics closed_loop geometry laser
-               world sim_robot tracker force_field obstacle_tracking identification baselines
+               world sim_robot tracker force_field obstacle_tracking identification calibration baselines
                local_planners)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
     strict_warnings(test_${name})
   endforeach()
 
-  foreach(name scenario_loader runner robot_description)
+  foreach(name scenario_loader runner robot_description calibration_file)
     catkin_add_gtest(test_${name} test/io/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_io GTest::gtest_main)
     target_compile_definitions(test_${name} PRIVATE
@@ -218,6 +226,7 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch/sim.launch)
   roslaunch_add_file_check(launch/sim_multi.launch)
   roslaunch_add_file_check(launch/robot.launch)
+  roslaunch_add_file_check(launch/calibrate.launch)
 
   # rostests: the ROS nodes on sim time (lockstep), with a gtest client.
   find_package(rostest REQUIRED)

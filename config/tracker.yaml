@@ -22,6 +22,8 @@ timer_rate: 20
 pair_wait: 0.1
 # the URDF (footprint for the stop zone); the built-in Pioneer 3-DX when unset. (string)
 robot_description_param: robot_description
+# the robot's calibration file (calibrate_node; tracker.launch and robot.launch: ~/.ros/pioneer_tracking/calibration.yaml): when it exists, its theta and latency apply on top of the scenario's or the parameters' controller values (under the overlay); a file that cannot be used is refused with one line; "": none. (string)
+calibration: ""
 # the trajectory when no scenario is given (docs/scenario_format.md, `trajectory`)
 trajectory: {type: circle, radius: 0.6, angular_rate: 0.6667157742618339, duration: 28.272251308900522}
 

@@ -9,7 +9,8 @@
   and `scan_topic` name the driver's topics, `laser_frame` the frame its scans are stamped in.
   What a lab changes: scenario_file (a relative path is taken from the directory roslaunch was
   started in), overrides (KEY=VALUE into the scenario), overlay (e.g. the theta.yaml of
-  pioneer_tracking_identify: it applies on top of the scenario), anchor_at_robot, auto_start
+  pioneer_tracking_identify: it applies on top of the scenario), calibration (the file
+  calibrate.launch writes; applied when it exists, "": none), anchor_at_robot, auto_start
   (false: the robot moves after `rosservice call /tracker/start`).
   No sim time here: /use_sim_time is false on the robot. README "On the lab robot".
 -->
@@ -40,6 +41,8 @@
        reversing). paper reverses (the paper's symmetric limits): for simulation only. -->
   <arg name="preset" default=""/>
   <arg name="overlay" default=""/>
+  <!-- the robot's calibration (calibrate.launch): θ and latency, applied when the file exists -->
+  <arg name="calibration" default="$(env HOME)/.ros/pioneer_tracking/calibration.yaml"/>
   <!-- the trajectory starts at the robot, wherever the odometry frame put it -->
   <arg name="anchor_at_robot" default="true"/>
   <!-- false: the robot moves only after `rosservice call /tracker/start` (check first, then
@@ -79,6 +82,7 @@
     <arg name="overrides" value="$(arg overrides)"/>
     <arg name="preset" value="$(arg preset)"/>
     <arg name="overlay" value="$(arg overlay)"/>
+    <arg name="calibration" value="$(arg calibration)"/>
     <arg name="nodelet" value="$(arg nodelet)"/>
     <arg name="pose_topic" value="$(arg pose_topic)"/>
     <arg name="cmd_vel_topic" value="$(arg cmd_vel_topic)"/>

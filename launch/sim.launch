@@ -30,6 +30,9 @@
   <arg name="results_dir" default=""/>
   <arg name="nodelet" default="false"/>
   <arg name="overlay" default=""/>
+  <!-- a calibration file for the tracker (calibrate.launch sim:=true output:=FILE); "": none
+       (a simulated run does not use the robot's ~/.ros calibration unless told) -->
+  <arg name="calibration" default=""/>
   <!-- rviz:=true opens config/pioneer_tracking.rviz (needs a display; see scripts/rviz_dump.sh) -->
   <arg name="rviz" default="false"/>
   <!-- dump:=true: RViz headless (Xvfb, software GL), snapshots into dump_dir (rviz_end.png at the
@@ -85,6 +88,7 @@
       <arg name="preset" value="$(arg preset)"/>
       <arg name="nodelet" value="$(arg nodelet)"/>
       <arg name="overlay" value="$(arg overlay)"/>
+      <arg name="calibration" value="$(arg calibration)"/>
     </include>
     <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
     <node if="$(arg dump)" pkg="rviz" type="rviz" name="rviz_dump" args="-d $(arg rviz_config)"

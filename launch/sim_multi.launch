@@ -60,6 +60,7 @@
       <arg name="scenario_file" value="$(arg scenario_0)"/>
       <arg name="nodelet" value="$(arg nodelet)"/>
       <arg name="overlay" value="$(arg overlay)"/>
+      <arg name="calibration" value=""/>
       <arg name="preset" value="$(arg preset)"/>
       <arg name="tf_prefix" value="robot_0"/>
     </include>
@@ -74,6 +75,7 @@
       <arg name="scenario_file" value="$(arg scenario_1)"/>
       <arg name="nodelet" value="$(arg nodelet)"/>
       <arg name="overlay" value="$(arg overlay)"/>
+      <arg name="calibration" value=""/>
       <arg name="preset" value="$(arg preset)"/>
       <arg name="tf_prefix" value="robot_1"/>
     </include>

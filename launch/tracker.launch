@@ -5,7 +5,9 @@
   scenario_file (its trajectory, controller and avoidance sections replace the controller/ and
   avoidance/ parameters), then the optional `overlay` file, loaded under ~overlay/: its keys
   (e.g. controller/model/theta1..6 from pioneer_tracking_identify) apply last, with or without a
-  scenario. nodelet:=true runs the same class as a nodelet in `manager` (started here unless
+  scenario. The robot's calibration file (calibrate.launch writes it; default
+  ~/.ros/pioneer_tracking/calibration.yaml) applies before the overlay when it exists:
+  calibration:="" uses none. nodelet:=true runs the same class as a nodelet in `manager` (started here unless
   start_manager:=false, e.g. to share a driver's manager).
   The topics: pose_topic (odometry in), cmd_vel_topic (commands out), scan_topic (the laser in);
   e.g. a RosAria node called robot: pose_topic:=robot/pose cmd_vel_topic:=robot/cmd_vel.
@@ -19,6 +21,8 @@
   <!-- paper | default: replaces the scenario's controller.preset ("": the file's) -->
   <arg name="preset" default=""/>
   <arg name="overlay" default=""/>
+  <!-- the robot's calibration (θ, latency) when the file exists; "": none -->
+  <arg name="calibration" default="$(env HOME)/.ros/pioneer_tracking/calibration.yaml"/>
   <arg name="pose_topic" default="RosAria/pose"/>
   <arg name="cmd_vel_topic" default="RosAria/cmd_vel"/>
   <arg name="scan_topic" default="scan"/>
@@ -46,6 +50,7 @@
     <rosparam param="scenario_overrides" subst_value="true">$(arg overrides)</rosparam>
     <param name="anchor_at_robot" value="$(arg anchor_at_robot)"/>
     <param name="start_on_odometry" value="$(arg start_on_odometry)"/>
+    <param name="calibration" value="$(arg calibration)"/>
     <param if="$(eval tf_prefix == '')" name="laser_frame" value="$(arg laser_frame)"/>
     <param if="$(eval tf_prefix != '')" name="frame" value="$(arg tf_prefix)/odom"/>
     <param if="$(eval tf_prefix != '')" name="base_frame" value="$(arg tf_prefix)/base_link"/>
@@ -67,6 +72,7 @@
       <rosparam param="scenario_overrides" subst_value="true">$(arg overrides)</rosparam>
       <param name="anchor_at_robot" value="$(arg anchor_at_robot)"/>
       <param name="start_on_odometry" value="$(arg start_on_odometry)"/>
+      <param name="calibration" value="$(arg calibration)"/>
       <param if="$(eval tf_prefix == '')" name="laser_frame" value="$(arg laser_frame)"/>
       <param if="$(eval tf_prefix != '')" name="frame" value="$(arg tf_prefix)/odom"/>
       <param if="$(eval tf_prefix != '')" name="base_frame" value="$(arg tf_prefix)/base_link"/>

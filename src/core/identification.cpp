@@ -135,12 +135,16 @@ ThetaEstimate ThetaIdentifier::estimate() const {
   e.trace_u = ru_.P(0, 0) + ru_.P(1, 1);
   e.trace_omega = rw_.P(0, 0) + rw_.P(1, 1);
   e.samples = samples_;
+  e.excited = e.trace_u < params_.excitation_trace && e.trace_omega < params_.excitation_trace;
   Theta t = prior_;
   double c5 = 0.0;
   const bool ok_u = thetaFromRow(ru_.p, period_, t.theta1, t.theta4, t.theta3);
   const bool ok_w = thetaFromRow(rw_.p, period_, t.theta2, t.theta6, c5);
   t.theta5 = -c5;
+  e.fitted = prior_;
   if (!ok_u || !ok_w) return e;
+  e.physical = true;
+  e.fitted = t;
   e.theta = t;
   auto within = [&](double v, double p) {
     const double lo = std::min(params_.bound_low * p, params_.bound_high * p);
@@ -171,8 +175,8 @@ ThetaEstimate ThetaIdentifier::estimate() const {
   e.error_theta2 = rel(rw_);
   // Excited: the residuals say nothing on data that do not excite the model (a straight line at
   // constant speed fits any a on the ridge b = (1 − a)/θ4 exactly), so P itself must be small too.
-  const bool excited =
-      e.trace_u < params_.excitation_trace && e.trace_omega < params_.excitation_trace;
+  const bool excited = e.excited;
+  e.bounded = bounded;
   e.trusted = bounded && excited && samples_ >= params_.min_samples &&
               e.error_theta1 <= params_.trust_error && e.error_theta2 <= params_.trust_error;
   if (!bounded) e.theta = prior_;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "pioneer_tracking/TrackerStatus.h"
+#include "pioneer_tracking/io/calibration_file.hpp"
 #include "pioneer_tracking/io/robot_description.hpp"
 #include "pioneer_tracking/io/scenario_loader.hpp"
 #include "pioneer_tracking/ros/conversions.hpp"
@@ -45,6 +46,11 @@ const std::vector<NodeParamDoc>& trackerNodeParams() {
        "whose same-stamp scan has not arrived yet waits this long for it (0: never)"},
       {"robot_description_param", "string", "robot_description",
        "the URDF (footprint for the stop zone); the built-in Pioneer 3-DX when unset"},
+      {"calibration", "string", "\"\"",
+       "the robot's calibration file (calibrate_node; tracker.launch and robot.launch: "
+       "~/.ros/pioneer_tracking/calibration.yaml): when it exists, its theta and latency apply on "
+       "top of the scenario's or the parameters' controller values (under the overlay); a file "
+       "that cannot be used is refused with one line; \"\": none"},
       {"overlay", "map", "{}",
        "a parameter file loaded under ~overlay/ (tracker.launch overlay:=FILE, e.g. the "
        "theta.yaml of pioneer_tracking_identify): its controller/*, avoidance/* and safety keys "
@@ -319,6 +325,8 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   r.get("timer_rate", timer_rate_);
   r.get("pair_wait", pair_wait_);
   r.get("robot_description_param", description_param);
+  std::string calibration_file;
+  r.get("calibration", calibration_file);
   if (!(pair_wait_ >= 0.0) || !(pair_wait_ <= 1.0)) {
     r.addError("parameter '" + r.resolved("pair_wait") + "' = " + formatValue(pair_wait_) +
                " must be in [0, 1] (wall seconds)");
@@ -394,6 +402,36 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   } else {
     r.getTable("avoidance/", ForceFieldParams::params(), ap);
   }
+  // The robot's calibration (calibrate_node) next, whichever way the trajectory was given: its θ
+  // and latency (the Smith predictor's, and estimate_latency's initial value). A missing file is
+  // no error; one that cannot be used is (one line, and the tracker does not start).
+  std::string calibration_note;
+  bool calibrated = false;
+  if (!calibration_file.empty()) {
+    calibration_file = expandHome(calibration_file);
+    if (!std::ifstream(calibration_file).good()) {
+      calibration_note =
+          "no calibration file at " + calibration_file + ": theta and latency as configured";
+    } else {
+      try {
+        const CalibrationFile cal = loadCalibrationFile(calibration_file);
+        const bool kanayama =
+            cp.method == TrackingMethod::kKanayama || cp.method == TrackingMethod::kKanayamaDynamic;
+        if (cp.method == TrackingMethod::kLinearAlgebra || kanayama) {
+          cal.applyTo(cp);
+        } else {
+          cp.model.theta = cal.theta;  // (the latency is compensated by the other laws only)
+        }
+        calibrated = true;
+        calibration_note = "calibration from " + calibration_file + ": " + cal.describe() +
+                           (cal.written.empty() ? "" : ", written " + cal.written) +
+                           (cp.latency == cal.latency ? "" : " (latency not used by this method)");
+      } catch (const CalibrationFileError& e) {
+        r.addError("parameter '" + r.resolved("calibration") + "': " + e.what() +
+                   " (calibrate again, delete the file, or start with calibration:=\"\")");
+      }
+    }
+  }
   // The overlay last, whichever way the trajectory was given (an identified theta must reach the
   // law with a scenario file too): only the keys it sets.
   if (overlay) {
@@ -441,6 +479,7 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
   }
   preset_ = preset;
   scenario_ = scenario_file;
+  calibration_ = calibration_note;
   const Theta& th = cp.model.theta;
   ROS_INFO(
       "tracker: %s, preset %s (%s), reverse %s, frame %s; force field %s (d %g m, D %g m, c_f %g, "
@@ -450,7 +489,10 @@ bool Tracker::init(ros::NodeHandle nh, ros::NodeHandle pnh) {
                           : "~controller/preset",
       cp.allow_reverse ? "allowed" : "never", frame_.c_str(), ap.enabled ? "on" : "off", ap.d, ap.D,
       ap.c_f, ap.rho, ap.sigma, th.theta1, th.theta2, th.theta3, th.theta4, th.theta5, th.theta6,
-      overlay && pnh_.hasParam("overlay/controller/model") ? " (the overlay's)" : "");
+      overlay && pnh_.hasParam("overlay/controller/model") ? " (the overlay's)"
+      : calibrated                                         ? " (the calibration's)"
+                                                           : "");
+  if (!calibration_note.empty()) ROS_INFO("tracker: %s", calibration_note.c_str());
   for (const auto& e : r.effective()) ROS_INFO("tracker: %s", e.c_str());
 
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
@@ -906,6 +948,8 @@ void Tracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("command topic", cmd_pub_.getTopic());
   stat.add("controller preset", preset_);
   stat.add("scenario", scenario_.empty() ? "-" : scenario_);
+  stat.add("calibration", calibration_.empty() ? "-" : calibration_);
+  stat.add("latency configured [s]", core_->controllerParams().latency);
   stat.add("odometry received", odom_received_);
   stat.add("odometry messages", odom_count_);
   // The stamp of the last odometry handled: the instant the two counters above belong to (the

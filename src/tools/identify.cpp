@@ -1,7 +1,8 @@
 // pioneer_tracking_identify: estimate θ1..θ6 of eq. (1) from a short excitation run, so that a lab
 // identifies its own robot (as the paper's authors did) and gives the tracker the result.
 //
-//   pioneer_tracking_identify LOG.csv [--period To] [--latency SAMPLES] [--prior NAME] [--out FILE]
+//   pioneer_tracking_identify LOG.csv [--period To] [--latency SAMPLES|auto] [--latency-max N]
+//                             [--prior NAME] [--out FILE]
 //
 // LOG.csv: a header row, then one row per sample at the period To (0.1 s): the velocities the robot
 // measured and the command that acted over the next period. Columns by name: `u_meas`,
@@ -15,6 +16,10 @@
 // A log that did not excite the model enough gives no estimate: nothing is printed as one and
 // nothing is written (an existing FILE stays as it was). --latency shifts the commands sent
 // (u_c, omega_c); with u_applied/omega_applied (what acted) it has nothing to shift: an error.
+// --latency auto identifies the latency too (core/calibration.hpp: each of 0 … --latency-max
+// samples, default 5, the one whose model explains the velocity changes best, with a margin) and
+// writes θ and the latency (controller/latency) as a calibration file, the format calibrate_node
+// writes; it is trusted only when the latency is clear too, and says why not.
 // Exit status: 0 trusted estimate written, 3 not trusted (nothing written; excite more),
 // 2 bad arguments or an unreadable log (one line on stderr).
 #include <cmath>
@@ -26,7 +31,9 @@
 #include <string>
 #include <vector>
 
+#include "pioneer_tracking/core/calibration.hpp"
 #include "pioneer_tracking/core/identification.hpp"
+#include "pioneer_tracking/io/calibration_file.hpp"
 
 using namespace pioneer_tracking;
 
@@ -34,8 +41,8 @@ namespace {
 
 int bad(const std::string& problem) {
   std::cerr << "pioneer_tracking_identify: " << problem << "\n"
-            << "usage: pioneer_tracking_identify LOG.csv [--period To] [--latency SAMPLES] "
-               "[--prior nominal|laser|loaded] [--out FILE]\n";
+            << "usage: pioneer_tracking_identify LOG.csv [--period To] [--latency SAMPLES|auto] "
+               "[--latency-max N] [--prior nominal|laser|loaded] [--out FILE]\n";
   return 2;
 }
 
@@ -111,19 +118,22 @@ const std::vector<double>* column(const std::map<std::string, std::vector<double
 int main(int argc, char** argv) {
   std::string log, out = "theta.yaml", prior_name = "nominal";
   double period = 0.1;
-  int latency = 0;
-  bool latency_given = false;
+  int latency = 0, latency_max = CalibrationParams{}.latency_max;
+  bool latency_given = false, latency_auto = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
-    if (a == "--period" || a == "--latency" || a == "--prior" || a == "--out") {
+    if (a == "--period" || a == "--latency" || a == "--prior" || a == "--out" ||
+        a == "--latency-max") {
       const char* v = value();
       if (!v) return bad(a + " needs a value");
       if (a == "--period") period = std::atof(v);
       if (a == "--latency") {
-        latency = std::atoi(v);
+        latency_auto = std::string(v) == "auto";
+        latency = latency_auto ? 0 : std::atoi(v);
         latency_given = true;
       }
+      if (a == "--latency-max") latency_max = std::atoi(v);
       if (a == "--prior") prior_name = v;
       if (a == "--out") out = v;
     } else if (!a.empty() && a[0] == '-') {
@@ -136,6 +146,7 @@ int main(int argc, char** argv) {
   }
   if (log.empty()) return bad("no log given");
   if (!(period > 0.0) || latency < 0 || latency > 50) return bad("bad --period or --latency");
+  if (latency_max < 0 || latency_max > 20) return bad("bad --latency-max (0 .. 20)");
   Theta prior;
   try {
     prior = Theta::named(prior_name);
@@ -159,6 +170,27 @@ int main(int argc, char** argv) {
     return bad("--latency shifts the commands sent (u_c, omega_c), but " + log +
                " has u_applied/omega_applied, the set-points that acted: nothing to shift; "
                "leave --latency out (or give the log without the u_applied columns)");
+  }
+  if (latency_auto) {
+    // θ and the latency together (core/calibration.hpp), written as a calibration file.
+    std::vector<CalibrationSample> samples;
+    for (std::size_t k = 0; k < u->size(); ++k)
+      samples.push_back({(*u)[k], (*w)[k], (*uc)[k], (*wc)[k]});
+    CalibrationParams cal;
+    cal.latency_max = latency_max;
+    const CalibrationResult r = calibrate(samples, prior, period, cal);
+    if (!r.trusted) {
+      std::string why;
+      for (const auto& s : r.reasons) why += (why.empty() ? "" : "; ") + s;
+      std::printf("%s: NOT trusted (%s): %s; nothing written to %s\n", log.c_str(),
+                  r.summary().c_str(), why.c_str(), out.c_str());
+      return 3;
+    }
+    std::printf("%s: %s\n", log.c_str(), r.summary().c_str());
+    std::ofstream f(out);
+    f << calibrationYaml(r, period, "pioneer_tracking_identify --latency auto " + log, "");
+    if (!f) return bad(out + ": cannot write");
+    return 0;
   }
   IdentificationParams ip;
   ip.forgetting = 1.0;  // the whole log counts alike

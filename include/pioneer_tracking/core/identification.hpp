@@ -58,6 +58,10 @@ struct ThetaEstimate {
   long samples = 0;           ///< samples used
   double error_theta1 = 0.0;  ///< relative standard error of θ1 (and θ2) of the estimate
   double error_theta2 = 0.0;
+  bool physical = false;  ///< both rows map to a θ (a ∈ (0, 1), b > 0)
+  bool bounded = false;   ///< … and that θ lies within the bounds (else `theta` is the prior)
+  bool excited = false;   ///< the (a, b) covariance traces are below excitation_trace
+  Theta fitted;           ///< the θ the data fit, bounded or not (the prior when not physical)
 };
 
 class ThetaIdentifier {

@@ -67,6 +67,7 @@ class Tracker {
 
   ros::NodeHandle nh_, pnh_;
   std::unique_ptr<TrackerCore> core_;
+  std::string calibration_;  ///< which calibration file was used (or why none), for diagnostics
   std::string frame_ = "odom", base_frame_ = "base_link";
   double timer_rate_ = 20.0;
   double last_publish_ = -1.0;  ///< [s] ros::Time of the last command sent (any path)

@@ -1,0 +1,355 @@
+#include "pioneer_tracking/core/calibration.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "pioneer_tracking/core/angles.hpp"
+
+namespace pioneer_tracking {
+
+const ParamTable<CalibrationParams>& CalibrationParams::params() {
+  using P = CalibrationParams;
+  static const ParamTable<P> table = {
+      makeParam("latency_max", &P::latency_max, Range::closed(0, 20), "samples",
+                "the largest actuation latency the calibration considers"),
+      makeParam("latency_margin", &P::latency_margin, Range::open(0.0, 1.0), "",
+                "the latency is clear when its cost (the velocity changes its model leaves "
+                "unexplained) is below this x every other candidate's"),
+      makeParam("min_explained", &P::min_explained, Range::closed(0.0, 1.0), "",
+                "trusted only when each velocity row's model explains at least this fraction "
+                "of the velocity changes"),
+  };
+  return table;
+}
+
+ParamErrors CalibrationParams::validate() const { return validateTable(*this, params()); }
+
+const ParamTable<ExcitationParams>& ExcitationParams::params() {
+  using P = ExcitationParams;
+  static const ParamTable<P> table = {
+      makeParam("box_size", &P::box_size, Range::closed(0.8, 10.0), "m",
+                "side of the square the robot's centre stays in: it begins at the start position "
+                "and extends ahead of the robot, half of it to each side"),
+      makeParam("edge", &P::edge, Range::closed(0.05, 2.0), "m",
+                "the turn back toward the box's centre starts this far inside its inner circle"),
+      makeParam("lookahead", &P::lookahead, Range::closed(0.0, 5.0), "s",
+                "... for the robot's centre predicted this far ahead at its speed"),
+      makeParam("duration", &P::duration, Range::closed(5.0, 600.0), "s",
+                "how long the excitation drives (then the robot is stopped)"),
+      makeParam("rest", &P::rest, Range::closed(0.0, 10.0), "s",
+                "at rest before the excitation and after it (stopping)"),
+      makeParam("u_min", &P::u_min, Range::closed(0.05, 0.6), "m/s",
+                "the slowest forward speed commanded while moving (never reversing)"),
+      makeParam("u_max", &P::u_max, Range::closed(0.05, 0.6), "m/s",
+                "the fastest forward speed commanded (the paper's limit: 0.6 m/s)"),
+      makeParam("omega_max", &P::omega_max, Range::closed(0.1, 1.0471975511965976), "rad/s",
+                "the largest angular velocity commanded (the paper's limit: 60 deg/s)"),
+      makeParam("hold_min", &P::hold_min, Range::closed(0.2, 10.0), "s",
+                "each step of the commands is held at least this long"),
+      makeParam("hold_max", &P::hold_max, Range::closed(0.2, 10.0), "s",
+                "... and at most this long"),
+      makeParam("seed", &P::seed, Range::closed(0, 1000000), "", "the sequence of the steps"),
+  };
+  return table;
+}
+
+ParamErrors ExcitationParams::validate() const {
+  ParamErrors e = validateTable(*this, params());
+  if (e.empty() && u_max < u_min)
+    e.push_back(
+        {"u_max", formatValue(u_max), ">= u_min", "the speed levels lie in [u_min, u_max]"});
+  if (e.empty() && hold_max < hold_min)
+    e.push_back({"hold_max", formatValue(hold_max), ">= hold_min",
+                 "a step is held for a time "
+                 "in [hold_min, hold_max]"});
+  if (e.empty() && !(box_size / 2.0 - edge > 0.1))
+    e.push_back({"edge", formatValue(edge), "< box_size / 2 - 0.1",
+                 "the robot needs room to move inside the box's inner circle"});
+  return e;
+}
+
+namespace {
+
+// The one-step residuals of the identified rows (identification.hpp's exact discretisation) and
+// of persistence (the next velocity = this one), over the samples the identifier used.
+struct RowFit {
+  double res_u = 0.0, res_w = 0.0, pers_u = 0.0, pers_w = 0.0;
+};
+
+// The command that acted over [k, k+1] for latency L: the one sent at k − L (zero before the log).
+Command acting(const std::vector<CalibrationSample>& log, std::size_t k, int L) {
+  if (k < static_cast<std::size_t>(L)) return Command{};
+  const CalibrationSample& s = log[k - static_cast<std::size_t>(L)];
+  return Command{s.u_c, s.omega_c};
+}
+
+bool finite(const CalibrationSample& s) {
+  return std::isfinite(s.u) && std::isfinite(s.omega) && std::isfinite(s.u_c) &&
+         std::isfinite(s.omega_c);
+}
+
+LatencyCandidate identifyAt(const std::vector<CalibrationSample>& log, const Theta& prior,
+                            double To, int L, const IdentificationParams& ip) {
+  LatencyCandidate c;
+  c.latency = L;
+  ThetaIdentifier id(prior, To, ip);
+  for (std::size_t k = 0; k + 1 < log.size(); ++k) {
+    const Command a = acting(log, k, L);
+    id.add(log[k].u, log[k].omega, a, log[k + 1].u, log[k + 1].omega);
+  }
+  c.estimate = id.estimate();
+  const Theta& t = c.estimate.fitted;
+  const double au = std::exp(-t.theta4 * To / t.theta1), bu = (1.0 - au) / t.theta4;
+  const double aw = std::exp(-t.theta6 * To / t.theta2), bw = (1.0 - aw) / t.theta6;
+  RowFit f;
+  for (std::size_t k = 0; k + 1 < log.size(); ++k) {
+    const CalibrationSample &s = log[k], &n = log[k + 1];
+    const Command a = acting(log, k, L);
+    if (!finite(s) || !finite(n) || !a.isFinite()) continue;
+    // the identifier's own rule: the robot at rest (and commanded so) tells nothing
+    if (std::abs(s.u) < ip.min_speed && std::abs(a.u) < ip.min_speed) continue;
+    const double eu = n.u - (au * s.u + bu * (a.u + t.theta3 * s.omega * s.omega));
+    const double ew = n.omega - (aw * s.omega + bw * (a.omega - t.theta5 * s.u * s.omega));
+    f.res_u += eu * eu;
+    f.res_w += ew * ew;
+    f.pers_u += (n.u - s.u) * (n.u - s.u);
+    f.pers_w += (n.omega - s.omega) * (n.omega - s.omega);
+  }
+  c.explained_u = f.pers_u > 0.0 ? 1.0 - f.res_u / f.pers_u : 0.0;
+  c.explained_omega = f.pers_w > 0.0 ? 1.0 - f.res_w / f.pers_w : 0.0;
+  if (!std::isfinite(c.explained_u)) c.explained_u = -std::numeric_limits<double>::infinity();
+  if (!std::isfinite(c.explained_omega))
+    c.explained_omega = -std::numeric_limits<double>::infinity();
+  c.cost = (1.0 - c.explained_u) + (1.0 - c.explained_omega);
+  return c;
+}
+
+std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), f, a, b, c);
+  return buf;
+}
+
+}  // namespace
+
+CalibrationResult calibrate(const std::vector<CalibrationSample>& log, const Theta& prior,
+                            double period, const CalibrationParams& params, int fixed_latency,
+                            const IdentificationParams& identification) {
+  ParamErrors errors = params.validate();
+  if (!(period > 0.0) || !std::isfinite(period))
+    errors.push_back({"period", formatValue(period), "(0, +inf)", ""});
+  if (fixed_latency > 1000)
+    errors.push_back({"latency", formatValue(fixed_latency), "[0, 1000]", ""});
+  throwIfInvalid(errors);
+  IdentificationParams ip = identification;
+  ip.forgetting = 1.0;  // the whole log counts alike
+  CalibrationResult r;
+  const int lo = fixed_latency >= 0 ? fixed_latency : 0;
+  const int hi = fixed_latency >= 0 ? fixed_latency : params.latency_max;
+  for (int L = lo; L <= hi; ++L) r.candidates.push_back(identifyAt(log, prior, period, L, ip));
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < r.candidates.size(); ++i)
+    if (r.candidates[i].cost < r.candidates[best].cost) best = i;
+  const LatencyCandidate& b = r.candidates[best];
+  r.latency = b.latency;
+  r.estimate = b.estimate;
+  r.explained_u = b.explained_u;
+  r.explained_omega = b.explained_omega;
+  if (r.candidates.size() == 1) {
+    r.latency_clear = true;
+  } else {
+    double second = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < r.candidates.size(); ++i) {
+      if (i != best && r.candidates[i].cost < second) {
+        second = r.candidates[i].cost;
+        r.runner_up = r.candidates[i].latency;
+      }
+    }
+    r.latency_ratio = second > 0.0 ? b.cost / second : 1.0;
+    r.latency_clear = std::isfinite(b.cost) && r.latency_ratio < params.latency_margin;
+  }
+  const ThetaEstimate& e = r.estimate;
+  if (e.samples < ip.min_samples) {
+    r.reasons.push_back("excitation too small: " + std::to_string(e.samples) +
+                        " moving samples, at least " + std::to_string(ip.min_samples) +
+                        " needed (drive longer)");
+    return r;  // nothing else to say about so little
+  }
+  if (!e.excited)
+    r.reasons.push_back(
+        fmt("excitation too small: the data do not pin theta down (covariance "
+            "traces %.3g, %.3g; below %.3g needed: more speed steps and turns)",
+            e.trace_u, e.trace_omega, ip.excitation_trace));
+  if (!e.physical)
+    r.reasons.push_back(
+        "no physical fit: the velocities do not answer the commands as a "
+        "first-order lag (a in (0, 1), b > 0)");
+  else if (!e.bounded)
+    r.reasons.push_back(fmt("theta outside the plausible range: theta1 %.4g s, theta2 %.4g s "
+                            "(allowed %.3g to %.3g x the prior's)",
+                            e.fitted.theta1, e.fitted.theta2, ip.bound_low) +
+                        fmt(" %.3g", ip.bound_high));
+  if (e.physical && (e.error_theta1 > ip.trust_error || e.error_theta2 > ip.trust_error))
+    r.reasons.push_back(
+        fmt("theta uncertain: relative standard errors theta1 %.0f %%, theta2 "
+            "%.0f %% (at most %.0f %%)",
+            100.0 * e.error_theta1, 100.0 * e.error_theta2, 100.0 * ip.trust_error));
+  if (r.explained_u < params.min_explained || r.explained_omega < params.min_explained)
+    r.reasons.push_back(
+        fmt("residual too large: the model explains %.0f %% (u) and %.0f %% "
+            "(omega) of the velocity changes, at least %.0f %% needed",
+            100.0 * r.explained_u, 100.0 * r.explained_omega, 100.0 * params.min_explained));
+  if (!r.latency_clear)
+    r.reasons.push_back(fmt("latency ambiguous: %.0f samples explain the data only %.2f x as "
+                            "well as ",
+                            r.latency, r.latency_ratio) +
+                        fmt("%.0f (clear below %.2f)", r.runner_up, params.latency_margin));
+  r.trusted = r.reasons.empty() && e.trusted;
+  if (r.reasons.empty() && !e.trusted) r.reasons.push_back("the identification is not trusted");
+  return r;
+}
+
+std::string CalibrationResult::summary() const {
+  std::string s = "latency " + std::to_string(latency) + " samples (";
+  if (runner_up < 0)
+    s += "given";
+  else
+    s += std::string(latency_clear ? "clear" : "AMBIGUOUS") +
+         fmt(": cost %.3g x the runner-up's, ", latency_ratio) + std::to_string(runner_up) +
+         " samples";
+  s += ")";
+  if (estimate.physical)
+    s += fmt(", theta1 %.4f s (+-%.0f %%)", estimate.fitted.theta1, 100.0 * estimate.error_theta1) +
+         fmt(", theta2 %.4f s (+-%.0f %%)", estimate.fitted.theta2, 100.0 * estimate.error_theta2) +
+         fmt(", theta4 %.4f, theta6 %.4f", estimate.fitted.theta4, estimate.fitted.theta6);
+  s += fmt(", explained %.0f %% (u) %.0f %% (omega), %.0f samples", 100.0 * explained_u,
+           100.0 * explained_omega, static_cast<double>(estimate.samples));
+  s += trusted ? ": trusted" : ": NOT trusted";
+  return s;
+}
+
+const char* toString(ExcitationPhase p) {
+  switch (p) {
+    case ExcitationPhase::kRest:
+      return "rest";
+    case ExcitationPhase::kExcite:
+      return "excite";
+    case ExcitationPhase::kReturn:
+      return "return";
+    case ExcitationPhase::kStopping:
+      return "stopping";
+    case ExcitationPhase::kDone:
+      return "done";
+  }
+  return "?";
+}
+
+Excitation::Excitation(const ExcitationParams& params, double period)
+    : params_(params), period_(period) {
+  ParamErrors e = params_.validate();
+  if (!(period > 0.0) || !std::isfinite(period))
+    e.push_back({"period", formatValue(period), "(0, +inf)", ""});
+  throwIfInvalid(e);
+  start(Pose2{});
+}
+
+void Excitation::start(const Pose2& base) {
+  start_ = base;
+  center_ = base.apply(Vec2(params_.box_size / 2.0, 0.0));
+  k_ = 0;
+  hold_left_ = 0;
+  current_ = Command{};
+  returning_ = false;
+  state_ = 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(params_.seed + 1);
+}
+
+bool Excitation::inside(const Vec2& p) const {
+  const Vec2 d = p - start_.position();
+  const double c = std::cos(start_.yaw), s = std::sin(start_.yaw);
+  const double x = c * d.x() + s * d.y(), y = -s * d.x() + c * d.y();
+  const double tol = kBoxTolerance;  // odometry noise at the start, the position's own jitter
+  return x >= -tol && x <= params_.box_size + tol && std::abs(y) <= params_.box_size / 2.0 + tol;
+}
+
+std::uint64_t Excitation::next() {  // splitmix64: the same sequence on every platform
+  std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+void Excitation::drawStep() {
+  // Three speed levels in [u_min, u_max], five turn rates in [−omega_max, omega_max]; a step
+  // always changes something (else it would be no step).
+  const Command old = current_;
+  for (int tries = 0; tries < 16; ++tries) {
+    const double fu = static_cast<double>(next() % 3) / 2.0;
+    const double fw = static_cast<double>(next() % 5) / 2.0 - 1.0;
+    current_ =
+        Command{params_.u_min + fu * (params_.u_max - params_.u_min), fw * params_.omega_max};
+    if (current_.u != old.u || current_.omega != old.omega) break;
+  }
+  const long lo = std::max(1L, std::lround(params_.hold_min / period_));
+  const long hi = std::max(lo, std::lround(params_.hold_max / period_));
+  hold_left_ = lo + static_cast<long>(next() % static_cast<std::uint64_t>(hi - lo + 1));
+}
+
+ExcitationStep Excitation::step(const Pose2& base, double u_measured) {
+  ExcitationStep s;
+  const long rest = std::lround(params_.rest / period_);
+  const long moving = std::lround(params_.duration / period_);
+  const long k = k_++;
+  s.outside = !inside(base.position());
+  if (k < rest) {
+    s.phase = ExcitationPhase::kRest;
+    return s;
+  }
+  if (k >= rest + moving) {
+    s.phase = k >= 2 * rest + moving ? ExcitationPhase::kDone : ExcitationPhase::kStopping;
+    return s;
+  }
+  // Turn back toward the centre when the centre predicted ahead would leave the inner circle
+  // heading outward; go on with the steps once heading within 30 degrees of the centre.
+  const Vec2 heading(std::cos(base.yaw), std::sin(base.yaw));
+  const Vec2 ahead = base.position() + std::max(0.0, u_measured) * params_.lookahead * heading;
+  const Vec2 to_center = center_ - base.position();
+  const double r_free = params_.box_size / 2.0 - params_.edge;
+  const double bearing =
+      wrapToPi(std::atan2(to_center.y(), to_center.x()) - base.yaw);  // to the centre
+  if (!returning_ && (ahead - center_).norm() > r_free && heading.dot(-to_center) > 0.0)
+    returning_ = true;
+  if (returning_ && std::abs(bearing) < M_PI / 6.0) {
+    returning_ = false;
+    hold_left_ = 0;  // a new step now
+  }
+  if (returning_) {
+    s.phase = ExcitationPhase::kReturn;
+    s.command = Command{params_.u_min, bearing >= 0.0 ? params_.omega_max : -params_.omega_max};
+    current_ = s.command;
+    return s;
+  }
+  if (hold_left_ <= 0) drawStep();
+  --hold_left_;
+  s.phase = ExcitationPhase::kExcite;
+  s.command = current_;
+  return s;
+}
+
+bool inStopZone(const std::vector<Vec2>& points_base, const Shape& footprint, double distance,
+                double margin) {
+  double front = -1e9, half_width = 0.0;
+  for (const auto& p : footprint.points) {
+    front = std::max(front, p.x());
+    half_width = std::max(half_width, std::abs(p.y()));
+  }
+  for (const auto& p : points_base) {
+    if (p.x() >= front - 1e-9 && p.x() <= front + distance &&
+        std::abs(p.y()) <= half_width + margin)
+      return true;
+  }
+  return false;
+}
+
+}  // namespace pioneer_tracking
