@@ -263,6 +263,15 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/robot_launch.test DEPENDENCIES test_lab tracker_node)
   add_rostest(test/ros/sim_realtime.test DEPENDENCIES test_lab simulator_node tracker_node)
 
+  # Calibration in one command against the simulator; a tracker afterwards uses the result.
+  add_executable(test_calibrate EXCLUDE_FROM_ALL test/ros/test_calibrate.cpp)
+  target_include_directories(test_calibrate SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_calibrate ${PROJECT_NAME}_ros GTest::gtest)
+  add_dependencies(test_calibrate ${PROJECT_NAME}_generate_messages_cpp)
+  strict_warnings(test_calibrate)
+  add_dependencies(tests test_calibrate)
+  add_rostest(test/ros/calibrate.test DEPENDENCIES test_calibrate calibrate_node simulator_node)
+
   # Two robots in one world, a tracker each (sim.launch scenario_set:=two_robots).
   add_executable(test_two_robots EXCLUDE_FROM_ALL test/ros/test_two_robots.cpp)
   target_include_directories(test_two_robots SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

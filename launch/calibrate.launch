@@ -31,6 +31,8 @@
   <arg name="box_size" default="1.5"/>
   <!-- [m] a laser return this close ahead of the robot's front stops the run -->
   <arg name="stop_distance" default="0.3"/>
+  <!-- the launch ends with the calibration (false: a test goes on after it) -->
+  <arg name="required" default="true"/>
   <!-- the robot's drivers, as in robot.launch (sim:=false) -->
   <arg name="with_rosaria" default="false"/>
   <arg name="port" default="/dev/ttyUSB0"/>
@@ -87,7 +89,7 @@
   </group>
 
   <node pkg="pioneer_tracking" type="calibrate_node" name="calibrate" output="screen"
-        required="true">
+        required="$(arg required)">
     <remap from="RosAria/pose" to="$(arg pose_topic)"/>
     <remap from="RosAria/cmd_vel" to="$(arg cmd_vel_topic)"/>
     <remap from="scan" to="$(arg scan_topic)"/>

@@ -63,3 +63,36 @@ def test_bad_input_is_one_line(tmp_path):
     bad.write_text("t,x\n0,1\n")
     p = run(str(bad))
     assert p.returncode == 2 and "needs columns" in p.stderr
+
+
+def test_latency_auto_reads_theta_and_latency(tmp_path):
+    # calibrate_node's log of the simulated plant of config/scenarios/calibrate_fast.yaml (theta1 =
+    # theta2 = 0.1 s, 3 samples of latency, lab noise; the commands sent, u_c / omega_c): the
+    # latency and theta come out as the plant's, in the calibration file's form.
+    out = tmp_path / "calibration.yaml"
+    p = run(os.path.join(ROOT, "test", "data", "calibrate_fast.csv"), "--latency", "auto",
+            "--out", str(out))
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "latency 3 samples (clear" in p.stdout and "trusted" in p.stdout, p.stdout
+    cal = yaml.safe_load(out.read_text())
+    assert abs(cal["controller"]["latency"] - 0.3) < 1e-9
+    assert cal["calibration"]["latency_samples"] == 3 and cal["calibration"]["trusted"]
+    for k in ("theta1", "theta2"):
+        assert abs(cal["controller"]["model"][k] - 0.1) <= 0.08 * 0.1, cal["controller"]["model"]
+    # Told a wrong latency, the identification says what it found with it (not the truth).
+    p = run(os.path.join(ROOT, "test", "data", "calibrate_fast.csv"), "--latency", "0",
+            "--out", str(tmp_path / "wrong.yaml"))
+    assert "shifted by 0 samples" in p.stdout or "NOT trusted" in p.stdout, p.stdout
+
+
+def test_latency_auto_without_excitation_is_not_trusted(tmp_path):
+    log = tmp_path / "straight.csv"
+    rows = ["t,u_meas,omega_meas,u_c,omega_c"]
+    for k in range(600):
+        rows.append("%.1f,0.3,0,0.3,0" % (0.1 * k))
+    log.write_text("\n".join(rows) + "\n")
+    out = tmp_path / "c.yaml"
+    p = run(str(log), "--latency", "auto", "--out", str(out))
+    assert p.returncode == 3, p.stdout + p.stderr
+    assert "NOT trusted" in p.stdout and "excitation too small" in p.stdout, p.stdout
+    assert not out.exists()
