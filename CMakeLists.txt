@@ -270,7 +270,9 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_calibrate ${PROJECT_NAME}_generate_messages_cpp)
   strict_warnings(test_calibrate)
   add_dependencies(tests test_calibrate)
-  add_rostest(test/ros/calibrate.test DEPENDENCIES test_calibrate calibrate_node simulator_node)
+  foreach(t calibrate calibrate_obstacle)
+    add_rostest(test/ros/${t}.test DEPENDENCIES test_calibrate calibrate_node simulator_node)
+  endforeach()
 
   # Two robots in one world, a tracker each (sim.launch scenario_set:=two_robots).
   add_executable(test_two_robots EXCLUDE_FROM_ALL test/ros/test_two_robots.cpp)

@@ -6,10 +6,13 @@
 // not a θ-model's); then a tracker started afterwards (in this process, the node's own class, on
 // the same simulator) reads the file: its start-up configuration says so (/diagnostics), the law
 // uses the calibrated θ (/tracker/status) and latency, and it tracks the scenario's circle.
+// With a wall in the box (calibrate_obstacle.test) the stop zone stops the run, which is
+// reported and writes nothing.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <ros/master.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 
 #include <algorithm>
 
@@ -21,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "pioneer_tracking/CollisionEvent.h"
 #include "pioneer_tracking/TrackerStatus.h"
 #include "pioneer_tracking/io/calibration_file.hpp"
 #include "pioneer_tracking/io/scenario_loader.hpp"
@@ -143,6 +147,46 @@ TEST(Calibrate, FindsThePlantsThetaAndLatencyAndTheTrackerUsesThem) {
   // (the test's own scratch files)
   const std::string dir = output.substr(0, output.rfind('/'));
   std::remove(output.c_str());
+  std::remove((dir + "/calibration_log.csv").c_str());
+  ::rmdir(dir.c_str());
+}
+
+TEST(Calibrate, StopsWhenSomethingComesIntoTheStopZone) {
+  // A wall inside the box: the run stops on the stop zone, reports it, writes no calibration.
+  const std::string output = param("output");
+  std::vector<std::string> stops;
+  int collisions = 0;
+  ros::NodeHandle nh;
+  ros::Subscriber log =
+      nh.subscribe<rosgraph_msgs::Log>("/rosout", 1000, [&](const rosgraph_msgs::Log::ConstPtr& m) {
+        if (m->name == "/calibrate" && m->msg.find("STOPPED: ") != std::string::npos)
+          stops.push_back(m->msg);
+      });
+  ros::Subscriber col = nh.subscribe<CollisionEvent>(
+      "/collisions", 100, [&](const CollisionEvent::ConstPtr&) { ++collisions; });
+  bool seen = false;
+  ASSERT_TRUE(spinUntil(
+      [&] {
+        std::vector<std::string> nodes;
+        ros::master::getNodes(nodes);
+        const bool there = std::find(nodes.begin(), nodes.end(), "/calibrate") != nodes.end();
+        seen = seen || there;
+        return seen && !there;  // it started, and ended by itself
+      },
+      150.0));
+  ASSERT_EQ(stops.size(), 1u);
+  EXPECT_NE(stops[0].find("something came into the stop zone"), std::string::npos) << stops[0];
+  EXPECT_EQ(collisions, 0);
+  EXPECT_FALSE(std::ifstream(output).good()) << "an interrupted run must write no calibration";
+  // The log of what was driven is there (shorter than a whole run: 1 + 90 + 1 s at 10 Hz).
+  const std::string dir = output.substr(0, output.rfind('/'));
+  std::ifstream csv(dir + "/calibration_log.csv");
+  ASSERT_TRUE(csv.good());
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_GT(rows, 10);
+  EXPECT_LT(rows, 920);
+  RecordProperty("samples_before_the_stop", std::to_string(rows - 1));
   std::remove((dir + "/calibration_log.csv").c_str());
   ::rmdir(dir.c_str());
 }
