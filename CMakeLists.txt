@@ -90,8 +90,8 @@ strict_warnings(${PROJECT_NAME}_core)
 # The scenario format (yaml-cpp) and the run outputs: ROS-free too, but not the core (which is
 # Eigen + std only).
 add_library(${PROJECT_NAME}_io
-  src/io/robot_description.cpp
   src/io/calibration_file.cpp
+  src/io/robot_description.cpp
   src/io/run_output.cpp
   src/io/scenario_loader.cpp
 )
@@ -171,8 +171,8 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_io ${PROJECT_NAME}_nodelets
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS fault_injector ${PROJECT_NAME}_bag2run ${PROJECT_NAME}_identify ${PROJECT_NAME}_run
-  simulator_node tracker_node calibrate_node
+install(TARGETS calibrate_node fault_injector ${PROJECT_NAME}_bag2run ${PROJECT_NAME}_identify
+  ${PROJECT_NAME}_run simulator_node tracker_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,7 +1,8 @@
 """Parameter faults (faults.md, README "Faults"): tracker_node refuses to start, with one clear
 line naming the parameter, its value and what is allowed — for a wrong type (nh.param would fall
 back silently), NaN, zero or negative where a positive is needed, a value out of its range, min >
-max, a zero rate, a scenario file that is not there, a trajectory without its type. Each case starts
+max, a zero rate, a scenario file that is not there, a trajectory without its type, a calibration file that cannot
+be used (a missing one is no error: the tracker starts and says so). Each case starts
 the real node against a private roscore (loopback)."""
 import os
 import socket
@@ -29,6 +30,10 @@ CASES = [  # (id, {private parameter: YAML value}, words the one line must conta
      ["/tracker/scenario", "/nonexistent/scenario.yaml", "cannot open"]),
     ("trajectory_without_type", {"trajectory": "{radius: 1.0}"},
      ["/tracker/trajectory", "trajectory.type: missing", "circle, eight"]),
+    # A calibration file that exists but cannot be used (a missing one is no error, below).
+    ("bad_calibration_file",
+     {"calibration": os.path.join(ROOT, "test", "data", "calibration_bad.yaml")},
+     ["/tracker/calibration", "calibration_bad.yaml", "controller.model.theta1", "-0.1"]),
 ]
 
 
@@ -67,3 +72,28 @@ def test_refuses_to_start_with_one_clear_line(master, case, params, words):
     assert lines, "no line naming %s in:\n%s" % (words, p.stdout[-2000:])
     fatal = [l for l in p.stdout.splitlines() if "FATAL" in l]
     assert len(fatal) == 1, "not one line: %s" % fatal
+
+
+@pytest.mark.skipif(not os.path.exists(NODE), reason="tracker_node is not built")
+def test_a_missing_calibration_file_is_no_error(master):
+    subprocess.run(["rosparam", "delete", "/tracker"], env=master, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL)
+    subprocess.run(["rosparam", "set", "/tracker/calibration", "/nonexistent/calibration.yaml"],
+                   env=master, check=True)
+    p = subprocess.Popen([NODE, "__name:=tracker"], env=master, stdout=subprocess.PIPE,
+                         stderr=subprocess.STDOUT, universal_newlines=True)
+    seen = []
+    try:
+        deadline = time.time() + 30
+        while time.time() < deadline:
+            line = p.stdout.readline()
+            if not line:
+                break
+            seen.append(line)
+            if "no calibration file at /nonexistent/calibration.yaml" in line:
+                break
+    finally:
+        p.terminate()
+        p.wait(timeout=20)
+    assert any("no calibration file at /nonexistent/calibration.yaml" in l for l in seen), seen
+    assert not any("FATAL" in l for l in seen), seen
