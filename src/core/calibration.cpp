@@ -100,9 +100,9 @@ LatencyCandidate identifyAt(const std::vector<CalibrationSample>& log, const The
     id.add(log[k].u, log[k].omega, a, log[k + 1].u, log[k + 1].omega);
   }
   c.estimate = id.estimate();
-  const Theta& t = c.estimate.fitted;
-  const double au = std::exp(-t.theta4 * To / t.theta1), bu = (1.0 - au) / t.theta4;
-  const double aw = std::exp(-t.theta6 * To / t.theta2), bw = (1.0 - aw) / t.theta6;
+  // The residuals of the rows as estimated, physical or not: a plant that follows its commands
+  // within one period (a ≤ 0) is told apart by its latency all the same.
+  const Eigen::Vector3d pu = c.estimate.row_u, pw = c.estimate.row_omega;
   RowFit f;
   for (std::size_t k = 0; k + 1 < log.size(); ++k) {
     const CalibrationSample &s = log[k], &n = log[k + 1];
@@ -110,8 +110,8 @@ LatencyCandidate identifyAt(const std::vector<CalibrationSample>& log, const The
     if (!finite(s) || !finite(n) || !a.isFinite()) continue;
     // the identifier's own rule: the robot at rest (and commanded so) tells nothing
     if (std::abs(s.u) < ip.min_speed && std::abs(a.u) < ip.min_speed) continue;
-    const double eu = n.u - (au * s.u + bu * (a.u + t.theta3 * s.omega * s.omega));
-    const double ew = n.omega - (aw * s.omega + bw * (a.omega - t.theta5 * s.u * s.omega));
+    const double eu = n.u - (pu(0) * s.u + pu(1) * a.u + pu(2) * s.omega * s.omega);
+    const double ew = n.omega - (pw(0) * s.omega + pw(1) * a.omega + pw(2) * s.u * s.omega);
     f.res_u += eu * eu;
     f.res_w += ew * ew;
     f.pers_u += (n.u - s.u) * (n.u - s.u);
@@ -127,7 +127,7 @@ LatencyCandidate identifyAt(const std::vector<CalibrationSample>& log, const The
 }
 
 std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
-  char buf[160];
+  char buf[512];
   std::snprintf(buf, sizeof(buf), f, a, b, c);
   return buf;
 }
@@ -182,15 +182,25 @@ CalibrationResult calibrate(const std::vector<CalibrationSample>& log, const The
         fmt("excitation too small: the data do not pin theta down (covariance "
             "traces %.3g, %.3g; below %.3g needed: more speed steps and turns)",
             e.trace_u, e.trace_omega, ip.excitation_trace));
-  if (!e.physical)
+  if (!e.physical) {
+    const bool fast = !(e.row_u(0) > 0.0) || !(e.row_omega(0) > 0.0);
     r.reasons.push_back(
-        "no physical fit: the velocities do not answer the commands as a "
-        "first-order lag (a in (0, 1), b > 0)");
-  else if (!e.bounded)
-    r.reasons.push_back(fmt("theta outside the plausible range: theta1 %.4g s, theta2 %.4g s "
-                            "(allowed %.3g to %.3g x the prior's)",
-                            e.fitted.theta1, e.fitted.theta2, ip.bound_low) +
-                        fmt(" %.3g", ip.bound_high));
+        fast ? fmt("no physical fit: the velocities follow the commands within one period (a_u "
+                   "%.3g, a_omega %.3g <= 0), faster than eq. (1) describes at this period "
+                   "(controller.kinematic_only may suit this robot)",
+                   e.row_u(0), e.row_omega(0))
+             : fmt("no physical fit: the velocities do not answer the commands as a first-order "
+                   "lag (a_u %.3g, a_omega %.3g in (0, 1) and b > 0 needed)",
+                   e.row_u(0), e.row_omega(0)));
+  } else if (!e.bounded) {
+    const Theta& f = e.fitted;
+    r.reasons.push_back(
+        fmt("theta outside the plausible range: theta1 %.4g s, theta2 %.4g s, theta4 %.4g",
+            f.theta1, f.theta2, f.theta4) +
+        fmt(", theta6 %.4g, theta3 %.3g, theta5 %.3g", f.theta6, f.theta3, f.theta5) +
+        fmt(" (theta1, 2, 4, 6 within %.3g to %.3g x the prior's, |theta3|, |theta5| <= %.3g)",
+            ip.bound_low, ip.bound_high, ip.coupling_max));
+  }
   if (e.physical && (e.error_theta1 > ip.trust_error || e.error_theta2 > ip.trust_error))
     r.reasons.push_back(
         fmt("theta uncertain: relative standard errors theta1 %.0f %%, theta2 "

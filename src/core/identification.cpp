@@ -135,6 +135,8 @@ ThetaEstimate ThetaIdentifier::estimate() const {
   e.trace_u = ru_.P(0, 0) + ru_.P(1, 1);
   e.trace_omega = rw_.P(0, 0) + rw_.P(1, 1);
   e.samples = samples_;
+  e.row_u = ru_.p;
+  e.row_omega = rw_.p;
   e.excited = e.trace_u < params_.excitation_trace && e.trace_omega < params_.excitation_trace;
   Theta t = prior_;
   double c5 = 0.0;

@@ -189,6 +189,48 @@ TEST(Calibration, AJitteringLatencyIsAmbiguous) {
   RecordProperty("ratio", std::to_string(r.latency_ratio));
 }
 
+TEST(Calibration, ADriverThatFollowsWithinAPeriodHasItsLatencyFoundButNoTheta) {
+  // A driver-like plant: the set-point ramps at 2.5 m/s², 5 rad/s² (robot.launch's RosAria
+  // settings) toward the command that acts 3 samples after it was sent, the velocity is the
+  // set-point (no lag), commands quantised as the robot's protocol sends them (mm/s, deg/s). The
+  // velocity reaches each command within one period: no first-order lag of eq. (1) describes
+  // it (a <= 0), which the result must say — while the latency is still found, clearly.
+  const double To = 0.1;
+  Excitation ex(ExcitationParams{}, To);
+  ex.start(Pose2{});
+  NoiseSource n(1);
+  double x = 0.0, y = 0.0, psi = 0.0, u = 0.0, w = 0.0;
+  std::deque<Command> pipe(3, Command{});
+  std::vector<CalibrationSample> log;
+  for (int k = 0; k < 100000; ++k) {
+    const double um = u + n.normal(0.01), wm = w + n.normal(0.01);
+    const ExcitationStep s = ex.step(Pose2{x, y, psi}, um);
+    if (s.phase == ExcitationPhase::kDone) break;
+    log.push_back({um, wm, s.command.u, s.command.omega});
+    pipe.push_back({std::round(s.command.u * 1000.0) / 1000.0,
+                    std::round(s.command.omega * 180.0 / M_PI) * M_PI / 180.0});
+    const Command a = pipe.front();
+    pipe.pop_front();
+    for (int i = 0; i < 100; ++i) {
+      const double dt = To / 100.0;
+      u += std::clamp(a.u - u, -2.5 * dt, 2.5 * dt);
+      w += std::clamp(a.omega - w, -5.0 * dt, 5.0 * dt);
+      x += u * std::cos(psi) * dt;
+      y += u * std::sin(psi) * dt;
+      psi += w * dt;
+    }
+  }
+  const CalibrationResult r = calibrate(log, Theta::nominal(), To);
+  EXPECT_EQ(r.latency, 3) << r.summary();
+  EXPECT_TRUE(r.latency_clear) << r.summary();
+  EXPECT_FALSE(r.trusted);
+  bool said = false;
+  for (const auto& why : r.reasons)
+    said = said || why.find("within one period") != std::string::npos;
+  EXPECT_TRUE(said) << (r.reasons.empty() ? r.summary() : r.reasons[0]);
+  RecordProperty("ratio", std::to_string(r.latency_ratio));
+}
+
 TEST(Calibration, StopZoneIsAheadOfTheFootprint) {
   const Shape fp = RobotGeometry{}.footprint;  // front edge at 0.21 m, half-width 0.2125 m
   EXPECT_TRUE(inStopZone({Vec2(0.21 + 0.29, 0.0)}, fp, 0.3, 0.05));

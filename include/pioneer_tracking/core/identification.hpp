@@ -62,6 +62,9 @@ struct ThetaEstimate {
   bool bounded = false;   ///< … and that θ lies within the bounds (else `theta` is the prior)
   bool excited = false;   ///< the (a, b) covariance traces are below excitation_trace
   Theta fitted;           ///< the θ the data fit, bounded or not (the prior when not physical)
+  /// The rows' parameters as estimated, physical or not: [a_u, b_u, b_u θ3], [a_ω, b_ω, −b_ω θ5].
+  Eigen::Vector3d row_u = Eigen::Vector3d::Zero();
+  Eigen::Vector3d row_omega = Eigen::Vector3d::Zero();
 };
 
 class ThetaIdentifier {
