@@ -74,26 +74,44 @@ def test_refuses_to_start_with_one_clear_line(master, case, params, words):
     assert len(fatal) == 1, "not one line: %s" % fatal
 
 
-@pytest.mark.skipif(not os.path.exists(NODE), reason="tracker_node is not built")
-def test_a_missing_calibration_file_is_no_error(master):
+def start_and_read(master, params, wanted, limit=30):
+    """Starts tracker_node with `params`, reads its output until a line holds `wanted`."""
     subprocess.run(["rosparam", "delete", "/tracker"], env=master, stdout=subprocess.DEVNULL,
                    stderr=subprocess.DEVNULL)
-    subprocess.run(["rosparam", "set", "/tracker/calibration", "/nonexistent/calibration.yaml"],
-                   env=master, check=True)
+    for name, value in params.items():
+        subprocess.run(["rosparam", "set", "/tracker/" + name, value], env=master, check=True)
     p = subprocess.Popen([NODE, "__name:=tracker"], env=master, stdout=subprocess.PIPE,
                          stderr=subprocess.STDOUT, universal_newlines=True)
     seen = []
     try:
-        deadline = time.time() + 30
+        deadline = time.time() + limit
         while time.time() < deadline:
             line = p.stdout.readline()
             if not line:
                 break
             seen.append(line)
-            if "no calibration file at /nonexistent/calibration.yaml" in line:
+            if wanted in line:
                 break
     finally:
         p.terminate()
         p.wait(timeout=20)
-    assert any("no calibration file at /nonexistent/calibration.yaml" in l for l in seen), seen
+    return seen
+
+
+@pytest.mark.skipif(not os.path.exists(NODE), reason="tracker_node is not built")
+def test_a_missing_calibration_file_is_no_error(master):
+    wanted = "no calibration file at /nonexistent/calibration.yaml"
+    seen = start_and_read(master, {"calibration": "/nonexistent/calibration.yaml"}, wanted)
+    assert any(wanted in l for l in seen), seen
     assert not any("FATAL" in l for l in seen), seen
+
+
+@pytest.mark.skipif(not os.path.exists(NODE), reason="tracker_node is not built")
+def test_a_calibration_file_applies_without_a_scenario(master):
+    # No scenario: the ~controller/* parameters' theta (nominal) and latency (0) are replaced by
+    # the file's, and the start-up lines say so.
+    path = os.path.join(ROOT, "test", "data", "calibration_good.yaml")
+    seen = start_and_read(master, {"calibration": path}, "tracker: calibration from")
+    line = [l for l in seen if "tracker: calibration from " + path in l]
+    assert line and "theta1 0.09912" in line[0] and "latency 0.3 s (3 samples)" in line[0], seen
+    assert any("theta 0.09912 0.09973" in l and "(the calibration's)" in l for l in seen), seen
