@@ -49,6 +49,12 @@ catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 run_tests -j1 || true
 # The avoidance benchmark's harness (a few episodes per method, temp dir, docs untouched).
 /usr/bin/python3 "$here/junit_check.py" "$results/check-bench_avoidance.xml" checks bench_avoidance_smoke \
   -- /usr/bin/python3 "$here/bench_avoidance.py" --smoke
+# The integration check against the driver stack (RosAria on AriaCoda, AMRISim as the robot):
+# only when their sources are given (PT_ARIA_SOURCES, or PT_ARIACODA_SRC / PT_ROSARIA_SRC /
+# PT_AMRISIM_SRC); without them its test cases are recorded as skipped.
+bash "$here/integration_rosaria.sh" --if-sources --config shipped \
+  --junit "$results/integration-rosaria.xml" > "$PT_WS/integration_rosaria.log" 2>&1 || true
+tail -5 "$PT_WS/integration_rosaria.log"
 echo
 echo "== results: $results"
 /usr/bin/python3 "$here/count_results.py" "$results" --expect-file "$PT_ROOT/test/expected_tests.txt"
