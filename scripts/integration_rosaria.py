@@ -246,7 +246,10 @@ def driver_facts(pose, status):
             equal = sum(abs(d) <= tol for d in diffs) / len(diffs)
             lat.setdefault(str(n), {})[axis] = {"rms": rms, "equal_share": equal}
     facts["twist_vs_command_n_samples_earlier"] = lat
-    best = min(lat, key=lambda n: lat[n]["u"]["rms"] + lat[n]["omega"]["rms"])
+    # the n at which the twist most often equals the command exactly (to the protocol's units):
+    # where the ramp limits it, no n makes them equal, so the RMS alone would favour a longer n
+    best = max(lat, key=lambda n: (lat[n]["u"]["equal_share"] + lat[n]["omega"]["equal_share"],
+                                   -lat[n]["u"]["rms"]))
     facts["latency_samples"] = int(best)
     n = int(best)
     # Set-point ramps: the change of the twist from one odometry to the next where the twist did
