@@ -166,7 +166,9 @@ if [ $build -eq 1 ]; then
   if [ ! -f "$scratch/stamps/amrisim.built" ]; then
     sed -i 's|( (s/i) \* 0.20 )|( (s/r) * 0.20 )|' "$src/AMRISim/stage/src/gui.c"
     step "building AMRISim with its Stage (log: $log/amrisim.log)"
-    (cd "$src/AMRISim" && ARIA="$src/AriaCoda" AMRISIM_INCLUDE_ROS1=no make -j$jobs AMRISim) \
+    # Stage's configure first and alone: its rule names three targets, which make -j runs twice
+    (cd "$src/AMRISim" && export ARIA="$src/AriaCoda" AMRISIM_INCLUDE_ROS1=no &&
+      make -j1 stageconf && make -j$jobs AMRISim) \
       > "$log/amrisim.log" 2>&1 || { tail -30 "$log/amrisim.log"; exit 1; }
     touch "$scratch/stamps/amrisim.built"
   fi
