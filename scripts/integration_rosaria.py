@@ -22,6 +22,7 @@ earlier command the odometry's twist equals (latency in samples), the set-point 
 the quantisation of the reported velocities.
 """
 import argparse
+import bisect
 import json
 import math
 import os
@@ -197,14 +198,35 @@ def read_bag(path):
     return pose, status, cmd, scans
 
 
+def pose_index(pose_ns, stamp_ns, tol_ns=50000):
+    """The index of the odometry with this stamp (within tol_ns), or None. The tracker's status
+    carries the odometry's stamp through a double in seconds: on wall-clock stamps (~1.8e9 s) that
+    keeps about 0.24 µs, so the nanoseconds differ and an exact match would miss them."""
+    i = bisect.bisect_left(pose_ns, stamp_ns - tol_ns)
+    if i < len(pose_ns) and abs(pose_ns[i] - stamp_ns) <= tol_ns:
+        return i
+    return None
+
+
 def bag2run(bag_path, scenario, out_dir, exe):
     """The core's metrics on the bag: its odometry renamed to the ground-truth topic bag2run
     reads."""
     import rosbag
     truth_bag = os.path.join(out_dir, "truth.bag")
-    with rosbag.Bag(truth_bag, "w") as out, rosbag.Bag(bag_path) as inp:
-        for topic, msg, t in inp.read_messages(topics=[POSE, STATUS]):
-            out.write("/base_pose_ground_truth" if topic == POSE else topic, msg, t)
+    with rosbag.Bag(bag_path) as inp:
+        msgs = list(inp.read_messages(topics=[POSE, STATUS]))
+    pose_ns = [m.header.stamp.to_nsec() for topic, m, _ in msgs if topic == POSE]
+    poses = [m for topic, m, _ in msgs if topic == POSE]
+    with rosbag.Bag(truth_bag, "w") as out:
+        for topic, msg, t in msgs:
+            if topic == STATUS:
+                # bag2run joins by the exact stamp: give the odometry the status's one
+                i = pose_index(pose_ns, msg.header.stamp.to_nsec())
+                if i is not None:
+                    poses[i].header.stamp = msg.header.stamp
+                out.write(topic, msg, t)
+        for m in poses:
+            out.write("/base_pose_ground_truth", m, m.header.stamp)
     proc = subprocess.run([exe, truth_bag, os.path.join(out_dir, "run"), "--scenario", scenario],
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
     os.remove(truth_bag)
@@ -225,11 +247,11 @@ def rate_stats(values):
 def driver_facts(pose, status):
     """What RosAria + the robot do to the commands, from the odometry's twist and the commands
     (each status carries the stamp of the odometry it answered and the command sent)."""
-    index = {p[0]: i for i, p in enumerate(pose)}
+    pose_ns = [p[0] for p in pose]
     cmd_at = {}  # pose index -> (u, omega) commanded in answer to that odometry
     for s in status:
-        i = index.get(s.header.stamp.to_nsec())
-        if i is not None and s.mode != "waiting":
+        i = pose_index(pose_ns, s.header.stamp.to_nsec())
+        if i is not None and s.mode == "tracking":  # (a stopped robot's zeros match any n)
             cmd_at[i] = (s.u_cmd, s.omega_cmd)
     facts = {"samples": len(pose), "commanded_samples": len(cmd_at)}
     if len(cmd_at) < 20:
@@ -271,6 +293,7 @@ def driver_facts(pose, status):
     us = [p[4] * 1000.0 for p in pose]
     ws = [math.degrees(p[5]) for p in pose]
     facts["twist_u_whole_mm_per_s_share"] = sum(abs(v - round(v)) < 1e-6 for v in us) / len(us)
+    facts["twist_u_half_mm_per_s_share"] = sum(abs(2 * v - round(2 * v)) < 1e-6 for v in us) / len(us)
     facts["twist_omega_whole_deg_per_s_share"] = sum(abs(v - round(v)) < 1e-4 for v in ws) / len(ws)
     nz = sorted({round(abs(v), 6) for v in ws if abs(v) > 1e-9})
     facts["twist_omega_smallest_nonzero_deg_per_s"] = nz[0] if nz else None
@@ -301,18 +324,23 @@ def analyse(bag_path, scenario_path, out_dir, exe, after):
     os.makedirs(out_dir, exist_ok=True)
     sc = load_scenario(scenario_path)
     t_end = trajectory_duration(sc)
+    # hunting is judged from HUNT_SETTLE_S after the scenario's own run time (a line with a box
+    # gives the detour time beyond the trajectory's end) to the end of the recording
+    t_hunt = run_duration(sc) + HUNT_SETTLE_S
     pose, status, cmd, scans = read_bag(bag_path)
     summary, line = bag2run(bag_path, scenario_path, out_dir, exe)
     run = [s for s in status if s.mode != "waiting"]
     during = [s for s in run if s.t_trajectory <= t_end]
     sat = sum(s.saturated for s in during) / len(during) if during else None
-    # After the end: the axle's path and speed from the odometry (its stamps are the statuses').
-    t_of = {s.header.stamp.to_nsec(): s.t_trajectory for s in run}
-    post = [p for p in pose if p[0] in t_of and t_of[p[0]] >= t_end + HUNT_SETTLE_S]
+    # After the end: the axle's path and speed from the odometry, on the trajectory's clock (the
+    # statuses' t_trajectory stops at the finish; the odometry goes on).
+    t0 = run[0].header.stamp.to_nsec() - int(run[0].t_trajectory * 1e9) if run else 0
+    post = [p for p in pose if (p[0] - t0) * 1e-9 >= t_hunt]
     post_path = sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(post, post[1:]))
     post_speed = max((abs(p[4]) for p in post), default=0.0)
-    post_cmd = max((abs(s.u_cmd) for s in run if s.t_trajectory >= t_end + HUNT_SETTLE_S), default=0.0)
-    last_t = max((s.t_trajectory for s in run), default=0.0)
+    post_cmd = max((abs(s.u_cmd) for s in run
+                    if (s.header.stamp.to_nsec() - t0) * 1e-9 >= t_hunt), default=0.0)
+    last_t = (pose[-1][0] - t0) * 1e-9 if pose and run else 0.0
     modes = {}
     for s in run:
         modes[s.mode] = modes.get(s.mode, 0) + 1
@@ -333,7 +361,7 @@ def analyse(bag_path, scenario_path, out_dir, exe, after):
         "saturated_share": sat,
         "trajectory_end_s": t_end,
         "recorded_until_s": last_t,
-        "after_end_window_s": [t_end + HUNT_SETTLE_S, last_t],
+        "after_end_window_s": [t_hunt, last_t],
         "after_end_path_m": post_path,
         "after_end_max_speed": post_speed,
         "after_end_max_u_cmd": post_cmd,
@@ -341,7 +369,7 @@ def analyse(bag_path, scenario_path, out_dir, exe, after):
         "modes": modes,
         "faults": faults,
         "hunts": bool(post) and (post_path > HUNT_PATH_M or post_speed > HUNT_SPEED),
-        "after_end_observed": bool(post) and last_t >= t_end + HUNT_SETTLE_S + 0.5 * max(after - HUNT_SETTLE_S, 0),
+        "after_end_observed": len(post) >= 20,
         "bag2run": line,
         "driver": driver_facts(pose, status),
     }
@@ -459,7 +487,10 @@ def cmd_drive(args):
     def on_status(s):
         st["status"] = True
         if s.mode != "waiting":
-            st["t"] = s.t_trajectory
+            # the trajectory's time stops at the finish: from then on the odometry's stamps
+            t = s.header.stamp.to_sec()
+            st.setdefault("t0", t - s.t_trajectory)
+            st["t"] = max(s.t_trajectory, t - st["t0"])
 
     subs = [rospy.Subscriber(MOTORS, Bool, lambda m: st.update(motors=m.data)),
             rospy.Subscriber(STATUS, TrackerStatus, on_status),
