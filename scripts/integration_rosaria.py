@@ -139,6 +139,19 @@ def run_duration(sc):
     return float(sc.get("duration", trajectory_duration(sc)))
 
 
+def start_pose(sc):
+    """AMRISim's --start (mm, mm, degrees): the axle pose whose controlled point is the scenario's
+    robot.initial, so the map's obstacles lie where the scenario has them relative to the robot
+    (the tracker anchors the trajectory at the robot's controlled point)."""
+    robot = sc.get("robot") or {}
+    ini = robot.get("initial") or {}
+    a = float(robot.get("a", 0.2))
+    psi = float(ini.get("psi", 0.0))
+    x = float(ini.get("x", 0.0)) - a * math.cos(psi)
+    y = float(ini.get("y", 0.0)) - a * math.sin(psi)
+    return "%d,%d,%d" % (round(1000 * x), round(1000 * y), round(math.degrees(psi)))
+
+
 def write_map(sc, path):
     """An ARIA map (mm) with the scenario's static obstacles as lines; moving ones are left out."""
     lines, skipped = [], []
@@ -166,14 +179,17 @@ def write_map(sc, path):
     ys = [v for l in lines for v in (l[1], l[3])]
     with open(path, "w") as f:
         f.write("2D-Map\n")
-        f.write("MinPos: %d %d\nMaxPos: %d %d\n" % (min(xs) - 5000, min(ys) - 5000,
+        f.write("MinPos: %d %d\nMaxPos: %d %d\n" % (min(xs) - 10000, min(ys) - 10000,
                                                      max(xs) + 5000, max(ys) + 5000))
-        f.write("NumPoints: 0\n")
+        # AriaCoda refuses "NumPoints: 0" (not "one integer"): one point far behind the start,
+        # outside the laser's field of view along the scenarios' paths
+        far = (min(xs) - 10000, min(ys) - 10000)
+        f.write("NumPoints: 1\n")
         f.write("LineMinPos: %d %d\nLineMaxPos: %d %d\n" % (min(xs), min(ys), max(xs), max(ys)))
         f.write("NumLines: %d\nLINES\n" % len(lines))
         for l in lines:
             f.write("%d %d %d %d\n" % l)
-        f.write("DATA\n")
+        f.write("DATA\n%d %d\n" % far)
     return path, skipped
 
 
@@ -346,6 +362,15 @@ def analyse(bag_path, scenario_path, out_dir, exe, after):
         modes[s.mode] = modes.get(s.mode, 0) + 1
     finished_at = next((s.t_trajectory for s in run if s.mode == "finished"), None)
     faults = sorted({s.fault for s in run if s.fault})
+    # Where the robot ended, from the trajectory's end point as the tracker had it (anchored at
+    # the robot: the scenario's own coordinates are not the odometry's).
+    a = float((sc.get("robot") or {}).get("a", 0.2))
+    tracking = [s for s in run if s.mode == "tracking"]
+    to_end = None
+    if tracking and pose:
+        ref = tracking[-1].reference
+        x, y, yaw = pose[-1][1:4]
+        to_end = math.hypot(x + a * math.cos(yaw) - ref.x, y + a * math.sin(yaw) - ref.y)
     m = {
         "scenario": sc.get("name"),
         "bag": os.path.abspath(bag_path),
@@ -355,7 +380,7 @@ def analyse(bag_path, scenario_path, out_dir, exe, after):
         "max_error_m": summary.get("max_error_m"),
         "rms_error_m": summary.get("rms_error_m"),
         "final_error_m": summary.get("final_error_m"),
-        "final_distance_to_end_m": summary.get("final_distance_to_end_m"),
+        "final_distance_to_end_m": to_end,
         "cover_distance_m": summary.get("cover_distance_m"),
         "avoidances": summary.get("avoidances"),
         "saturated_share": sat,
@@ -426,7 +451,7 @@ def one_run(args, label, overrides, scenario_path, out_dir):
         amr = ["xvfb-run", "-a", "-s", "-screen 0 640x480x24 -nolisten tcp",
                os.path.join(args.amrisim, "AMRISim"), "--no-gui", "-r", "p3dx:robot1", "--no-error",
                "-p", str(robot_port), "--bind-to-address", "127.0.0.1", "--no-network-discovery",
-               "--no-crash-debug", "--no-crash-restart", "--start", "0,0,0"]
+               "--no-crash-debug", "--no-crash-restart", "--start", start_pose(sc)]
         amr += ["--map", mapfile] if mapfile else ["--nomap"]
         sim = Proc("amrisim", amr, out_dir, env, cwd=out_dir)
         procs.append(sim)
