@@ -282,11 +282,19 @@ def driver_facts(pose, status):
                 continue
             rms = math.sqrt(sum(d * d for d in diffs) / len(diffs))
             equal = sum(abs(d) <= tol for d in diffs) / len(diffs)
-            lat.setdefault(str(n), {})[axis] = {"rms": rms, "equal_share": equal}
+            # only where that command differed from the one before it: a command held for
+            # several samples (a stop, a saturation) equals the twist at every n
+            moved = [abs(pose[i][4 + k] - cmd_at[i - n][k]) <= tol for i in range(n + 1, len(pose))
+                     if i - n in cmd_at and i - n - 1 in cmd_at
+                     and abs(cmd_at[i - n][k] - cmd_at[i - n - 1][k]) > tol]
+            lat.setdefault(str(n), {})[axis] = {
+                "rms": rms, "equal_share": equal,
+                "equal_share_where_changed": sum(moved) / len(moved) if moved else 0.0}
     facts["twist_vs_command_n_samples_earlier"] = lat
-    # the n at which the twist most often equals the command exactly (to the protocol's units):
+    # the n at which the twist most often equals a new command exactly (to the protocol's units):
     # where the ramp limits it, no n makes them equal, so the RMS alone would favour a longer n
-    best = max(lat, key=lambda n: (lat[n]["u"]["equal_share"] + lat[n]["omega"]["equal_share"],
+    best = max(lat, key=lambda n: (lat[n]["u"]["equal_share_where_changed"]
+                                   + lat[n]["omega"]["equal_share_where_changed"],
                                    -lat[n]["u"]["rms"]))
     facts["latency_samples"] = int(best)
     n = int(best)
