@@ -274,6 +274,10 @@ def driver_facts(pose, status):
         return facts
     dts = [(pose[i][0] - pose[i - 1][0]) * 1e-9 for i in range(1, len(pose))]
     facts["odometry_period_s"] = rate_stats(dts)
+    # missed cycles of ARIA's 100 ms loop while tracking (a loaded machine): each one shows
+    # as an error spike of the run
+    facts["odometry_gaps_over_150ms_while_tracking"] = sum(
+        1 for i in range(1, len(pose)) if i - 1 in cmd_at and dts[i - 1] > 0.15)
     lat = {}
     for n in range(0, 7):
         for axis, k, tol in (("u", 0, 0.0015), ("omega", 1, math.radians(1.5))):
