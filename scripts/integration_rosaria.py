@@ -348,6 +348,19 @@ def driver_facts(pose, status):
     return facts
 
 
+def write_identify_log(pose, run, path):
+    """Per tracking step the odometry's twist and the command sent in answer to it: the input of
+    `pioneer_tracking_identify identify.csv --latency 3` (the driver's latency in samples)."""
+    pose_ns = [p[0] for p in pose]
+    with open(path, "w") as f:
+        f.write("t,u,omega,u_c,omega_c\n")
+        for s in run:
+            i = pose_index(pose_ns, s.header.stamp.to_nsec())
+            if s.mode == "tracking" and i is not None:
+                f.write("%.4f,%.6g,%.6g,%.6g,%.6g\n" % (s.t_trajectory, pose[i][4], pose[i][5],
+                                                       s.u_cmd, s.omega_cmd))
+
+
 def analyse(bag_path, scenario_path, out_dir, exe, after):
     os.makedirs(out_dir, exist_ok=True)
     sc = load_scenario(scenario_path)
@@ -358,6 +371,7 @@ def analyse(bag_path, scenario_path, out_dir, exe, after):
     pose, status, cmd, scans = read_bag(bag_path)
     summary, line = bag2run(bag_path, scenario_path, out_dir, exe)
     run = [s for s in status if s.mode != "waiting"]
+    write_identify_log(pose, run, os.path.join(out_dir, "identify.csv"))
     during = [s for s in run if s.t_trajectory <= t_end]
     sat = sum(s.saturated for s in during) / len(during) if during else None
     # After the end: the axle's path and speed from the odometry, on the trajectory's clock (the
@@ -405,6 +419,7 @@ def analyse(bag_path, scenario_path, out_dir, exe, after):
         "finished_at_s": finished_at,
         "modes": modes,
         "faults": faults,
+        "theta_in_use": list(tracking[0].theta) if tracking else None,
         "hunts": bool(post) and (post_path > HUNT_PATH_M or post_speed > HUNT_SPEED),
         "after_end_observed": len(post) >= 20,
         "bag2run": line,
