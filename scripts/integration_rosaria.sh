@@ -132,10 +132,10 @@ fetch_source() { # NAME GIVEN_DIR REPO_URL
   rm -rf "${src:?}/$name"
   if [ -n "$given" ]; then
     [ -d "$given" ] || { echo "integration_rosaria: $name: no folder $given" >&2; exit 2; }
-    if [ -d "$given/.git" ] || git -C "$given" rev-parse --is-bare-repository 2>/dev/null | grep -q true; then
-      git clone -q "$given" "$src/$name" 2>/dev/null || cp -a "$given" "$src/$name"
+    if [ "$(git -C "$given" rev-parse --is-bare-repository 2>/dev/null)" = true ]; then
+      git clone -q "$given" "$src/$name"  # a bare repository: its HEAD
     else
-      cp -a "$given" "$src/$name"
+      cp -a "$given" "$src/$name"  # a checkout as it is, local changes included
     fi
   elif [ $clone -eq 1 ]; then
     git clone -q --depth 1 "$url" "$src/$name"
