@@ -317,6 +317,25 @@ def driver_facts(pose, status):
         if abs(pose[i][5] - cmd_at[i - n][1]) > math.radians(2):
             ramps["omega"].append(abs(dw) / dt)
     facts["ramp_rate_when_limited"] = {k: rate_stats(v) for k, v in ramps.items()}
+    # Is the delay in the actuation or a stale twist? The speed from the odometry's own position
+    # change over each interval against the twist m samples later (m = 0: the twist is as current
+    # as the pose, and the delay lies between the command and the motion).
+    vpos = {}
+    for k in range(1, len(pose)):
+        dt = (pose[k][0] - pose[k - 1][0]) * 1e-9
+        if k in cmd_at and dt > 0:
+            th = 0.5 * (pose[k][3] + pose[k - 1][3])
+            vpos[k] = ((pose[k][1] - pose[k - 1][1]) * math.cos(th)
+                       + (pose[k][2] - pose[k - 1][2]) * math.sin(th)) / dt
+    pos_twist = {}
+    for mm in range(-3, 4):
+        d = sorted(abs(v - pose[k + mm][4]) for k, v in vpos.items() if 0 <= k + mm < len(pose))
+        if d:
+            pos_twist[str(mm)] = {"median_abs": d[len(d) // 2],
+                                  "within_10mm_s": sum(x < 0.01 for x in d) / len(d)}
+    facts["position_speed_vs_twist_m_samples_later"] = pos_twist
+    if pos_twist:
+        facts["twist_lags_pose_samples"] = int(min(pos_twist, key=lambda m: pos_twist[m]["median_abs"]))
     # Quantisation of the reported velocities: mm/s and degrees per second.
     us = [p[4] * 1000.0 for p in pose]
     ws = [math.degrees(p[5]) for p in pose]
