@@ -6,6 +6,7 @@
                              [--after S] [--junit FILE]
   integration_rosaria.py analyse BAG SCENARIO OUT_DIR --bag2run EXE [--after S]
   integration_rosaria.py junit-skipped FILE MESSAGE SCENARIO_NAME...
+  integration_rosaria.py drive --until T      (inside a run: start the tracker, wait, stop it)
 
 `run` needs the scratch workspace sourced (rosaria and this package on the ROS package path) and
 AriaCoda's lib/ on LD_LIBRARY_PATH; the shell script does that. Per run (configuration x
