@@ -221,7 +221,12 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   if (t >= t_end - 1e-9) {
     // After the end: arrived (slow and close, or stopped just past it), timed out, or stalled —
     // the error no longer falling, a robot hunting the end point rather than arriving.
-    if (!(end_best_error_ < kInf) ||
+    // (An avoidance going round something is not hunting: its time does not count.)
+    const bool avoiding = field_.mode() == AvoidanceMode::kAvoiding ||
+                          field_.mode() == AvoidanceMode::kReturning ||
+                          baseline_mode_ == AvoidanceMode::kAvoiding ||
+                          baseline_mode_ == AvoidanceMode::kReturning;
+    if (!(end_best_error_ < kInf) || avoiding ||
         s.error < end_best_error_ - std::max(0.005, 0.1 * end_best_error_)) {
       end_best_error_ = s.error;
       end_best_time_ = t;

@@ -49,7 +49,8 @@ struct TrackerParams {
   double finish_timeout = 60.0;  ///< [s] … or this long after the end (an avoidance delayed it)
   /// [s] … or when, moving, the error has not fallen (by a tenth, at least 5 mm) for this long
   /// after the end: the robot hunts the end point (a limit cycle) instead of arriving — stop it.
-  /// (Long enough for a robot that overshot the end to turn round: DWA does.)
+  /// (Long enough for a robot that overshot the end to turn round; time spent avoiding does not
+  /// count.)
   double finish_stall_time = 10.0;
 
   static const ParamTable<TrackerParams>& params();
