@@ -222,10 +222,9 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
     // After the end: arrived (slow and close, or stopped just past it), timed out, or stalled —
     // the error no longer falling, a robot hunting the end point rather than arriving.
     // (An avoidance going round something is not hunting: its time does not count.)
-    const bool avoiding = field_.mode() == AvoidanceMode::kAvoiding ||
-                          field_.mode() == AvoidanceMode::kReturning ||
-                          baseline_mode_ == AvoidanceMode::kAvoiding ||
-                          baseline_mode_ == AvoidanceMode::kReturning;
+    const bool avoiding =
+        field_.mode() == AvoidanceMode::kAvoiding || field_.mode() == AvoidanceMode::kReturning ||
+        baseline_mode_ == AvoidanceMode::kAvoiding || baseline_mode_ == AvoidanceMode::kReturning;
     if (!(end_best_error_ < kInf) || avoiding ||
         s.error < end_best_error_ - std::max(0.005, 0.1 * end_best_error_)) {
       end_best_error_ = s.error;

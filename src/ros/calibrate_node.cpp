@@ -15,6 +15,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <signal.h>
+#include <std_msgs/String.h>
 #include <sys/stat.h>
 
 #include <cmath>
@@ -115,6 +116,9 @@ class Calibrator {
     }
     for (const auto& e : r.effective()) ROS_INFO("calibrate: %s", e.c_str());
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("RosAria/cmd_vel", 10);
+    // The outcome, latched: "trusted: …", "not trusted: …" (with "stopped: …" first when the run
+    // was stopped), for scripts and tests that must not depend on catching a log line.
+    result_pub_ = ros::NodeHandle("~").advertise<std_msgs::String>("result", 1, true);
     const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
     scan_sub_ = nh.subscribe("scan", 10, &Calibrator::onScan, this, hints);
     odom_sub_ = nh.subscribe("RosAria/pose", 10, &Calibrator::onOdometry, this, hints);
@@ -268,8 +272,23 @@ class Calibrator {
                output_.c_str());
       exit_code_ = 3;
     }
+    std_msgs::String result;
+    result.data = stopped.empty() ? "" : "stopped: " + stopped + "; ";
+    if (r.trusted) {
+      result.data += "trusted: written " + output_;
+    } else {
+      result.data += "not trusted:";
+      for (const auto& why : r.reasons) result.data += " " + why + ";";
+    }
+    result_pub_.publish(result);
+    // The node ends once the latched result has a listener (0.5 s to deliver it), or after 3 s.
+    const ros::WallTime finished = ros::WallTime::now();
     done_timer_ = ros::NodeHandle().createWallTimer(
-        ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) { ros::shutdown(); }, true);
+        ros::WallDuration(0.1), [this, finished](const ros::WallTimerEvent&) {
+          const double waited = (ros::WallTime::now() - finished).toSec();
+          if ((waited > 0.5 && result_pub_.getNumSubscribers() > 0) || waited > 3.0)
+            ros::shutdown();
+        });
   }
 
   void writeLog() {
@@ -291,6 +310,7 @@ class Calibrator {
   OdometryValidator odom_check_;
   BeamTable beams_;
   ros::Publisher cmd_pub_;
+  ros::Publisher result_pub_;  ///< ~result (latched): the outcome in one line
   ros::Subscriber scan_sub_, odom_sub_;
   ros::Timer timer_;
   ros::WallTimer done_timer_;

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 #include <ros/master.h>
 #include <ros/ros.h>
-#include <rosgraph_msgs/Log.h>
+#include <std_msgs/String.h>
 
 #include <algorithm>
 
@@ -134,8 +134,8 @@ TEST(Calibrate, FindsThePlantsThetaAndLatencyAndTheTrackerUsesThem) {
   for (const auto& s : statuses) {
     if (s.mode != "tracking") continue;
     ++tracking;
-    EXPECT_NEAR(s.theta[0], cal.theta.theta1, 1e-9);
-    EXPECT_NEAR(s.theta[1], cal.theta.theta2, 1e-9);
+    EXPECT_NEAR(s.theta[0], cal.theta.theta1, 1e-9) << "t " << s.t_trajectory;
+    EXPECT_NEAR(s.theta[1], cal.theta.theta2, 1e-9) << "t " << s.t_trajectory;
     if (s.t_trajectory >= sc.trajectory->duration() - lap)
       max_last_lap = std::max(max_last_lap, s.error);
   }
@@ -157,11 +157,13 @@ TEST(Calibrate, StopsWhenSomethingComesIntoTheStopZone) {
   std::vector<std::string> stops;
   int collisions = 0;
   ros::NodeHandle nh;
-  ros::Subscriber log =
-      nh.subscribe<rosgraph_msgs::Log>("/rosout", 1000, [&](const rosgraph_msgs::Log::ConstPtr& m) {
-        if (m->name == "/calibrate" && m->msg.find("STOPPED: ") != std::string::npos)
-          stops.push_back(m->msg);
-      });
+  // The node's latched outcome (in lockstep the whole run can be over before a /rosout
+  // subscription of this test has connected: the log line was missed on a busy machine).
+  ros::Subscriber result = nh.subscribe<std_msgs::String>("/calibrate/result", 1,
+                                                          [&](const std_msgs::String::ConstPtr& m) {
+                                                            if (m->data.rfind("stopped: ", 0) == 0)
+                                                              stops.push_back(m->data);
+                                                          });
   ros::Subscriber col = nh.subscribe<CollisionEvent>(
       "/collisions", 100, [&](const CollisionEvent::ConstPtr&) { ++collisions; });
   bool seen = false;
@@ -175,6 +177,7 @@ TEST(Calibrate, StopsWhenSomethingComesIntoTheStopZone) {
       },
       150.0));
   ASSERT_EQ(stops.size(), 1u);
+  EXPECT_NE(stops[0].find("not trusted"), std::string::npos) << stops[0];
   EXPECT_NE(stops[0].find("something came into the stop zone"), std::string::npos) << stops[0];
   EXPECT_EQ(collisions, 0);
   EXPECT_FALSE(std::ifstream(output).good()) << "an interrupted run must write no calibration";

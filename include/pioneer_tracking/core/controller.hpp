@@ -61,7 +61,8 @@
 //    not count as dynamics); the discounted squared miss scores it. The latency with the clearly
 //    smallest score (kLatencyMargin) is adopted once the commands have changed enough
 //    (kLatencyExcitation); then, at that latency, the scale of each channel moves to the best
-//    candidate when it explains the data clearly better than the scale in use (kScaleMargin).
+//    candidate when it explains the data clearly better than the scale in use (kScaleMargin)
+//    for kScaleHold updates in a row.
 //    Observers rather than one-step predictions from the measured velocity: the measurement's
 //    noise then weighs alike on every candidate instead of favouring the fastest model.
 //  * Angle wrapping: only the heading difference ψez(k) − ψ_k is wrapped. Δψ is left alone: with
@@ -336,6 +337,7 @@ class LinearAlgebraController : public TrackingController {
   static constexpr double kObserverGain = 0.3;  ///< fraction of a miss fed back per sample
   static constexpr double kOffsetGain = 0.05;   ///< the offset's adaptation per sample
   static constexpr double kScaleMargin = 0.7;   ///< a new scale's score below this × the old
+  static constexpr int kScaleHold = 20;         ///< ... for this many updates in a row (2 s)
   /// One candidate's observer of one velocity row: estimate, offset, discounted squared miss.
   struct RowObserver {
     double v = 0.0, offset = 0.0, miss = 0.0;
@@ -344,6 +346,8 @@ class LinearAlgebraController : public TrackingController {
   std::vector<std::array<RowObserver, kScales>> observe_u_, observe_w_;
   int scale_u_ = kPriorScale;  ///< the scale of θ1 in use (index into kResponseScales)
   int scale_w_ = kPriorScale;  ///< the scale of θ2 in use
+  int scale_u_held_ = 0;       ///< updates in a row another scale of θ1 has been clearly better
+  int scale_w_held_ = 0;       ///< the same for θ2
  public:
   /// The scales of θ1 and θ2 in use (1, 1 unless estimate_response found otherwise).
   Vec2 responseScale() const override {
