@@ -32,6 +32,9 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
+# The NMPC baseline's solver (Debian's coinor-libipopt-dev): linked by the core, not ROS.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_message_files(FILES CollisionEvent.msg TrackerStatus.msg)
 add_service_files(FILES SetPose.srv)
@@ -68,6 +71,7 @@ add_library(${PROJECT_NAME}_core
   src/core/laser.cpp
   src/core/local_planners.cpp
   src/core/metrics.cpp
+  src/core/nmpc.cpp
   src/core/obstacle_tracking.cpp
   src/core/obstacles.cpp
   src/core/parameters.cpp
@@ -83,7 +87,7 @@ add_library(${PROJECT_NAME}_core
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(${PROJECT_NAME}_core PUBLIC Eigen3::Eigen)
+target_link_libraries(${PROJECT_NAME}_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)
 strict_warnings(${PROJECT_NAME}_core)
 
 # The scenario format (yaml-cpp) and the run outputs: ROS-free too, but not the core (which is
@@ -181,7 +185,7 @@ install(DIRECTORY include/${PROJECT_NAME}/
 if(CATKIN_ENABLE_TESTING)
   foreach(name parameters dynamic_model trajectory controller metrics closed_loop geometry laser
                world sim_robot tracker force_field obstacle_tracking identification baselines
-               local_planners)
+               local_planners nmpc)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
     strict_warnings(test_${name})
@@ -280,7 +284,7 @@ if(CATKIN_ENABLE_TESTING)
   set(_check "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/junit_check.py")
   set(_results ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME})
   catkin_run_tests_target(check core_ros_free check-core_ros_free.xml
-    COMMAND "${_check} ${_results}/check-core_ros_free.xml checks core_is_ros_free -- ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_core_ros_free.py --self-test --cxx ${CMAKE_CXX_COMPILER} --eigen ${EIGEN3_INCLUDE_DIR} --root ${PROJECT_SOURCE_DIR}")
+    COMMAND "${_check} ${_results}/check-core_ros_free.xml checks core_is_ros_free -- ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_core_ros_free.py --self-test --cxx ${CMAKE_CXX_COMPILER} --eigen ${EIGEN3_INCLUDE_DIR} --allow-include ${IPOPT_INCLUDEDIR} --root ${PROJECT_SOURCE_DIR}")
   # catkin_lint on the repository itself: the directory this CMakeLists.txt really is in (the
   # workspace's src/pioneer_tracking is a farm of symlinks, which hides the files' modes and
   # more). Only the checkout's directory name is not checked: a clone or worktree may be called

@@ -13,8 +13,9 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
-  <!-- The ROS-free core: Eigen only. -->
+  <!-- The ROS-free core: Eigen, and Ipopt for the NMPC baseline (src/core/nmpc.cpp). -->
   <depend>eigen</depend>
+  <depend>coinor-libipopt-dev</depend>
   <!-- The scenario files and URDF geometry (pioneer_tracking_io, outside the core). -->
   <depend>yaml-cpp</depend>
   <depend>urdfdom</depend>

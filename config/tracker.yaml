@@ -59,7 +59,7 @@ finish_timeout: 60
 controller:
   # paper or default: the base values the keys below override. (string)
   preset: default
-  # the tracking law: linear_algebra (the paper's), or a baseline: kanayama (Kanayama et al. 1990), kanayama_dynamic (the same through eq. 7), pure_pursuit (Coulter 1992). one of linear_algebra, kanayama, kanayama_dynamic, pure_pursuit
+  # the tracking law: linear_algebra (the paper's), or a baseline: kanayama (Kanayama et al. 1990), kanayama_dynamic (the same through eq. 7), pure_pursuit (Coulter 1992), nmpc (nonlinear MPC on eq. 1, Ipopt). one of linear_algebra, kanayama, kanayama_dynamic, pure_pursuit, nmpc
   method: linear_algebra
   # sample period To the law is designed for (the odometry period). [s] range (0, 1]
   period: 0.1
@@ -111,6 +111,18 @@ controller:
   pursuit_lookahead: 0.8
   # pure pursuit: speed = reference speed + this times the along-track error. [1/s] range [0, 100]
   pursuit_k_v: 2
+  # nmpc: the prediction horizon N in sample periods. [samples] range [2, 50]
+  nmpc_horizon: 15
+  # nmpc: weight of the input-rate penalty (change of uc and a*omega_c per sample, squared) against the squared position error. [s^2] range [0, 100]
+  nmpc_rate_weight: 0.001
+  # nmpc: extra weight of the position error at the horizon's end. range [0, 1000]
+  nmpc_terminal_weight: 1
+  # nmpc: iteration cap of one solve; a solve that reaches it is not used (the safe command is sent and counted). range [1, 10000]
+  nmpc_max_iterations: 100
+  # nmpc: CPU-time budget of one solve (0: none); a solve over it is not used (the safe command is sent and counted). [s] range [0, 10]
+  nmpc_time_budget: 0.05
+  # nmpc: start each solve from the previous plan shifted by one sample (else from the last command held). bool
+  nmpc_warm_start: true
   model:
     # distance of the controlled point ahead of the wheel-axle centre. [m] range (0, 1]
     a: 0.2

@@ -3,11 +3,14 @@
 from the ROS-free core pioneer_tracking_core.
 
 Usage: check_core_ros_free.py --cxx CXX --eigen EIGEN_INCLUDE_DIR --root REPO [--self-test]
+                              [--allow-include DIR ...]
 
 Every source and header of the core (src/core, include/pioneer_tracking/core) is run through the
 compiler's dependency scan (`-M`, which lists system headers too: Debian installs ROS headers in
 /usr/include) with only the core's own include path and Eigen. Any dependency that is not one of
-  * the core's own headers, * Eigen, * the compiler's and C library's headers
+  * the core's own headers, * Eigen, * the compiler's and C library's headers,
+  * the directories given with --allow-include: a non-ROS library the core is allowed to use
+    (the NMPC baseline's solver, Ipopt, in /usr/include/coin; only src/core/nmpc.cpp includes it)
 is reported. Because Debian puts ROS in /usr/include, an include of <ros/time.h> would compile;
 this scan is what keeps the core honest. --self-test also checks that a file including a ROS
 header is caught, so the check itself can fail.
@@ -24,8 +27,11 @@ RUNTIME_SUBDIRS = ("c++", "x86_64-linux-gnu", "aarch64-linux-gnu", "linux", "asm
                    "sys", "bits", "gnu")
 
 
-def dependencies(cxx, eigen, include_dir, path):
-    cmd = [cxx, "-std=c++17", "-M", "-I", include_dir, "-isystem", eigen, "-x", "c++", path]
+def dependencies(cxx, eigen, include_dir, path, extra=()):
+    cmd = [cxx, "-std=c++17", "-M", "-I", include_dir, "-isystem", eigen]
+    for d in extra:
+        cmd += ["-isystem", d]
+    cmd += ["-x", "c++", path]
     proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                           universal_newlines=True)
     if proc.returncode != 0:
@@ -35,9 +41,9 @@ def dependencies(cxx, eigen, include_dir, path):
     return [os.path.realpath(d) for d in deps if os.path.realpath(d) != os.path.realpath(path)]
 
 
-def allowed(dep, core_dirs, eigen):
+def allowed(dep, core_dirs, eigen, extra=()):
     dep = os.path.realpath(dep)
-    for d in core_dirs + [os.path.realpath(eigen)]:
+    for d in core_dirs + [os.path.realpath(eigen)] + [os.path.realpath(e) for e in extra]:
         if dep.startswith(d + os.sep):
             return True
     if dep.startswith("/usr/lib/gcc/") or dep.startswith("/usr/lib/llvm"):
@@ -50,14 +56,14 @@ def allowed(dep, core_dirs, eigen):
     return False
 
 
-def scan(cxx, eigen, root, files):
+def scan(cxx, eigen, root, files, extra=()):
     include_dir = os.path.join(root, "include")
     core_dirs = [os.path.realpath(os.path.join(root, "include", "pioneer_tracking", "core")),
                  os.path.realpath(os.path.join(root, "src", "core"))]
     bad = []
     for f in files:
-        for dep in dependencies(cxx, eigen, include_dir, f):
-            if not allowed(dep, core_dirs, eigen):
+        for dep in dependencies(cxx, eigen, include_dir, f, extra):
+            if not allowed(dep, core_dirs, eigen, extra):
                 bad.append((f, dep))
     return bad
 
@@ -68,6 +74,8 @@ def main():
     ap.add_argument("--eigen", required=True)
     ap.add_argument("--root", required=True)
     ap.add_argument("--self-test", action="store_true")
+    ap.add_argument("--allow-include", action="append", default=[],
+                    help="a non-ROS library's include directory the core may use (repeatable)")
     args = ap.parse_args()
     root = os.path.realpath(args.root)
     files = sorted(glob.glob(os.path.join(root, "src", "core", "*.cpp")) +
@@ -76,7 +84,7 @@ def main():
         print("no core files found under %s" % root)
         return 1
     try:
-        bad = scan(args.cxx, args.eigen, root, files)
+        bad = scan(args.cxx, args.eigen, root, files, args.allow_include)
     except RuntimeError as exc:
         print(exc)
         return 1
@@ -91,7 +99,7 @@ def main():
             probe = os.path.join(tmp, "probe.cpp")
             with open(probe, "w") as fh:
                 fh.write("#include <ros/time.h>\n")
-            caught = scan(args.cxx, args.eigen, root, [probe])
+            caught = scan(args.cxx, args.eigen, root, [probe], args.allow_include)
         if not caught:
             print("self-test FAILED: a core file including <ros/time.h> was not reported")
             return 1

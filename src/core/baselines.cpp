@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "pioneer_tracking/core/angles.hpp"
+#include "pioneer_tracking/core/nmpc.hpp"
 
 namespace pioneer_tracking {
 
@@ -247,6 +248,8 @@ std::unique_ptr<TrackingController> makeController(const ControllerParams& param
       return std::make_unique<KanayamaController>(params);
     case TrackingMethod::kPurePursuit:
       return std::make_unique<PurePursuitController>(params);
+    case TrackingMethod::kNmpc:
+      return std::make_unique<NmpcController>(params);
   }
   throw InvalidParameter({{"method", "?", joinChoices(trackingMethodNames()), "unknown method"}});
 }

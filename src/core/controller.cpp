@@ -29,7 +29,7 @@ ControllerParams ControllerParams::defaults() { return ControllerParams{}; }
 
 const std::vector<std::string>& trackingMethodNames() {
   static const std::vector<std::string> names = {"linear_algebra", "kanayama", "kanayama_dynamic",
-                                                 "pure_pursuit"};
+                                                 "pure_pursuit", "nmpc"};
   return names;
 }
 
@@ -46,7 +46,7 @@ const ParamTable<ControllerParams>& ControllerParams::params() {
         makeEnumParam("method", &P::method, trackingMethodNames(),
                       "the tracking law: linear_algebra (the paper's), or a baseline: kanayama "
                       "(Kanayama et al. 1990), kanayama_dynamic (the same through eq. 7), "
-                      "pure_pursuit (Coulter 1992)"),
+                      "pure_pursuit (Coulter 1992), nmpc (nonlinear MPC on eq. 1, Ipopt)"),
         makeParam("period", &P::period, Range::openClosed(0.0, 1.0), "s",
                   "sample period To the law is designed for (the odometry period)"),
         makeParam("k_x", &P::k_x, Range::open(0.0, 1.0), "",
@@ -112,6 +112,22 @@ const ParamTable<ControllerParams>& ControllerParams::params() {
                   "pure pursuit: the goal point is the reference this far ahead in time"),
         makeParam("pursuit_k_v", &P::pursuit_k_v, Range::closed(0.0, 100.0), "1/s",
                   "pure pursuit: speed = reference speed + this times the along-track error"),
+        makeParam("nmpc_horizon", &P::nmpc_horizon, Range::closed(2.0, 50.0), "samples",
+                  "nmpc: the prediction horizon N in sample periods"),
+        makeParam("nmpc_rate_weight", &P::nmpc_rate_weight, Range::closed(0.0, 100.0), "s^2",
+                  "nmpc: weight of the input-rate penalty (change of uc and a*omega_c per "
+                  "sample, squared) against the squared position error"),
+        makeParam("nmpc_terminal_weight", &P::nmpc_terminal_weight, Range::closed(0.0, 1000.0), "",
+                  "nmpc: extra weight of the position error at the horizon's end"),
+        makeParam("nmpc_max_iterations", &P::nmpc_max_iterations, Range::closed(1.0, 10000.0), "",
+                  "nmpc: iteration cap of one solve; a solve that reaches it is not used (the "
+                  "safe command is sent and counted)"),
+        makeParam("nmpc_time_budget", &P::nmpc_time_budget, Range::closed(0.0, 10.0), "s",
+                  "nmpc: CPU-time budget of one solve (0: none); a solve over it is not used "
+                  "(the safe command is sent and counted)"),
+        makeParam("nmpc_warm_start", &P::nmpc_warm_start, Range{}, "",
+                  "nmpc: start each solve from the previous plan shifted by one sample (else "
+                  "from the last command held)"),
     };
     for (auto& s : nestParams(ModelParams::params(), "model/", &P::model)) t.push_back(s);
     return t;
@@ -123,13 +139,14 @@ ParamErrors ControllerParams::validate() const {
   ParamErrors e = validateTable(*this, params());
   // The Smith predictor and the online identifier belong to the linear-algebra law.
   // (estimate_latency, on by default, is the linear-algebra law's: the baselines ignore it.)
-  const bool kanayama =
-      method == TrackingMethod::kKanayama || method == TrackingMethod::kKanayamaDynamic;
+  const bool kanayama = method == TrackingMethod::kKanayama ||
+                        method == TrackingMethod::kKanayamaDynamic ||
+                        method == TrackingMethod::kNmpc;  // the same predictor
   if (e.empty() && method != TrackingMethod::kLinearAlgebra &&
       ((latency > 0.0 && !kanayama) || adaptive)) {
     e.push_back({"method", toString(method), "linear_algebra",
-                 !adaptive ? "latency compensation is implemented for linear_algebra and the "
-                             "kanayama laws only"
+                 !adaptive ? "latency compensation is implemented for linear_algebra, the "
+                             "kanayama laws and nmpc only"
                            : "adaptive is implemented for linear_algebra only"});
   }
   if (e.empty() && method != TrackingMethod::kLinearAlgebra && kinematic_only) {

@@ -67,7 +67,7 @@ std::string runCsvHeader() {
          "u_c,omega_c,u_applied,omega_applied,u_d,omega_d,error,valid,saturated_u,"
          "saturated_omega,counted,excluded,min_range,avoidance,x_alpha,y_alpha,force,alpha,dist,"
          "escape,"
-         "obstacle_ahead,obstacle_moving,obstacle_vx,obstacle_vy,adapted,clearance";
+         "obstacle_ahead,obstacle_moving,obstacle_vx,obstacle_vy,adapted,clearance,solver_fallback";
 }
 
 void writeRunCsv(std::ostream& os, const ClosedLoopResult& r) {
@@ -89,7 +89,7 @@ void writeRunCsv(std::ostream& os, const ClosedLoopResult& r) {
        << f(a.reference.now.y()) << ',' << f(a.force) << ',' << f(a.alpha) << ',' << f(a.dist)
        << ',' << a.escape << ',' << s.obstacle_ahead << ',' << a.moving << ','
        << f(a.obstacle_velocity.x()) << ',' << f(a.obstacle_velocity.y()) << ',' << o.adapted << ','
-       << f(s.clearance) << '\n';
+       << f(s.clearance) << ',' << o.fallback << '\n';
   }
 }
 
@@ -188,6 +188,9 @@ void writeRunSummaryJson(std::ostream& os, const Scenario& sc, const ClosedLoopR
   os << "  \"final_distance_to_end_m\": " << jnum(to_end) << ",\n";
   os << "  \"path_length_m\": " << jnum(m.path_length) << ",\n";
   os << "  \"duration_s\": " << jnum(m.duration) << ",\n";
+  std::size_t fallbacks = 0;
+  for (const auto& s : r.log) fallbacks += s.output.fallback ? 1 : 0;
+  os << "  \"solver_fallbacks\": " << fallbacks << ",\n";
   os << "  \"samples\": " << m.samples << ",\n";
   os << "  \"counted_samples\": " << m.counted << "\n";
   os << "}\n";

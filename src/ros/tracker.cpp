@@ -139,7 +139,12 @@ const char* const kLiveController[] = {"method",
                                        "kanayama_k_y",
                                        "kanayama_k_theta",
                                        "pursuit_lookahead",
-                                       "pursuit_k_v"};
+                                       "pursuit_k_v",
+                                       "nmpc_horizon",
+                                       "nmpc_rate_weight",
+                                       "nmpc_terminal_weight",
+                                       "nmpc_max_iterations",
+                                       "nmpc_time_budget"};
 const char* const kLiveSafety[] = {"stop_distance", "stop_margin",  "decel_linear",
                                    "decel_angular", "odom_timeout", "scan_timeout"};
 const char* const kLiveAvoidance[] = {"enabled", "d",         "D",      "c_f",    "rho",
@@ -162,6 +167,11 @@ void cfgLines(std::ostringstream& os, const ParamTable<T>& table, const T& def,
       os << "], \"" << s->name << "\")\n"
          << "gen.add(\"" << s->name << "\", int_t, 0, \"" << s->doc << "\", " << static_cast<int>(v)
          << ", 0, " << s->choices.size() - 1 << ", edit_method=" << s->name << "_enum)\n";
+    } else if (s->type == ParamType::kInt) {
+      os << "gen.add(\"" << s->name << "\", int_t, 0, \"" << s->doc
+         << (s->unit.empty() ? "" : " [" + s->unit + "]") << "; allowed " << s->range.str()
+         << "\", " << static_cast<int>(v) << ", " << static_cast<int>(s->range.lo) << ", "
+         << static_cast<int>(s->range.hi) << ")\n";
     } else {
       os << "gen.add(\"" << s->name << "\", double_t, 0, \"" << s->doc
          << (s->unit.empty() ? "" : " [" + s->unit + "]") << "; allowed " << s->range.str()
@@ -798,6 +808,8 @@ void Tracker::publish(const TrackerStep& s) {
   st.u_desired = s.output.u_d;
   st.omega_desired = s.output.omega_d;
   st.saturated = s.output.saturated_u || s.output.saturated_omega;
+  st.solver_fallback = s.output.fallback;
+  st.solver_fallbacks = core_->solverFallbacks();
   st.obstacle_ahead = s.obstacle_ahead;
   st.rejected_odometry = core_->rejectedOdometry().total();
   st.rejected_scans = core_->rejectedScans().total();
@@ -923,6 +935,8 @@ void Tracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
     stat.add("theta1 identified", est->theta.theta1);
     stat.add("theta1 relative error", est->error_theta1);
   }
+  if (core_->controllerParams().method == TrackingMethod::kNmpc)
+    stat.add("nmpc solver fallbacks", core_->solverFallbacks());
   stat.add("avoidance", toString(last_avoidance_));
   stat.add("avoidances started", avoidances_);
   stat.add("obstacle clusters in the latest scan", core_->obstacles().clusters.size());

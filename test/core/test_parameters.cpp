@@ -93,7 +93,9 @@ TEST(ParamTable, NamesAreUniqueAndDocumented) {
 TEST(ParamTable, GetSetRoundTrip) {
   ControllerParams p;
   for (const auto& s : ControllerParams::params()) {
-    const double v = s.type == ParamType::kBool || s.type == ParamType::kEnum ? 1.0 : 0.5;
+    const double v =
+        s.type == ParamType::kBool || s.type == ParamType::kEnum || s.type == ParamType::kInt ? 1.0
+                                                                                              : 0.5;
     s.set(p, v);
     EXPECT_EQ(s.get(p), v) << s.name;
   }
@@ -112,9 +114,11 @@ void expectEveryBadValueRejected(const ParamTable<T>& table) {
       bad.push_back(2.0);
     } else {
       const Range& r = s.range;
-      if (r.lo_kind == Bound::kInclusive) bad.push_back(r.lo - 1e-9);
+      // An int member holds whole numbers: the nearest outside is one away.
+      const double eps = s.type == ParamType::kInt ? 1.0 : 1e-9;
+      if (r.lo_kind == Bound::kInclusive) bad.push_back(r.lo - eps);
       if (r.lo_kind == Bound::kExclusive) bad.push_back(r.lo);
-      if (r.hi_kind == Bound::kInclusive) bad.push_back(r.hi + 1e-9);
+      if (r.hi_kind == Bound::kInclusive) bad.push_back(r.hi + eps);
       if (r.hi_kind == Bound::kExclusive) bad.push_back(r.hi);
     }
     for (double v : bad) {

@@ -484,13 +484,13 @@ TEST(ScenarioLoader, ControllerMethod) {
             TrackingMethod::kLinearAlgebra);
   EXPECT_EQ(error(std::string(kMinimal) + "controller: {method: pid}"),
             "s.yaml:2: controller.method: 'pid' is not one of linear_algebra, kanayama, "
-            "kanayama_dynamic, pure_pursuit");
+            "kanayama_dynamic, pure_pursuit, nmpc");
   EXPECT_NE(error(std::string(kMinimal) + "controller: {method: 1}").find("controller.method"),
             std::string::npos);
   EXPECT_NE(
       error(std::string(kMinimal) + "controller: {method: pure_pursuit, latency: 0.1}")
-          .find(
-              "latency compensation is implemented for linear_algebra and the kanayama laws only"),
+          .find("latency compensation is implemented for linear_algebra, the kanayama laws and "
+                "nmpc only"),
       std::string::npos);
   EXPECT_NE(error(std::string(kMinimal) + "controller: {method: pure_pursuit, pursuit_k_v: -1}")
                 .find("controller.pursuit_k_v"),

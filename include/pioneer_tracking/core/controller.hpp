@@ -67,6 +67,7 @@
 //    `valid == false`, and leaves the controller's memory (ψez) untouched.
 #pragma once
 
+#include <cstdint>
 #include <deque>
 #include <limits>
 #include <optional>
@@ -87,6 +88,7 @@ enum class TrackingMethod {
   kKanayama = 1,         ///< Kanayama et al. (1990), kinematic (baselines.hpp)
   kKanayamaDynamic = 2,  ///< Kanayama's velocities through the paper's eq. (7)
   kPurePursuit = 3,      ///< pure pursuit, Coulter (1992), with a time look-ahead
+  kNmpc = 4,             ///< nonlinear MPC on eq. (1), solved by Ipopt (nmpc.hpp)
 };
 
 /// All parameters of the tracking controllers. Defaults are the project's default preset.
@@ -135,6 +137,14 @@ struct ControllerParams {
   double kanayama_k_theta = 8.0;   ///< K_θ [1/m]: > 0 (critical damping: 2 √K_y = 8)
   double pursuit_lookahead = 0.8;  ///< [s] look-ahead time T_L on the reference (pure pursuit)
   double pursuit_k_v = 2.0;        ///< [1/s] along-track speed correction (pure pursuit)
+  // NMPC (nmpc.hpp). Horizon and weights tuned by scripts/tune_baselines.py --method nmpc on the
+  // tuning seeds 1000-1009 (criterion as for the baselines above); budget: see nmpc.hpp.
+  int nmpc_horizon = 15;              ///< N [samples] of the prediction horizon
+  double nmpc_rate_weight = 1e-3;     ///< ρ [s²]: weight of the input-rate penalty
+  double nmpc_terminal_weight = 1.0;  ///< extra weight of the horizon's last error
+  int nmpc_max_iterations = 100;      ///< iteration cap of one solve (deterministic budget)
+  double nmpc_time_budget = 0.05;     ///< [s] CPU time of one solve; 0: no time limit
+  bool nmpc_warm_start = true;        ///< start from the previous plan shifted by one sample
 
   /// The "paper" preset: k_x = k_y = 0.9, k_ψ = 0, k_u = k_ω = 1, u_max 0.6 m/s, ω_max 60 °/s,
   /// and |u| ≤ u_max as (A2) prints it (reversing allowed).
@@ -149,7 +159,7 @@ struct ControllerParams {
 };
 
 /// The names of TrackingMethod, in order: linear_algebra, kanayama, kanayama_dynamic,
-/// pure_pursuit (the `method` key of scenarios, ROS parameters and dynamic_reconfigure).
+/// pure_pursuit, nmpc (the `method` key of scenarios, ROS parameters and dynamic_reconfigure).
 const std::vector<std::string>& trackingMethodNames();
 const char* toString(TrackingMethod m);
 
@@ -179,6 +189,8 @@ struct ControllerOutput {
   bool saturated_omega = false;  ///< a limit acted on the angular channel
   State predicted;               ///< the state the law was run on (x_k, or x̂(t + latency))
   bool adapted = false;          ///< the law used the identified θ (adaptive, estimate trusted)
+  bool fallback = false;         ///< nmpc: the solve failed or ran out of its budget (safe command)
+  int solver_iterations = 0;     ///< nmpc: the solver's iterations for this step
 };
 
 /// What every tracking law offers, so that each runs in the same places (runClosedLoop,
@@ -213,6 +225,9 @@ class TrackingController {
   /// The actuation latency the law compensates now [s]: `latency`, or its online estimate. The
   /// reference the law is given must be taken that far ahead (TrackerCore).
   virtual double latencyInUse() const { return params().latency; }
+  /// Solves that failed or ran out of their budget since construction (nmpc; 0 for the
+  /// closed-form laws), each answered with a safe command.
+  virtual std::uint64_t solverFallbacks() const { return 0; }
 };
 
 /// Eq. (7) with δ = 0 (Remark 1): the command (uc, ωc) that makes the model of eq. (1) (Euler,

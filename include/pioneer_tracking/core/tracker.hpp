@@ -117,6 +117,9 @@ class TrackerCore {
   const ControllerParams& controllerParams() const { return controller_->params(); }
   /// The online identifier's estimate (controller/adaptive), nullopt when it is off.
   std::optional<ThetaEstimate> thetaEstimate() const { return controller_->thetaEstimate(); }
+  /// The law's solves that failed or ran out of their budget (nmpc; 0 for the closed-form laws),
+  /// since the law was made (a new method starts the count over).
+  std::uint64_t solverFallbacks() const { return controller_->solverFallbacks(); }
   const TrackerParams& params() const { return params_; }
   const ForceFieldParams& avoidanceParams() const { return field_.params(); }
   /// The obstacles of the latest scan placed in the odom frame (empty before the first).
