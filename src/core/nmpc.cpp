@@ -442,7 +442,6 @@ struct NmpcController::Solver {
   Ipopt::SmartPtr<ShootingNlp> nlp = new ShootingNlp();
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   bool ok = false;
-  int structure = 0;  ///< the horizon of the last solve (0: none yet)
   void configure(const ControllerParams& p) {
     Ipopt::OptionsList& o = *app->Options();
     o.SetIntegerValue("print_level", 0);
@@ -573,11 +572,9 @@ ControllerOutput NmpcController::solve(const State& xp, const std::vector<Vec2>&
   if (solver_->ok) {
     try {
       std::lock_guard<std::mutex> lock(solverMutex());
-      // The same structure as the last solve (horizon unchanged): Ipopt's re-solve keeps the
-      // problem's set-up (the structures, the linear solver's symbolic factorisation).
-      status = solver_->structure == N ? solver_->app->ReOptimizeTNLP(solver_->nlp)
-                                       : solver_->app->OptimizeTNLP(solver_->nlp);
-      solver_->structure = N;
+      // (Not ReOptimizeTNLP: in Ipopt 3.11 it does not restart the max_cpu_time clock, so every
+      // solve after the first ones ran out of the budget at once — measured.)
+      status = solver_->app->OptimizeTNLP(solver_->nlp);
       if (Ipopt::SmartPtr<Ipopt::SolveStatistics> st = solver_->app->Statistics(); IsValid(st))
         info_.iterations = st->IterationCount();
     } catch (...) {  // nothing leaves a control step

@@ -245,3 +245,22 @@ TEST(Nmpc, RunsInTheTrackerCoreWhichCountsTheFallbacks) {
   EXPECT_TRUE(core.setControllerParams(p).empty());
   EXPECT_EQ(core.solverFallbacks(), 0u);
 }
+
+// The CPU-time budget is per solve: a budget of a second (a solve takes milliseconds) never acts
+// over a whole run, however long the run's total (Ipopt's re-solve entry point kept one clock for
+// all solves, and every solve after the first second fell back).
+TEST(Nmpc, TimeBudgetAppliesToEachSolve) {
+  ControllerParams p = nmpcParams();
+  p.nmpc_time_budget = 1.0;
+  NmpcController c(p);
+  const TrajectoryPtr eight = makeEight(EightSpec{});
+  ClosedLoopConfig cfg;
+  cfg.initial = State{0.0, 0.8, 0.0, 0.0, 0.0};
+  std::size_t n = 0;
+  for (const auto& s : runClosedLoop(*eight, c, cfg).log) {
+    EXPECT_FALSE(s.output.fallback) << s.t;
+    ++n;
+  }
+  EXPECT_EQ(c.solverFallbacks(), 0u);
+  RecordProperty("solves", std::to_string(n));
+}
