@@ -6,6 +6,10 @@ in place of the tracker). Needs a ROS master (ROS_MASTER_URI; scripts/bench_ros.
 
   bench_ros.py [--cycles 2000] [--out DIR] [--no-readme]   table -> docs/benchmarks.md, bench_ros
   bench_ros.py --smoke                                      the harness works (not a timing test)
+  bench_ros.py --method nmpc [--cycles N]                   the tracker (node and nodelet) running
+                                                            another law; the share of the cycles
+                                                            answered within the period ->
+                                                            DIR/bench_ros_METHOD.md (docs untouched)
 """
 import argparse
 import json
@@ -31,7 +35,7 @@ def quantile(xs, q):
     return s[min(len(s) - 1, int(q * len(s)))] if s else float("nan")
 
 
-def run_one(key, mode, relay, cycles, rate, out):
+def run_one(key, mode, relay, cycles, rate, out, overrides=()):
     path = os.path.join(out, "latency_%s.json" % key)
     if os.path.exists(path):
         os.remove(path)
@@ -39,6 +43,8 @@ def run_one(key, mode, relay, cycles, rate, out):
     cmd = ["roslaunch", "-p", port, "pioneer_tracking", "latency.launch", "mode:=" + mode,
            "relay:=" + ("true" if relay else "false"), "cycles:=%d" % cycles, "rate:=%g" % rate,
            "output:=" + path]
+    if overrides:
+        cmd.append("overrides:=[%s]" % ", ".join("'%s'" % o for o in overrides))
     log = os.path.join(out, "latency_%s.log" % key)
     timeout = 90 + 2.0 * cycles / rate
     with open(log, "w") as f:
@@ -49,11 +55,14 @@ def run_one(key, mode, relay, cycles, rate, out):
         return json.load(f)
 
 
-def summary(d):
+def summary(d, period_us=1e5):
     lat = d["latency_us"]
+    cycles = len(lat) + d["missing"]
+    within = sum(1 for x in lat if x <= period_us)
     return {"n": len(lat), "median": quantile(lat, 0.5), "p99": quantile(lat, 0.99),
-            "max": max(lat) if lat else float("nan"), "missing": d["missing"],
-            "extra": d["extra"], "bad": d["bad"]}
+            "p999": quantile(lat, 0.999), "max": max(lat) if lat else float("nan"),
+            "missing": d["missing"], "extra": d["extra"], "bad": d["bad"],
+            "within": within / cycles if cycles else float("nan")}
 
 
 def plot(results, path):
@@ -86,8 +95,12 @@ def main():
     ap.add_argument("--smoke", action="store_true",
                     help="200 cycles of the node and the nodelet; checks that every cycle is "
                          "answered with a finite, limited command (not speed)")
+    ap.add_argument("--method", help="the tracker runs this controller.method (node and nodelet "
+                    "only); reports the share answered within the period; docs untouched")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
+    if a.method:
+        return run_method(a)
     runs = [r for r in RUNS if not r[2]] if a.smoke else RUNS
     cycles = 200 if a.smoke else a.cycles
     results = {}
@@ -137,6 +150,40 @@ def main():
     ])
     pt_common.publish_table(body, os.path.join(a.out, "bench_ros.md"), "bench_ros", not a.no_readme,
                             readme=os.path.join(pt_common.ROOT, "docs", "benchmarks.md"))
+    return 0
+
+
+def run_method(a):
+    """The tracker (node, nodelet) with controller.method = a.method: is every cycle answered
+    within the sample period?"""
+    period_us = 1e6 / a.rate
+    rows = ["| configuration | cycles | median | p99 | p99.9 | max | unanswered | within %.0f ms |"
+            % (period_us / 1e3), "|---|---|---|---|---|---|---|---|"]
+    for key, mode, relay, what in RUNS:
+        if relay:
+            continue
+        t0 = time.monotonic()
+        print("bench_ros: %s with %s, %d cycles at %g Hz ..." % (what, a.method, a.cycles, a.rate),
+              file=sys.stderr, flush=True)
+        d = run_one("%s_%s" % (key, a.method), mode, False, a.cycles, a.rate, a.out,
+                    ["controller.method=%s" % a.method])
+        s = summary(d, period_us)
+        print("bench_ros: %s: median %.0f us, p99 %.0f us, max %.0f us, within the period %.2f %% "
+              "(%.0f s)" % (key, s["median"], s["p99"], s["max"], 100 * s["within"],
+                            time.monotonic() - t0), file=sys.stderr, flush=True)
+        rows.append("| %s, method %s | %d | %.0f µs | %.0f µs | %.0f µs | %.0f µs | %d | %.2f %% |"
+                    % (what, a.method, s["n"] + s["missing"], s["median"], s["p99"], s["p999"],
+                       s["max"], s["missing"], 100 * s["within"]))
+    load = os.getloadavg()
+    body = "\n".join([
+        "`bash scripts/bench_ros.sh --method %s --cycles %d` (%g Hz, wall time; load average at the "
+        "end %.2f, %.2f, %.2f on %d cores; %s):" % (
+            a.method, a.cycles, a.rate, load[0], load[1], load[2], os.cpu_count() or 0,
+            time.strftime("%Y-%m-%d")), "", *rows])
+    path = os.path.join(a.out, "bench_ros_%s.md" % a.method)
+    with open(path, "w") as f:
+        f.write(body + "\n")
+    print(body)
     return 0
 
 

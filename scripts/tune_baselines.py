@@ -2,13 +2,16 @@
 """Tune the tracking laws' gains (coordinate search on a grid) on the TUNING seeds.
 
 Usage: tune_baselines.py [--runner PATH] [--seeds 1000-1009] [--passes 2] [--jobs N] [--out DIR]
-                         [--method kanayama|pure_pursuit ...]
+                         [--method kanayama|pure_pursuit|linear_algebra|nmpc ...]
 
 Criterion (lower is better): the mean over the trajectories circle, eight and random (those of
 scripts/bench_tracking.py, same generator) of the p95 over the tuning seeds of the max error
 after reaching the path [mm], under the `lab` profile (laser plant, noise, one sample of
 latency) for the baselines; for the default linear-algebra law (`--method linear_algebra`: k_x,
-k_y, k_psi) under lab, lab+loaded and lab_jitter+loaded (PROFILES below). A run that never
+k_y, k_psi) under lab, lab+loaded and lab_jitter+loaded (PROFILES below); for NMPC
+(`--method nmpc`: horizon, rate and terminal weights) on its row with the latency told to its
+predictor (`lab` has 100 ms of it, which the default law estimates), under `lab` as the
+baselines. A run that never
 reaches the path counts as 1000 mm. The suite reports seeds 1-20, which
 the tuning never sees.
 
@@ -39,20 +42,27 @@ GRIDS = {
     "linear_algebra": [("k_x", [0.8, 0.85, 0.88, 0.9, 0.92, 0.95]),
                        ("k_y", [0.8, 0.85, 0.88, 0.9, 0.92, 0.95]),
                        ("k_psi", [0.0, 0.1, 0.3, 0.5])],
+    # Nonlinear MPC (nmpc.hpp): the horizon [samples] and the weights of its objective.
+    # (NMPC is slow, several ms per sample: a coarse grid, one pass is what fits; the terminal
+    # weight stays 1.)
+    "nmpc": [("nmpc_horizon", [10, 15]),
+             ("nmpc_rate_weight", [1e-4, 1e-3, 1e-2])],
 }
 # kanayama and kanayama_dynamic share their gains (the same ControllerParams entries): they are
 # tuned together, on the mean of the two methods' criteria.
 SHARED = {"kanayama": ["kanayama", "kanayama_dynamic"], "pure_pursuit": ["pure_pursuit"],
-          "linear_algebra": ["linear_algebra, default"]}
+          "linear_algebra": ["linear_algebra, default"],
+          "nmpc": ["nmpc + latency told"]}
 # The profiles of the criterion: the baselines were tuned under `lab`; the default law under lab,
 # lab with the loaded plant and lab_jitter with it, since its gains must not trade robustness to
 # the plant for precision on the nominal one (k_x = 0.85 is best under lab alone and loses the
 # loaded eight).
 PROFILES = {"kanayama": ["lab"], "pure_pursuit": ["lab"],
-            "linear_algebra": ["lab", "lab+loaded", "lab_jitter+loaded"]}
+            "linear_algebra": ["lab", "lab+loaded", "lab_jitter+loaded"], "nmpc": ["lab"]}
 START = {"kanayama_k_x": 2.0, "kanayama_k_y": 16.0, "kanayama_k_theta": 8.0,
          "pursuit_lookahead": 0.8, "pursuit_k_v": 1.0,  # = the defaults before tuning
-         "k_x": 0.9, "k_y": 0.9, "k_psi": 0.0}
+         "k_x": 0.9, "k_y": 0.9, "k_psi": 0.0,
+         "nmpc_horizon": 15, "nmpc_rate_weight": 1e-3}
 PENALTY_MM = 1000.0
 
 

@@ -5,6 +5,7 @@
     mode:=node     tracker_node as its own process, the probe as another (nodelet standalone)
     mode:=nodelet  TrackerNodelet and the probe in one nodelet manager (intra-process)
     relay:=true    no tracker: a relay answers each odometry at once (the transport's share)
+    overrides:="['controller.method=nmpc']"  scenario KEY=VALUE overrides for the tracker
   The run ends when the probe has its cycles (it is required: roslaunch then stops the rest).
 -->
 <launch>
@@ -14,6 +15,7 @@
   <arg name="warmup" default="20"/>
   <arg name="rate" default="10"/>
   <arg name="output" default=""/>
+  <arg name="overrides" default="[]"/>
   <arg name="manager_prefix" default=""/>
   <arg name="scenario_file" default="$(find pioneer_tracking)/bench/ros/latency.yaml"/>
   <param name="/use_sim_time" value="false"/>
@@ -36,6 +38,7 @@
     <node unless="$(arg relay)" pkg="pioneer_tracking" type="tracker_node" name="tracker">
       <rosparam command="load" file="$(find pioneer_tracking)/config/tracker.yaml"/>
       <param name="scenario" value="$(arg scenario_file)"/>
+      <rosparam param="scenario_overrides" subst_value="true">$(arg overrides)</rosparam>
     </node>
   </group>
 
@@ -57,6 +60,7 @@
           args="load pioneer_tracking/TrackerNodelet manager">
       <rosparam command="load" file="$(find pioneer_tracking)/config/tracker.yaml"/>
       <param name="scenario" value="$(arg scenario_file)"/>
+      <rosparam param="scenario_overrides" subst_value="true">$(arg overrides)</rosparam>
     </node>
   </group>
 </launch>
