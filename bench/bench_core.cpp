@@ -7,8 +7,15 @@
 #include <cmath>
 #include <vector>
 
+#include <time.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "pioneer_tracking/core/baselines.hpp"
 #include "pioneer_tracking/core/closed_loop.hpp"
 #include "pioneer_tracking/core/local_planners.hpp"
+#include "pioneer_tracking/core/nmpc.hpp"
 #include "pioneer_tracking/core/validators.hpp"
 
 using namespace pioneer_tracking;
@@ -73,6 +80,65 @@ void BM_DefaultLawStep(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_DefaultLawStep);
+
+// One control step of a law, CPU time of this thread per step (median and p99 as counters), on
+// the measured states of a closed loop of the paper's eight (lab profile, laser plant, seed 1)
+// that the same law drove: the NMPC's warm start then follows the path it would follow on the
+// robot. The states are replayed in order and the law reset at the end of the recording.
+double threadCpu() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void lawStepCpu(benchmark::State& st, const ControllerParams& p) {
+  const TrajectoryPtr eight = makeEight(EightSpec{});
+  std::vector<State> states;
+  {
+    const auto c = makeController(p);
+    ClosedLoopConfig cfg;
+    cfg.plant.theta = Theta::laser();
+    cfg.profile = ProfileParams::lab();
+    cfg.seed = 1;
+    cfg.initial = State{0.0, 0.8, 0.0, 0.0, 0.0};
+    for (const auto& s : runClosedLoop(*eight, *c, cfg).log) states.push_back(s.measured);
+  }
+  const auto c = makeController(p);
+  std::vector<double> cpu;
+  cpu.reserve(1 << 16);
+  std::size_t i = 0;
+  for (auto _ : st) {
+    if (i == states.size()) {
+      i = 0;
+      c->reset();
+    }
+    const double t0 = threadCpu();
+    const ControllerOutput out = c->step(states[i], *eight, 0.1 * static_cast<double>(i));
+    cpu.push_back(threadCpu() - t0);
+    benchmark::DoNotOptimize(out);
+    ++i;
+  }
+  std::sort(cpu.begin(), cpu.end());
+  auto q = [&](double f) {
+    return cpu.empty() ? 0.0
+                       : cpu[std::min(cpu.size() - 1, static_cast<std::size_t>(f * cpu.size()))];
+  };
+  st.counters["cpu_median_us"] = 1e6 * q(0.5);
+  st.counters["cpu_p99_us"] = 1e6 * q(0.99);
+  st.counters["fallbacks"] = static_cast<double>(c->solverFallbacks());
+}
+
+// The default law's step beside one NMPC solve (below), timed alike.
+void BM_DefaultLawStepCpu(benchmark::State& st) { lawStepCpu(st, ControllerParams::defaults()); }
+BENCHMARK(BM_DefaultLawStepCpu);
+
+// One NMPC step (nmpc.hpp: one Ipopt solve, warm-started), the default horizon and weights.
+void BM_NmpcSolve(benchmark::State& st) {
+  ControllerParams p = ControllerParams::defaults();
+  p.method = TrackingMethod::kNmpc;
+  lawStepCpu(st, p);
+}
+BENCHMARK(BM_NmpcSolve)->Unit(benchmark::kMillisecond);
 
 void BM_PlantRk4Step(benchmark::State& st) {
   const DynamicModel m(ModelParams{Theta::loaded(), 0.2});

@@ -26,6 +26,8 @@ WHAT = {
     "BM_CycleForceField": "… force field (eqs. 16–21)",
     "BM_CycleController": "… controller (eqs. A13, A10, A14, 15, 7)",
     "BM_DwaCycle": "DWA baseline's cycle",
+    "BM_DefaultLawStepCpu": "the default law's step, replayed closed loop (eight, lab)",
+    "BM_NmpcSolve": "one NMPC step (an Ipopt solve), the same replay",
 }
 
 
@@ -66,6 +68,15 @@ def table(d):
     out.append("Full cycle / DWA cycle (CPU medians): %s." % (
         "%.2f (%.2f µs / %.2f µs)" % (full / dwa, full / 1e3, dwa / 1e3) if full and dwa else "n/a"
         " (no BM_DwaCycle in this run)"))
+    law, nmpc = rows.get("BM_DefaultLawStepCpu", {}).get("median"), \
+        rows.get("BM_NmpcSolve", {}).get("median")
+    if law and nmpc:
+        out.append("Per control step, CPU time of the thread (medians over the repetitions of "
+                   "each step's median and p99): default law %.2f µs / %.2f µs, NMPC %.0f µs / "
+                   "%.0f µs (%d fallbacks): NMPC costs %.0f× the default law (medians)." % (
+                       law["cpu_median_us"], law["cpu_p99_us"], nmpc["cpu_median_us"],
+                       nmpc["cpu_p99_us"], nmpc.get("fallbacks", 0),
+                       nmpc["cpu_median_us"] / law["cpu_median_us"]))
     scene = rows.get("BM_CycleScene/iterations:1", {}).get("median")
     if scene:
         out.append("The recorded scene of the cycle benchmarks: %d beams, %.1f clusters and %.0f "

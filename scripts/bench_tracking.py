@@ -3,7 +3,7 @@
 same simulator.
 
 Usage: bench_tracking.py [--runner PATH] [--seeds N] [--first-seed S] [--jobs N] [--out DIR]
-                         [--smoke] [--no-docs]
+                         [--smoke] [--no-docs] [--only LABEL ...]
 
 Methods (all through the same runner, limits and plant): linear_algebra with the paper preset
 (the law as printed, reversing allowed as (A2) prints it) and with the project's default preset
@@ -13,7 +13,10 @@ with velocity_ramp and with the delta observer; the baselines: the paper's kinem
 Kanayama et al. (1990), the same through the default's inverse dynamics (kanayama_dynamic) and
 through eq. (7) as printed, with the latency told to its Smith predictor, and pure pursuit
 (Coulter 1992), with the gains tuned by
-scripts/tune_baselines.py on seeds 1000-1009 (the ControllerParams defaults).
+scripts/tune_baselines.py on seeds 1000-1009 (the ControllerParams defaults); and nonlinear MPC on
+the same model (method nmpc, Ipopt; horizon and weights tuned the same way), with and without the
+latency told to its predictor, compared with the default law in a table of its own (p95 ratio
+default/NMPC per cell).
 Trajectories: the paper's circle and eight (config/scenarios, their own start states) and a
 family of random smooth trajectories, one per seed (random_trajectory() below: written as CSV
 and scenario files into DIR/scenarios).
@@ -27,6 +30,9 @@ error per method, trajectory and profile). Statistics: median and nearest-rank p
 seeds of the max and RMS error after reaching the path (the runner's summary); runs that never
 reach the path are counted in `reached` and left out of the statistics.
 --smoke: 1 seed of a few cells into a temporary directory, docs untouched (the harness works).
+--only LABEL (repeatable): run only the methods with these labels (e.g. the default and the NMPC
+rows: --only "linear_algebra, default" --only nmpc --only "nmpc + latency told"); docs untouched.
+The NMPC rows are the slow ones: one Ipopt solve per sample (a few ms) instead of microseconds.
 """
 import argparse
 import csv
@@ -36,6 +42,7 @@ import os
 import random
 import sys
 import tempfile
+import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
@@ -78,12 +85,21 @@ METHODS = [
      ["--preset", "default", "--set", "controller.method=kanayama_dynamic", "--set",
       "controller.exact_inverse=false"]),
     ("pure_pursuit", ["--preset", "default", "--set", "controller.method=pure_pursuit"]),
+    # Nonlinear MPC on the same model and limits (the precision reference; include/
+    # pioneer_tracking/core/nmpc.hpp), its CPU-time budget off so that the runs are deterministic
+    # (the iteration cap remains).
+    ("nmpc", ["--preset", "default", "--set", "controller.method=nmpc", "--set",
+              "controller.nmpc_time_budget=0"]),
+    ("nmpc + latency told", ["--preset", "default", "--set", "controller.method=nmpc", "--set",
+                             "controller.nmpc_time_budget=0", "--set",
+                             "controller.latency={latency}"]),
 ]
 OURS = "linear_algebra, default"
 BASELINES = ["kinematic-only (linear_algebra without eq. 7)", "kanayama", "kanayama_dynamic",
              "kanayama_dynamic + latency told", "kanayama_dynamic, eq. 7 as printed",
              "pure_pursuit"]
-PLOTTED = ["linear_algebra, paper preset", OURS] + BASELINES
+NMPC = ["nmpc", "nmpc + latency told"]
+PLOTTED = ["linear_algebra, paper preset", OURS] + BASELINES + NMPC
 # name -> (runner arguments, the profile's latency a told compensation uses [s])
 PROFILES = [
     ("ideal", ["--set", "profile.name=ideal"], 0.0),
@@ -253,7 +269,35 @@ def tables(rows, seeds):
             out.append("| %s | %s | %.1f | %s | %s | %s |" % (
                 tr, p, ours, best[0] if best else "—", "%.1f" % best[1] if best else "—",
                 "%.2f" % (ours / best[1]) if best and st else "—"))
+    if any(by.get((tr, m, p)) for tr in TRAJECTORIES for m in NMPC for p, _, _ in PROFILES):
+        out.append("")
+        out.append(nmpc_table(by))
     return "\n".join(out) + "\n"
+
+
+def nmpc_table(by):
+    """Ours against NMPC (the better of its rows per cell) by p95 of the max error; target: the
+    ratio at most 1.2."""
+    out = ["Ours (`%s`) against nonlinear MPC on the same model (the better of %s per cell), "
+           "p95 of the max error [mm]; the ratio ours/NMPC (target ≤ 1.2)." % (
+               OURS, ", ".join("`%s`" % m for m in NMPC)),
+           "",
+           "| trajectory | profile | ours | NMPC | which | ratio ours/NMPC |",
+           "|---|---|---|---|---|---|"]
+    for tr in TRAJECTORIES:
+        for p, _, _ in PROFILES:
+            st, _ = stats(by.get((tr, OURS, p), []))
+            best = None
+            for m in NMPC:
+                ms, _ = stats(by.get((tr, m, p), []))
+                if ms is not None and (best is None or ms[1] < best[1]):
+                    best = (m, ms[1])
+            if best is None and st is None:
+                continue
+            out.append("| %s | %s | %s | %s | %s | %s |" % (
+                tr, p, "%.1f" % st[1] if st else "—", "%.1f" % best[1] if best else "—",
+                best[0] if best else "—", "%.2f" % (st[1] / best[1]) if best and st else "—"))
+    return "\n".join(out)
 
 
 def plot(rows, path):
@@ -303,12 +347,25 @@ def main(argv=None):
     ap.add_argument("--smoke", action="store_true")
     ap.add_argument("--no-docs", action="store_true")
     ap.add_argument("--from-csv", help="no runs: tables and picture from this runs.csv")
+    ap.add_argument("--nmpc-docs", action="store_true",
+                    help="write the NMPC comparison (ours and the NMPC rows of this run) into "
+                         "docs/benchmarks.md's bench_nmpc block (also with --only)")
+    ap.add_argument("--only", action="append", metavar="LABEL",
+                    help="run only this method (its label in METHODS; repeatable); docs untouched")
     args = ap.parse_args(argv)
+    labels = [m for m, _ in METHODS]
+    for o in args.only or []:
+        if o not in labels:
+            print("bench_tracking: --only %r is none of: %s" % (o, "; ".join(labels)))
+            return 2
     if not os.access(args.runner, os.X_OK):
         print("bench_tracking: no runner at %s (build first: bash scripts/build.sh)" % args.runner)
         return 2
     seeds = list(range(args.first_seed, args.first_seed + args.seeds))
-    cells = [(m, tr, p) for m, _ in METHODS for tr in TRAJECTORIES for p, _, _ in PROFILES]
+    cells = [(m, tr, p) for m, _ in METHODS for tr in TRAJECTORIES for p, _, _ in PROFILES
+             if not args.only or m in args.only]
+    if args.only:
+        args.no_docs = True
     tmp_holder = None
     if args.smoke:
         seeds = seeds[:1]
@@ -319,6 +376,7 @@ def main(argv=None):
         args.no_docs = True
     if args.from_csv:
         return from_csv(args)
+    t_start = time.monotonic()
     os.makedirs(args.out, exist_ok=True)
     scen_dir = os.path.join(args.out, "scenarios")
     for s in seeds:
@@ -330,7 +388,7 @@ def main(argv=None):
             calls[(m, tr, p, s)] = (lambda m=m, tr=tr, p=p, s=s: run_cell(
                 args.runner, m, tr, p, s, runs_dir, scen_dir))
     print("bench_tracking: %d runs (%d methods x %d trajectories x %d profiles x %d seeds)"
-          % (len(calls), len(METHODS), len(TRAJECTORIES), len(PROFILES), len(seeds)),
+          % (len(calls), len({c[0] for c in cells}), len(TRAJECTORIES), len(PROFILES), len(seeds)),
           file=sys.stderr)
     results, failures = run_parallel(calls, jobs=args.jobs, every=100, what="tracking runs")
     rows = sorted(results.values(), key=lambda r: (TRAJECTORIES.index(r["trajectory"]),
@@ -354,10 +412,32 @@ def main(argv=None):
     if failures:
         print("bench_tracking: %d runs failed; docs not updated" % len(failures), file=sys.stderr)
         return 1
+    if args.nmpc_docs:
+        write_nmpc_docs(rows, seed_text, time.monotonic() - t_start)
     if not args.no_docs:
         write_docs(rows, body)
     print(body)
     return 0
+
+
+def write_nmpc_docs(rows, seeds, seconds):
+    by = {}
+    for r in rows:
+        by.setdefault((r["trajectory"], r["method"], r["profile"]), []).append(r)
+    lines = ["| trajectory | method | " + " | ".join("%s max" % p for p, _, _ in PROFILES) + " |",
+             "|---|---|" + "---|" * len(PROFILES)]
+    for tr in TRAJECTORIES:
+        for m in [OURS] + NMPC:
+            cells = [cell_text(stats(by.get((tr, m, p), []))[0]) for p, _, _ in PROFILES]
+            if any(by.get((tr, m, p)) for p, _, _ in PROFILES):
+                lines.append("| %s | %s | %s |" % (tr, m, " | ".join(cells)))
+    how = ("%.0f minutes with 2 jobs on this shared 2-core machine" % (seconds / 60.0)
+           if seconds is not None else "runs.csv of several runs merged, --from-csv")
+    text = ("Generated by `scripts/bench_tracking.py --only \"%s\" --only \"nmpc + latency "
+            "told\" --nmpc-docs` (%d runs, seeds %s, %s). Cells: median / p95 over the seeds of "
+            "the max error after reaching [mm].\n\n" % (OURS, len(rows), seeds, how)) + \
+        "\n".join(lines) + "\n\n" + nmpc_table(by) + "\n"
+    replace_readme_block("bench_nmpc", text, DOC)
 
 
 def write_docs(rows, body):
@@ -381,6 +461,8 @@ def from_csv(args):
     body = tables(rows, "%d-%d" % (seeds[0], seeds[-1]))
     if not args.no_docs:
         write_docs(rows, body)
+    if args.nmpc_docs:
+        write_nmpc_docs(rows, "%d-%d" % (seeds[0], seeds[-1]), None)
     print(body)
     return 0
 
