@@ -137,8 +137,9 @@ struct ControllerParams {
   double kanayama_k_theta = 8.0;   ///< K_θ [1/m]: > 0 (critical damping: 2 √K_y = 8)
   double pursuit_lookahead = 0.8;  ///< [s] look-ahead time T_L on the reference (pure pursuit)
   double pursuit_k_v = 2.0;        ///< [1/s] along-track speed correction (pure pursuit)
-  // NMPC (nmpc.hpp). Horizon and weights tuned by scripts/tune_baselines.py --method nmpc on the
-  // tuning seeds 1000-1009 (criterion as for the baselines above); budget: see nmpc.hpp.
+  // NMPC (nmpc.hpp). Horizon and rate weight tuned by scripts/tune_baselines.py --method nmpc on
+  // the tuning seeds 1000-1009 (criterion as for the baselines above, with the latency told:
+  // 17.9 mm; see nmpc.hpp); the budget: a solve takes ≈ 5–15 ms of CPU on this machine.
   int nmpc_horizon = 15;              ///< N [samples] of the prediction horizon
   double nmpc_rate_weight = 1e-3;     ///< ρ [s²]: weight of the input-rate penalty
   double nmpc_terminal_weight = 1.0;  ///< extra weight of the horizon's last error

@@ -43,8 +43,19 @@
 //    within (A2) in one period (e.g. |u| > u_max / e^(−θ4 To/θ1) without reversing) makes the
 //    problem infeasible, and the fallback acts.
 //
-// Tuned values (defaults below, ControllerParams): horizon and weights chosen by
-// scripts/tune_baselines.py --method nmpc on the tuning seeds 1000-1009 (see ControllerParams).
+// Tuned values (the ControllerParams defaults): scripts/tune_baselines.py --method nmpc, one pass
+// of coordinate search on the tuning seeds 1000-1009, never the reported ones; the criterion of
+// the baselines (the mean over the circle, the eight and the random trajectories under `lab` of
+// the p95 over seeds of the max error after reaching), on the row with the latency told to the
+// predictor: N = 15, ρ = 1e-3 s² kept (17.9 mm: circle 5.6, eight 36.7, random 11.5; N = 10:
+// 20.0; ρ = 1e-4: 18.5, ρ = 1e-2: 18.0). The terminal weight was not searched (1: a solve of the
+// whole suite costs minutes per evaluation). The eight's figure is its approach: the NMPC drives
+// at the limits onto the path and overshoots just after reaching it (the plant is not the
+// nominal model); tracking itself stays within the noise (≈ 2 mm).
+// Rollout accuracy: one RK4 step per period (kSubsteps) — the velocity rows' time constant is
+// θ1/θ4 ≈ 0.24 s, so the truncation is far below a micrometre per period against the plant's
+// finer integration; the exact Hessian costs one dual-number gradient per input (2N), which is
+// why the sub-steps are kept at one.
 //
 // ControllerOutput: desired = r_1 (the reference one sample ahead), (u_d, omega_d) = c_0 (the
 // optimal first input), raw = the same, psi_d = psi_ez = the predicted heading at k+1,
