@@ -12,8 +12,6 @@ float64 omega_cmd                    # [rad/s]
 float64 u_desired                    # ud of eq. (15) [m/s]
 float64 omega_desired                # [rad/s]
 bool saturated                       # a limit acted
-bool solver_fallback                 # nmpc: this step's solve failed or ran out of its budget
-uint64 solver_fallbacks              # nmpc: such steps since the law was made (0: other laws)
 bool obstacle_ahead                  # a laser return in the stop zone capped u at 0
 uint64 rejected_odometry             # totals since start
 uint64 rejected_scans

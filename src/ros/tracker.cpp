@@ -789,6 +789,11 @@ void Tracker::publish(const TrackerStep& s) {
     if (!s.fault.empty()) ROS_WARN("tracker: %s: decelerating to zero", s.fault.c_str());
     last_fault_ = s.fault;
   }
+  if (s.output.fallback)  // nmpc: the solve failed or ran out of its budget
+    ROS_WARN_THROTTLE(5.0,
+                      "tracker: the NMPC solve failed or exceeded its budget: sent the "
+                      "fallback command (%llu so far)",
+                      static_cast<unsigned long long>(core_->solverFallbacks()));
   if (status_pub_.getNumSubscribers() == 0) return;
   pioneer_tracking::TrackerStatus st;
   st.header.stamp = toRosTime(s.stamp);
@@ -808,8 +813,6 @@ void Tracker::publish(const TrackerStep& s) {
   st.u_desired = s.output.u_d;
   st.omega_desired = s.output.omega_d;
   st.saturated = s.output.saturated_u || s.output.saturated_omega;
-  st.solver_fallback = s.output.fallback;
-  st.solver_fallbacks = core_->solverFallbacks();
   st.obstacle_ahead = s.obstacle_ahead;
   st.rejected_odometry = core_->rejectedOdometry().total();
   st.rejected_scans = core_->rejectedScans().total();
