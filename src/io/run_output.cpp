@@ -68,7 +68,7 @@ std::string runCsvHeader() {
          "saturated_omega,counted,excluded,min_range,avoidance,x_alpha,y_alpha,force,alpha,dist,"
          "escape,"
          "obstacle_ahead,obstacle_moving,obstacle_vx,obstacle_vy,adapted,clearance,latency,"
-         "scale_theta1,scale_theta2,degraded";
+         "scale_theta1,scale_theta2,degraded,solver_fallback";
 }
 
 void writeRunCsv(std::ostream& os, const ClosedLoopResult& r) {
@@ -91,7 +91,7 @@ void writeRunCsv(std::ostream& os, const ClosedLoopResult& r) {
        << ',' << a.escape << ',' << s.obstacle_ahead << ',' << a.moving << ','
        << f(a.obstacle_velocity.x()) << ',' << f(a.obstacle_velocity.y()) << ',' << o.adapted << ','
        << f(s.clearance) << ',' << f(o.latency) << ',' << f(o.response_scale.x()) << ','
-       << f(o.response_scale.y()) << ',' << o.degraded << '\n';
+       << f(o.response_scale.y()) << ',' << o.degraded << ',' << o.fallback << '\n';
   }
 }
 
@@ -209,6 +209,9 @@ void writeRunSummaryJson(std::ostream& os, const Scenario& sc, const ClosedLoopR
   os << "  \"final_distance_to_end_m\": " << jnum(to_end) << ",\n";
   os << "  \"path_length_m\": " << jnum(m.path_length) << ",\n";
   os << "  \"duration_s\": " << jnum(m.duration) << ",\n";
+  std::size_t fallbacks = 0;
+  for (const auto& s : r.log) fallbacks += s.output.fallback ? 1 : 0;
+  os << "  \"solver_fallbacks\": " << fallbacks << ",\n";
   os << "  \"samples\": " << m.samples << ",\n";
   os << "  \"counted_samples\": " << m.counted << "\n";
   os << "}\n";

@@ -145,7 +145,12 @@ const char* const kLiveController[] = {"method",
                                        "kanayama_k_y",
                                        "kanayama_k_theta",
                                        "pursuit_lookahead",
-                                       "pursuit_k_v"};
+                                       "pursuit_k_v",
+                                       "nmpc_horizon",
+                                       "nmpc_rate_weight",
+                                       "nmpc_terminal_weight",
+                                       "nmpc_max_iterations",
+                                       "nmpc_time_budget"};
 const char* const kLiveSafety[] = {"stop_distance", "stop_margin",  "decel_linear",
                                    "decel_angular", "odom_timeout", "scan_timeout"};
 const char* const kLiveAvoidance[] = {"enabled", "d",         "D",      "c_f",    "rho",
@@ -168,6 +173,11 @@ void cfgLines(std::ostringstream& os, const ParamTable<T>& table, const T& def,
       os << "], \"" << s->name << "\")\n"
          << "gen.add(\"" << s->name << "\", int_t, 0, \"" << s->doc << "\", " << static_cast<int>(v)
          << ", 0, " << s->choices.size() - 1 << ", edit_method=" << s->name << "_enum)\n";
+    } else if (s->type == ParamType::kInt) {
+      os << "gen.add(\"" << s->name << "\", int_t, 0, \"" << s->doc
+         << (s->unit.empty() ? "" : " [" + s->unit + "]") << "; allowed " << s->range.str()
+         << "\", " << static_cast<int>(v) << ", " << static_cast<int>(s->range.lo) << ", "
+         << static_cast<int>(s->range.hi) << ")\n";
     } else {
       os << "gen.add(\"" << s->name << "\", double_t, 0, \"" << s->doc
          << (s->unit.empty() ? "" : " [" + s->unit + "]") << "; allowed " << s->range.str()
@@ -832,6 +842,11 @@ void Tracker::publish(const TrackerStep& s) {
     if (!s.fault.empty()) ROS_WARN("tracker: %s: decelerating to zero", s.fault.c_str());
     last_fault_ = s.fault;
   }
+  if (s.output.fallback)  // nmpc: the solve failed or ran out of its budget
+    ROS_WARN_THROTTLE(5.0,
+                      "tracker: the NMPC solve failed or exceeded its budget: sent the "
+                      "fallback command (%llu so far)",
+                      static_cast<unsigned long long>(core_->solverFallbacks()));
   if (status_pub_.getNumSubscribers() == 0) return;
   pioneer_tracking::TrackerStatus st;
   st.header.stamp = toRosTime(s.stamp);
@@ -1007,6 +1022,8 @@ void Tracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.addf("response scale theta1, theta2", "%.2f, %.2f", last_output_.response_scale.x(),
             last_output_.response_scale.y());
   stat.add("limit cycle guard tripped", last_output_.degraded ? "yes" : "no");
+  if (core_->controllerParams().method == TrackingMethod::kNmpc)
+    stat.add("nmpc solver fallbacks", core_->solverFallbacks());
   stat.add("avoidance", toString(last_avoidance_));
   stat.add("avoidances started", avoidances_);
   stat.add("obstacle clusters in the latest scan", core_->obstacles().clusters.size());
