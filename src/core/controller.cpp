@@ -308,7 +308,6 @@ void LinearAlgebraController::forgetResponse() {
   observe_u_.clear();
   observe_w_.clear();
   scale_u_ = scale_w_ = kPriorScale;
-  scale_u_held_ = scale_w_held_ = 0;
 }
 
 Theta LinearAlgebraController::scaledTheta() const {
@@ -396,22 +395,18 @@ void LinearAlgebraController::updateLatency(const State& measured) {
   }
   if (!latency_decided_ || !params_.estimate_response) return;
   // At the latency in use, each row's scale moves to its best candidate once that one explains
-  // the data clearly better than the scale in use. A new scale must stay the clear winner for
-  // kScaleHold updates in a row: a few odd samples (an odometry gap, a bump) do not move it.
+  // the data clearly better than the scale in use (at once: a scale held back while the robot is
+  // over-driven costs more than a wrong one for a while — on the driver robot's random
+  // trajectories a 2 s hold took the p95 max from 19 to 46 mm).
   const std::size_t n = std::min(n_count - 1, static_cast<std::size_t>(std::lround(latency_ / To)));
-  auto rescale = [&](const std::array<RowObserver, kScales>& row, int& in_use, int& held) {
+  auto rescale = [&](const std::array<RowObserver, kScales>& row, int& in_use) {
     const int b = bestScale(row);
-    const bool clearer =
-        b != in_use && row[static_cast<std::size_t>(b)].miss <
-                           kScaleMargin * row[static_cast<std::size_t>(in_use)].miss;
-    held = clearer ? held + 1 : 0;
-    if (held >= kScaleHold) {
+    if (row[static_cast<std::size_t>(b)].miss <
+        kScaleMargin * row[static_cast<std::size_t>(in_use)].miss)
       in_use = b;
-      held = 0;
-    }
   };
-  rescale(observe_u_[n], scale_u_, scale_u_held_);
-  rescale(observe_w_[n], scale_w_, scale_w_held_);
+  rescale(observe_u_[n], scale_u_);
+  rescale(observe_w_[n], scale_w_);
 }
 
 std::optional<ThetaEstimate> LinearAlgebraController::thetaEstimate() const {

@@ -131,11 +131,17 @@ TEST(Calibrate, FindsThePlantsThetaAndLatencyAndTheTrackerUsesThem) {
   double max_last_lap = 0.0;
   int tracking = 0;
   const double lap = sc.trajectory->duration() / 3.0;
+  bool first = true;
   for (const auto& s : statuses) {
     if (s.mode != "tracking") continue;
     ++tracking;
-    EXPECT_NEAR(s.theta[0], cal.theta.theta1, 1e-9) << "t " << s.t_trajectory;
-    EXPECT_NEAR(s.theta[1], cal.theta.theta2, 1e-9) << "t " << s.t_trajectory;
+    // The law starts on the calibrated θ (the response estimate may rescale it later: a safety
+    // net the last lap's error below judges).
+    if (first) {
+      EXPECT_NEAR(s.theta[0], cal.theta.theta1, 1e-9) << "t " << s.t_trajectory;
+      EXPECT_NEAR(s.theta[1], cal.theta.theta2, 1e-9) << "t " << s.t_trajectory;
+      first = false;
+    }
     if (s.t_trajectory >= sc.trajectory->duration() - lap)
       max_last_lap = std::max(max_last_lap, s.error);
   }

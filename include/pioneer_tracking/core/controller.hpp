@@ -61,8 +61,7 @@
 //    not count as dynamics); the discounted squared miss scores it. The latency with the clearly
 //    smallest score (kLatencyMargin) is adopted once the commands have changed enough
 //    (kLatencyExcitation); then, at that latency, the scale of each channel moves to the best
-//    candidate when it explains the data clearly better than the scale in use (kScaleMargin)
-//    for kScaleHold updates in a row.
+//    candidate when it explains the data clearly better than the scale in use (kScaleMargin).
 //    Observers rather than one-step predictions from the measured velocity: the measurement's
 //    noise then weighs alike on every candidate instead of favouring the fastest model.
 //  * Angle wrapping: only the heading difference ψez(k) − ψ_k is wrapped. Δψ is left alone: with
@@ -224,8 +223,8 @@ struct ControllerOutput {
   bool degraded = false;         ///< limit_cycle_guard tripped: θ1, θ2 halved (or eq. 7 off)
   double latency = 0.0;          ///< [s] the latency compensated (estimate_latency: the estimate)
   Vec2 response_scale = Vec2::Ones();  ///< the scales of θ1, θ2 in use (estimate_response)
-  bool fallback = false;         ///< nmpc: the solve failed or ran out of its budget (safe command)
-  int solver_iterations = 0;     ///< nmpc: the solver's iterations for this step
+  bool fallback = false;      ///< nmpc: the solve failed or ran out of its budget (safe command)
+  int solver_iterations = 0;  ///< nmpc: the solver's iterations for this step
 };
 
 /// What every tracking law offers, so that each runs in the same places (runClosedLoop,
@@ -353,7 +352,6 @@ class LinearAlgebraController : public TrackingController {
   static constexpr double kObserverGain = 0.3;  ///< fraction of a miss fed back per sample
   static constexpr double kOffsetGain = 0.05;   ///< the offset's adaptation per sample
   static constexpr double kScaleMargin = 0.7;   ///< a new scale's score below this × the old
-  static constexpr int kScaleHold = 20;         ///< ... for this many updates in a row (2 s)
   /// One candidate's observer of one velocity row: estimate, offset, discounted squared miss.
   struct RowObserver {
     double v = 0.0, offset = 0.0, miss = 0.0;
@@ -362,8 +360,6 @@ class LinearAlgebraController : public TrackingController {
   std::vector<std::array<RowObserver, kScales>> observe_u_, observe_w_;
   int scale_u_ = kPriorScale;  ///< the scale of θ1 in use (index into kResponseScales)
   int scale_w_ = kPriorScale;  ///< the scale of θ2 in use
-  int scale_u_held_ = 0;       ///< updates in a row another scale of θ1 has been clearly better
-  int scale_w_held_ = 0;       ///< the same for θ2
  public:
   /// The scales of θ1 and θ2 in use (1, 1 unless estimate_response found otherwise).
   Vec2 responseScale() const override {
