@@ -182,7 +182,48 @@ CalibrationResult calibrate(const std::vector<CalibrationSample>& log, const The
         fmt("excitation too small: the data do not pin theta down (covariance "
             "traces %.3g, %.3g; below %.3g needed: more speed steps and turns)",
             e.trace_u, e.trace_omega, ip.excitation_trace));
-  if (!e.physical) {
+  // A robot whose velocities follow the commands within one period (its firmware ramps the
+  // set-point, no lag: a ≤ a_fast) is described by the fastest row eq. (1) holds at this period —
+  // θ1, θ2 = kFastLead × To, i.e. a = e^(−θ4/0.4) ≈ 0.08 — with the steady-state gains
+  // θ4 = (1 − a)/b, θ6 and the couplings as fitted: the law then asks for the velocity itself
+  // (eq. 7 adds almost no lead) and keeps the robot's gains.
+  const double a_fast = 0.1;
+  const bool fast_u = e.row_u(0) <= a_fast && e.row_u(1) > 0.0;
+  const bool fast_w = e.row_omega(0) <= a_fast && e.row_omega(1) > 0.0;
+  bool fast_fit = false;
+  // One row to (lead, damping, coupling): the fastest row when a ≤ a_fast, else the first-order
+  // lag it describes; false when it describes neither.
+  auto toTheta = [&](const Eigen::Vector3d& row, double& lead, double& damping, double& coupling) {
+    if (!row.allFinite() || !(row(1) > 0.0) || !(row(0) < 1.0)) return false;
+    const double a = std::max(0.0, row(0));
+    damping = (1.0 - a) / row(1);
+    lead = a <= a_fast ? kFastLead * period * damping : -damping * period / std::log(a);
+    coupling = row(2) / row(1);
+    return std::isfinite(lead) && lead > 0.0 && std::isfinite(damping);
+  };
+  if (fast_u || fast_w) {
+    Theta t = prior;
+    double c5 = 0.0;
+    const bool ok = toTheta(e.row_u, t.theta1, t.theta4, t.theta3) &&
+                    toTheta(e.row_omega, t.theta2, t.theta6, c5);
+    t.theta5 = -c5;
+    auto within = [&](double v, double p) {
+      return v >= ip.bound_low * p && v <= ip.bound_high * p;
+    };
+    if (ok && within(t.theta4, prior.theta4) && within(t.theta6, prior.theta6) &&
+        std::abs(t.theta3) <= ip.coupling_max && std::abs(t.theta5) <= ip.coupling_max) {
+      r.estimate.theta = r.estimate.fitted = t;
+      r.fast = fast_fit = true;
+    } else {
+      r.reasons.push_back(fmt("the velocities follow the commands within one period, but the "
+                              "fit gives theta4 %.4g, theta6 %.4g, theta3 %.3g",
+                              t.theta4, t.theta6, t.theta3) +
+                          fmt(", theta5 %.3g: outside the plausible range", t.theta5));
+    }
+  }
+  if (fast_fit) {
+    // (θ1, θ2 are set, not estimated: no standard error to check)
+  } else if (!e.physical) {
     const bool fast = !(e.row_u(0) > 0.0) || !(e.row_omega(0) > 0.0);
     r.reasons.push_back(
         fast ? fmt("no physical fit: the velocities follow the commands within one period (a_u "
@@ -201,7 +242,8 @@ CalibrationResult calibrate(const std::vector<CalibrationSample>& log, const The
         fmt(" (theta1, 2, 4, 6 within %.3g to %.3g x the prior's, |theta3|, |theta5| <= %.3g)",
             ip.bound_low, ip.bound_high, ip.coupling_max));
   }
-  if (e.physical && (e.error_theta1 > ip.trust_error || e.error_theta2 > ip.trust_error))
+  if (!fast_fit && e.physical &&
+      (e.error_theta1 > ip.trust_error || e.error_theta2 > ip.trust_error))
     r.reasons.push_back(
         fmt("theta uncertain: relative standard errors theta1 %.0f %%, theta2 "
             "%.0f %% (at most %.0f %%)",
@@ -216,8 +258,8 @@ CalibrationResult calibrate(const std::vector<CalibrationSample>& log, const The
                             "well as ",
                             r.latency, r.latency_ratio) +
                         fmt("%.0f (clear below %.2f)", r.runner_up, params.latency_margin));
-  r.trusted = r.reasons.empty() && e.trusted;
-  if (r.reasons.empty() && !e.trusted) r.reasons.push_back("the identification is not trusted");
+  r.trusted = r.reasons.empty() && (e.trusted || (fast_fit && e.excited));
+  if (r.reasons.empty() && !r.trusted) r.reasons.push_back("the identification is not trusted");
   return r;
 }
 
@@ -230,7 +272,12 @@ std::string CalibrationResult::summary() const {
          fmt(": cost %.3g x the runner-up's, ", latency_ratio) + std::to_string(runner_up) +
          " samples";
   s += ")";
-  if (estimate.physical)
+  if (fast)
+    s += fmt(", faster than one period: theta1 %.4f s, theta2 %.4f s set (the fastest row at "
+             "this period)",
+             estimate.fitted.theta1, estimate.fitted.theta2) +
+         fmt(", theta4 %.4f, theta6 %.4f", estimate.fitted.theta4, estimate.fitted.theta6);
+  else if (estimate.physical)
     s += fmt(", theta1 %.4f s (+-%.0f %%)", estimate.fitted.theta1, 100.0 * estimate.error_theta1) +
          fmt(", theta2 %.4f s (+-%.0f %%)", estimate.fitted.theta2, 100.0 * estimate.error_theta2) +
          fmt(", theta4 %.4f, theta6 %.4f", estimate.fitted.theta4, estimate.fitted.theta6);

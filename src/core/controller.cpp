@@ -310,10 +310,16 @@ void LinearAlgebraController::forgetResponse() {
   scale_u_ = scale_w_ = kPriorScale;
 }
 
+double LinearAlgebraController::scaledLead(double lead, double damping, int i) const {
+  // Never below the fastest row this period resolves (a calibrated fast robot scaled down).
+  return std::max(lead * kResponseScales[static_cast<std::size_t>(i)],
+                  kFastestLead * params_.period * std::abs(damping));
+}
+
 Theta LinearAlgebraController::scaledTheta() const {
   Theta th = prior_;
-  th.theta1 *= kResponseScales[static_cast<std::size_t>(scale_u_)];
-  th.theta2 *= kResponseScales[static_cast<std::size_t>(scale_w_)];
+  th.theta1 = scaledLead(prior_.theta1, prior_.theta4, scale_u_);
+  th.theta2 = scaledLead(prior_.theta2, prior_.theta6, scale_w_);
   return th;
 }
 
@@ -355,11 +361,11 @@ void LinearAlgebraController::updateLatency(const State& measured) {
   };
   const double coupling = th.theta3 * prev_.omega * prev_.omega;
   for (int i = lo; i <= hi; ++i) {
-    const double s = kResponseScales[static_cast<std::size_t>(i)];
-    const double zu = th.theta4 * To / (s * th.theta1);
-    const double Au = std::exp(-zu), bu = To * phi1(zu) / (s * th.theta1);
-    const double zw = (th.theta5 * prev_.u + th.theta6) * To / (s * th.theta2);
-    const double Aw = std::exp(-zw), bw = To * phi1(zw) / (s * th.theta2);
+    const double t1 = scaledLead(th.theta1, th.theta4, i), t2 = scaledLead(th.theta2, th.theta6, i);
+    const double zu = th.theta4 * To / t1;
+    const double Au = std::exp(-zu), bu = To * phi1(zu) / t1;
+    const double zw = (th.theta5 * prev_.u + th.theta6) * To / t2;
+    const double Aw = std::exp(-zw), bw = To * phi1(zw) / t2;
     for (std::size_t n = 0; n < n_count; ++n) {
       const Command c = sentAgo(static_cast<int>(n) + 1);
       advance(observe_u_[n][static_cast<std::size_t>(i)], Au, bu, c.u + coupling, measured.u);

@@ -189,12 +189,14 @@ TEST(Calibration, AJitteringLatencyIsAmbiguous) {
   RecordProperty("ratio", std::to_string(r.latency_ratio));
 }
 
-TEST(Calibration, ADriverThatFollowsWithinAPeriodHasItsLatencyFoundButNoTheta) {
+TEST(Calibration, ADriverThatFollowsWithinAPeriodGetsItsLatencyAndTheFastestRow) {
   // A driver-like plant: the set-point ramps at 2.5 m/s², 5 rad/s² (robot.launch's RosAria
   // settings) toward the command that acts 3 samples after it was sent, the velocity is the
   // set-point (no lag), commands quantised as the robot's protocol sends them (mm/s, deg/s). The
   // velocity reaches each command within one period: no first-order lag of eq. (1) describes
-  // it (a <= 0), which the result must say — while the latency is still found, clearly.
+  // it (a <= 0). The latency is still found, clearly, and the u row is the fastest row eq. (1)
+  // holds at this period (θ1 = 0.4 To θ4) with this robot's gains: 1 (the velocity is the
+  // command), against the nominal θ6 = 1.09.
   const double To = 0.1;
   Excitation ex(ExcitationParams{}, To);
   ex.start(Pose2{});
@@ -223,12 +225,19 @@ TEST(Calibration, ADriverThatFollowsWithinAPeriodHasItsLatencyFoundButNoTheta) {
   const CalibrationResult r = calibrate(log, Theta::nominal(), To);
   EXPECT_EQ(r.latency, 3) << r.summary();
   EXPECT_TRUE(r.latency_clear) << r.summary();
-  EXPECT_FALSE(r.trusted);
-  bool said = false;
-  for (const auto& why : r.reasons)
-    said = said || why.find("within one period") != std::string::npos;
-  EXPECT_TRUE(said) << (r.reasons.empty() ? r.summary() : r.reasons[0]);
+  EXPECT_TRUE(r.trusted) << (r.reasons.empty() ? r.summary() : r.reasons[0]);
+  EXPECT_TRUE(r.fast);
+  EXPECT_NEAR(r.estimate.theta.theta1, kFastLead * To * r.estimate.theta.theta4, 1e-12);
+  // The ω row: the excitation's turns (up to 0.8 rad/s steps) meet the 5 rad/s² ramp, which
+  // reads as a lag there — faster than the nominal robot's, not below the fastest row.
+  EXPECT_LT(r.estimate.theta.theta2, Theta::nominal().theta2) << r.summary();
+  EXPECT_GE(r.estimate.theta.theta2, kFastLead * To * r.estimate.theta.theta6 - 1e-12);
+  EXPECT_NEAR(r.estimate.theta.theta4, 1.0, 0.05) << r.summary();
+  EXPECT_NEAR(r.estimate.theta.theta6, 1.0, 0.05) << r.summary();
+  EXPECT_NE(r.summary().find("faster than one period"), std::string::npos) << r.summary();
   RecordProperty("ratio", std::to_string(r.latency_ratio));
+  RecordProperty("theta4", std::to_string(r.estimate.theta.theta4));
+  RecordProperty("theta6", std::to_string(r.estimate.theta.theta6));
 }
 
 TEST(Calibration, StopZoneIsAheadOfTheFootprint) {

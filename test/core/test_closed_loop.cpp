@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pioneer_tracking/core/calibration.hpp"
 #include "pioneer_tracking/core/closed_loop.hpp"
 
 using namespace pioneer_tracking;
@@ -155,6 +156,52 @@ TEST(ClosedLoop, DriverRobotNoLimitCycle) {
   RecordProperty("saturated_fraction_without_estimate", std::to_string(without));
   RecordProperty("max_error_mm", std::to_string(with_max * 1e3));
   RecordProperty("max_error_mm_without_estimate", std::to_string(without_max * 1e3));
+}
+
+// The driver robot calibrated from a run of its own (the eight as shipped, its log identified
+// with the latency left to the data): the calibration finds the three samples and a robot faster
+// than one period (its u row), and with that θ and latency the default law tracks the circle
+// within 12 mm and the eight within 25 mm after reaching (the aims), better than as shipped.
+TEST(ClosedLoop, CalibratedDriverRobotTracksWithinTheAims) {
+  const TrajectoryPtr eight = makeEight(EightSpec{});
+  CircleSpec cs;
+  cs.duration = 3.0 * 2.0 * M_PI / cs.angular_rate;
+  const TrajectoryPtr circle = makeCircle(cs);
+  auto run = [](const Trajectory& tr, const ControllerParams& cp, const State& x0,
+                std::uint64_t seed) {
+    LinearAlgebraController c(cp);
+    ClosedLoopConfig cfg;
+    cfg.initial = x0;
+    cfg.profile = ProfileParams::driver();
+    cfg.seed = seed;
+    return runClosedLoop(tr, c, cfg);
+  };
+  const State eight0{0.5, 0.0, 0.0, 0.0, 0.0}, circle0{0.6, 0.0, M_PI / 2, 0.0, 0.0};
+  const ClosedLoopResult shipped = run(*eight, ControllerParams::defaults(), eight0, 11);
+  std::vector<CalibrationSample> log;
+  for (const auto& smp : shipped.log)
+    log.push_back(
+        {smp.measured.u, smp.measured.omega, smp.output.command.u, smp.output.command.omega});
+  const CalibrationResult cal = calibrate(log, Theta::nominal(), 0.1);
+  ASSERT_TRUE(cal.trusted) << (cal.reasons.empty() ? cal.summary() : cal.reasons[0]);
+  EXPECT_EQ(cal.latency, 3) << cal.summary();
+  EXPECT_TRUE(cal.fast) << cal.summary();
+  ControllerParams calibrated = ControllerParams::defaults();
+  calibrated.model.theta = cal.estimate.theta;
+  calibrated.latency = 0.1 * cal.latency;
+  for (const std::uint64_t seed : {21u, 22u}) {
+    const ClosedLoopResult e = run(*eight, calibrated, eight0, seed);
+    const ClosedLoopResult c = run(*circle, calibrated, circle0, seed);
+    const ClosedLoopResult e0 = run(*eight, ControllerParams::defaults(), eight0, seed);
+    ASSERT_TRUE(e.summary.reached && c.summary.reached && e0.summary.reached);
+    EXPECT_LT(c.summary.max_error, 0.012) << seed;
+    EXPECT_LT(e.summary.max_error, 0.025) << seed;
+    EXPECT_LT(e.summary.max_error, e0.summary.max_error) << seed;
+    RecordProperty("circle_mm_" + std::to_string(seed), std::to_string(1e3 * c.summary.max_error));
+    RecordProperty("eight_mm_" + std::to_string(seed), std::to_string(1e3 * e.summary.max_error));
+    RecordProperty("eight_shipped_mm_" + std::to_string(seed),
+                   std::to_string(1e3 * e0.summary.max_error));
+  }
 }
 
 // limit_cycle_guard, the safety net: with the response estimate off, the law over-drives the

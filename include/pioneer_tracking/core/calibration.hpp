@@ -78,11 +78,18 @@ struct CalibrationResult {
   double latency_ratio = 0.0;        ///< the best cost / the runner-up's (< margin: clear)
   int runner_up = -1;                ///< the second best candidate (-1: a given latency)
   ThetaEstimate estimate;            ///< at the chosen latency
+  /// The velocities follow the commands within one period (a driver that ramps its set-point,
+  /// no lag): θ1, θ2 are set to kFastLead × To (the fastest row eq. 1 holds at this period), the
+  /// gains θ4, θ6 and the couplings fitted; estimate.theta is that θ.
+  bool fast = false;
   double explained_u = 0.0, explained_omega = 0.0;
   std::vector<LatencyCandidate> candidates;  ///< every candidate, by latency
   /// One line: the latency and its decision, θ1, θ2 with their errors, the explained fractions.
   std::string summary() const;
 };
+
+/// θ1/θ4, θ2/θ6 of a robot faster than one period, in periods (CalibrationResult::fast).
+constexpr double kFastLead = kFastestLead;
 
 /// θ and the latency from a log at `period`. fixed_latency ≥ 0: only that candidate (the latency
 /// is given, then always "clear"). Throws InvalidParameter on invalid params or period ≤ 0.

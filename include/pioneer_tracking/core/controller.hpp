@@ -385,6 +385,8 @@ class LinearAlgebraController : public TrackingController {
   void forgetResponse();
   /// θ as configured with θ1, θ2 scaled by the response's estimate.
   Theta scaledTheta() const;
+  /// `lead` (θ1 or θ2) times scale i, not below kFastestLead × To × `damping` (θ4 or θ6).
+  double scaledLead(double lead, double damping, int i) const;
   ControllerParams params_;
   double latency_ = 0.0;              ///< the latency in use [s]
   std::vector<double> latency_miss_;  ///< per candidate: discounted squared miss

@@ -50,6 +50,12 @@ struct Theta {
   ParamErrors validate() const;
 };
 
+/// The fastest velocity row eq. (1) describes at a sample period To, in periods: θ1/θ4 and
+/// θ2/θ6 below kFastestLead × To answer a command within one period (e^(−1/0.4) ≈ 8 % left), a
+/// robot whose firmware ramps its set-point with no lag; the controller and the calibration do
+/// not go below it (and the predictors' RK4 steps stay stable).
+constexpr double kFastestLead = 0.4;
+
 /// Parameters of the dynamic model.
 struct ModelParams {
   Theta theta;     ///< identified dynamics
