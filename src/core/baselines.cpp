@@ -160,16 +160,11 @@ ControllerOutput KanayamaController::step(const State& x, const ReferencePair& r
 }
 
 ControllerOutput KanayamaController::remember(ControllerOutput out) {
-  sent_.push_back(out.command);
-  const std::size_t keep =
-      static_cast<std::size_t>(std::ceil(params_.latency / params_.period + 1e-9)) + 2;
-  while (sent_.size() > keep) sent_.pop_front();
+  rememberSent(sent_, out.command, params_.latency, params_.period);
   return out;
 }
 
-void KanayamaController::sent(const Command& c) {
-  if (!sent_.empty() && c.isFinite()) sent_.back() = c;
-}
+void KanayamaController::sent(const Command& c) { replaceLastSent(sent_, c); }
 
 // --- Pure pursuit ---------------------------------------------------------------------------
 

@@ -445,9 +445,17 @@ State LinearAlgebraController::predict(const State& x) const {
   return predictAhead(params_.model, sent_, x, latency_, params_.period, delta_);
 }
 
-void LinearAlgebraController::sent(const Command& c) {
-  if (!sent_.empty() && c.isFinite()) sent_.back() = c;
+void rememberSent(std::deque<Command>& sent, const Command& c, double longest, double To) {
+  sent.push_back(c);
+  const std::size_t keep = static_cast<std::size_t>(std::ceil(longest / To + 1e-9)) + 2;
+  while (sent.size() > keep) sent.pop_front();
 }
+
+void replaceLastSent(std::deque<Command>& sent, const Command& c) {
+  if (!sent.empty() && c.isFinite()) sent.back() = c;
+}
+
+void LinearAlgebraController::sent(const Command& c) { replaceLastSent(sent_, c); }
 
 namespace {
 double clampTo(double v, double lo, double hi, bool& saturated) {
@@ -538,10 +546,9 @@ ControllerOutput LinearAlgebraController::step(const State& measured, const Refe
   out.latency = latency_;
   out.response_scale = responseScale();
   // The predictor's memory: what this step sends (zero when the law could not run).
-  sent_.push_back(out.command);
-  const double longest = std::max(latency_, params_.estimate_latency ? params_.latency_max : 0.0);
-  const std::size_t keep = static_cast<std::size_t>(std::ceil(longest / params_.period + 1e-9)) + 2;
-  while (sent_.size() > keep) sent_.pop_front();
+  rememberSent(sent_, out.command,
+               std::max(latency_, params_.estimate_latency ? params_.latency_max : 0.0),
+               params_.period);
   return out;
 }
 

@@ -487,15 +487,10 @@ void NmpcController::reset() {
   info_ = NmpcSolveInfo{};
 }
 
-void NmpcController::sent(const Command& c) {
-  if (!sent_.empty() && c.isFinite()) sent_.back() = c;
-}
+void NmpcController::sent(const Command& c) { replaceLastSent(sent_, c); }
 
 ControllerOutput NmpcController::remember(ControllerOutput out) {
-  sent_.push_back(out.command);
-  const std::size_t keep =
-      static_cast<std::size_t>(std::ceil(params_.latency / params_.period + 1e-9)) + 2;
-  while (sent_.size() > keep) sent_.pop_front();
+  rememberSent(sent_, out.command, params_.latency, params_.period);
   return out;
 }
 

@@ -281,6 +281,13 @@ Command exactCompensation(const Theta& theta, double To, double ud, double wd, c
 State predictAhead(const ModelParams& model_params, const std::deque<Command>& sent, const State& x,
                    double L, double To, const Disturbance& delta = {});
 
+/// The Smith predictor's memory (predictAhead's `sent`), shared by the laws that use it: appends
+/// `c` (the command of this step) and keeps the commands a latency of up to `longest` [s] needs.
+void rememberSent(std::deque<Command>& sent, const Command& c, double longest, double To);
+/// The caller changed the last command after the step (a cap, a stop): the memory holds what was
+/// really sent. Non-finite commands are ignored.
+void replaceLastSent(std::deque<Command>& sent, const Command& c);
+
 /// The limits (A2) on the desired velocities out.u_d, out.omega_d (u in [u_min, u_max]), then
 /// eq. (7) with `theta` when `dynamic` (else the limited velocities are the command), then the
 /// same limits on the command: fills out.raw, out.command and the saturation flags. Shared by the
