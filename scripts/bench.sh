@@ -17,6 +17,6 @@ mkdir -p "$out"
 "$PT_WS/devel/lib/pioneer_tracking/pioneer_tracking_bench" --benchmark_repetitions=20 \
   --benchmark_report_aggregates_only=true --benchmark_out="$out/bench.json" \
   --benchmark_out_format=json > /dev/null
-/usr/bin/python3 "$here/bench_speed.py" "$out/bench.json" ${readme:+--readme "$readme"} > "$out/bench.md"
+pt_tool bench_speed "$out/bench.json" ${readme:+--readme "$readme"} > "$out/bench.md"
 cat "$out/bench.md"
 echo "Written: $out/bench.json, $out/bench.md"

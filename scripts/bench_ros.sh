@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # End to end in ROS (wall time): odometry published -> cmd_vel received, tracker_node and the
-# TrackerNodelet, and the bare round trip of each (scripts/bench_ros.py; a private roscore on a
-# free loopback port). Writes docs/benchmarks.md's bench_ros block (not with --smoke/--no-readme).
+# TrackerNodelet, and the bare round trip of each (pioneer_tracking_tools.bench_ros; a private
+# roscore on a free loopback port). Writes docs/benchmarks.md's bench_ros block (not with
+# --smoke/--no-readme).
 #   bash scripts/bench_ros.sh [--cycles N] [--out DIR] [--no-readme] [--no-build]
 #   bash scripts/bench_ros.sh --smoke      the harness works, commands come back finite (not speed)
 set -euo pipefail
@@ -16,4 +17,4 @@ done
 pt_source "$PT_WS/devel/setup.bash"
 source "$here/ros_env.sh"
 pt_start_roscore
-/usr/bin/python3 "$here/bench_ros.py" "${args[@]}"
+pt_tool bench_ros "${args[@]}"

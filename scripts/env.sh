@@ -29,3 +29,12 @@ pt_install() {
   (cd "$PT_WS" && catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 install > "$PT_WS/install.log" 2>&1) ||
     { tail -30 "$PT_WS/install.log"; return 1; }
 }
+
+# Run one of the Python tools as a module: pt_tool NAME ARGS... is
+# `python3 -m pioneer_tracking_tools.NAME ARGS...` with scripts/ first on the import path (ROS's
+# own PYTHONPATH, when a setup file was sourced, kept behind it).
+pt_tool() {
+  local name=$1
+  shift
+  PYTHONPATH="$PT_ROOT/scripts${PYTHONPATH:+:$PYTHONPATH}" /usr/bin/python3 -m "pioneer_tracking_tools.$name" "$@"
+}

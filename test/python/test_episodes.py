@@ -57,9 +57,7 @@ def test_bad_count_is_refused():
 def test_oncoming_and_doorway_episodes_are_as_promised():
     """The families of people walking at the robot and of doorways: their parameters lie in the
     documented ranges, and the scenario text says what the parameters say."""
-    import sys
-    sys.path.insert(0, os.path.join(ROOT, "scripts"))
-    import episodes
+    from pioneer_tracking_tools import episodes
     for i in range(40):
         name, world, text, prm = episodes.oncoming_episode(i, 4)
         sc = yaml.safe_load(text)

@@ -1,22 +1,15 @@
-"""The integration check's analysis of the driver (scripts/integration_rosaria.py): on a synthetic
-run whose robot follows the command of a known number of samples earlier, ramped at a known
-acceleration and reported in mm/s and whole degrees per second, it reads that latency, that ramp
-rate and that quantisation back."""
-import importlib.util
+"""The integration check's analysis of the driver (pioneer_tracking_tools.integration_rosaria):
+on a synthetic run whose robot follows the command of a known number of samples earlier, ramped
+at a known acceleration and reported in mm/s and whole degrees per second, it reads that latency,
+that ramp rate and that quantisation back."""
 import math
-import os
 import random
 import types
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-
 
 def load():
-    spec = importlib.util.spec_from_file_location(
-        "integration_rosaria", os.path.join(ROOT, "scripts", "integration_rosaria.py"))
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    from pioneer_tracking_tools import integration_rosaria
+    return integration_rosaria
 
 
 class Stamp:

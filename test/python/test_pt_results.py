@@ -1,4 +1,4 @@
-"""pytest for scripts/pt_results.py on small committed run logs (test/data/run_*)."""
+"""pytest for scripts/pt_results.py (pioneer_tracking_tools.pt_results) on small committed run logs (test/data/run_*)."""
 import json
 import os
 import re
@@ -8,10 +8,10 @@ import sys
 
 import pytest
 
+from pioneer_tracking_tools import pt_results
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCRIPT = os.path.join(ROOT, "scripts", "pt_results.py")
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-import pt_results  # noqa: E402
 
 
 def run(args):

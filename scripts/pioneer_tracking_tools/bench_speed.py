@@ -7,11 +7,9 @@ DWA baseline's cycle when BM_DwaCycle is in the run ("n/a" otherwise).
 """
 import argparse
 import json
-import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import pt_common  # noqa: E402
+from .blocks import replace_readme_block
 
 WHAT = {
     "BM_ControllerStep": "one controller step",
@@ -96,7 +94,7 @@ def main():
         body = table(json.load(f))
     print(body)
     if a.readme:
-        pt_common.replace_readme_block("bench_speed", body, readme=a.readme)
+        replace_readme_block("bench_speed", body, readme=a.readme)
     return 0
 
 

@@ -19,8 +19,8 @@ import subprocess
 import sys
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import pt_common  # noqa: E402
+from .blocks import publish_table
+from .runner import ROOT
 
 RUNS = [  # (key, mode, relay, what)
     ("node", "node", False, "tracker_node (own process, TCP)"),
@@ -90,7 +90,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--cycles", type=int, default=2000)
     ap.add_argument("--rate", type=float, default=10.0)
-    ap.add_argument("--out", default=os.path.join(pt_common.ROOT, "results", "bench_ros"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "results", "bench_ros"))
     ap.add_argument("--no-readme", action="store_true", help="do not rewrite docs/benchmarks.md")
     ap.add_argument("--smoke", action="store_true",
                     help="200 cycles of the node and the nodelet; checks that every cycle is "
@@ -124,7 +124,7 @@ def main():
                 ok = False
         print("bench_ros smoke: %s (harness only, not a timing test)" % ("ok" if ok else "FAILED"))
         return 0 if ok else 1
-    img = os.path.join(pt_common.ROOT, "docs", "images", "bench_ros_latency.png")
+    img = os.path.join(ROOT, "docs", "images", "bench_ros_latency.png")
     plot(results, img)
     rows = ["| configuration | cycles | median | p99 | max | unanswered |", "|---|---|---|---|---|---|"]
     for key, _, _, what in RUNS:
@@ -148,8 +148,8 @@ def main():
         "",
         "![latency distribution](images/bench_ros_latency.png)",
     ])
-    pt_common.publish_table(body, os.path.join(a.out, "bench_ros.md"), "bench_ros", not a.no_readme,
-                            readme=os.path.join(pt_common.ROOT, "docs", "benchmarks.md"))
+    publish_table(body, os.path.join(a.out, "bench_ros.md"), "bench_ros", not a.no_readme,
+                  readme=os.path.join(ROOT, "docs", "benchmarks.md"))
     return 0
 
 

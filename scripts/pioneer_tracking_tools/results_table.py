@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+"""Regenerate the README's results table from the headless runner's output.
+
+Usage: results_table.py [--runner PATH] [--seeds N] [--jobs N] [--out DIR] [--no-readme]
+
+Runs pioneer_tracking_run for every combination of scenario (circle, eight), controller preset
+(paper, default), profile (ideal, lab) and plant (nominal, laser, loaded), each with seeds
+1..N (default 20), reads every summary.json, and writes
+  DIR/runs.csv       one row per run (the raw numbers)
+  DIR/results.md     the table: median and p95 of the max and RMS error after reaching the path
+and replaces the block between `<!-- results:begin -->` and `<!-- results:end -->` in README.md.
+p95 is the nearest-rank 95th percentile (with 20 seeds: the 19th smallest value). A run that
+never reached the path is counted in the "reached" column and left out of the statistics.
+"""
+import argparse
+import concurrent.futures as cf
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+from .blocks import publish_table
+from .runner import ROOT, DEFAULT_RUNNER
+from .stats import median, percentile
+
+SCENARIOS = ["circle", "eight"]
+PRESETS = ["paper", "default"]
+PROFILES = ["ideal", "lab"]
+PLANTS = ["nominal", "laser", "loaded"]
+PAPER_MM = {"circle": 20, "eight": 60}  # the paper's experimental maxima (Section 3.3)
+
+
+def run_one(runner, scenario, preset, profile, plant, seed, tmp):
+    out = os.path.join(tmp, "%s-%s-%s-%s-%d" % (scenario, preset, profile, plant, seed))
+    cmd = [runner, os.path.join(ROOT, "config", "scenarios", scenario + ".yaml"),
+           "--preset", preset, "--profile", profile, "--plant", plant, "--seed", str(seed),
+           "--out", out, "--quiet"]
+    proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                          universal_newlines=True)
+    if proc.returncode != 0:
+        raise RuntimeError("%s failed (%d): %s" % (" ".join(cmd), proc.returncode, proc.stderr))
+    with open(os.path.join(out, "summary.json")) as f:
+        s = json.load(f)
+    return dict(scenario=scenario, preset=preset, profile=profile, plant=plant, seed=seed,
+                reached=s["reached"], max_error_m=s["max_error_m"], rms_error_m=s["rms_error_m"],
+                reach_time_s=s["reach_time_s"], path_length_m=s["path_length_m"])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runner", default=DEFAULT_RUNNER)
+    ap.add_argument("--seeds", type=int, default=20)
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+    ap.add_argument("--out", default=os.path.join(ROOT, "results", "table"))
+    ap.add_argument("--no-readme", action="store_true")
+    args = ap.parse_args()
+    if not os.access(args.runner, os.X_OK):
+        print("results_table: no runner at %s (build first: bash scripts/build.sh)" % args.runner)
+        return 2
+    combos = [(sc, pr, pf, pl, seed) for sc in SCENARIOS for pr in PRESETS for pf in PROFILES
+              for pl in PLANTS for seed in range(1, args.seeds + 1)]
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp, cf.ThreadPoolExecutor(args.jobs) as pool:
+        futures = [pool.submit(run_one, args.runner, *c, tmp) for c in combos]
+        for i, fut in enumerate(cf.as_completed(futures), 1):
+            rows.append(fut.result())
+            if i % 40 == 0 or i == len(futures):
+                sys.stderr.write("\r%d/%d runs" % (i, len(futures)))
+    sys.stderr.write("\n")
+    rows.sort(key=lambda r: (SCENARIOS.index(r["scenario"]), PRESETS.index(r["preset"]),
+                             PROFILES.index(r["profile"]), PLANTS.index(r["plant"]), r["seed"]))
+    os.makedirs(args.out, exist_ok=True)
+    with open(os.path.join(args.out, "runs.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+
+    lines = ["Max and RMS error after reaching the path [mm], median and p95 over %d seeds "
+             "(`bash scripts/results_table.sh`; raw runs in `results/table/runs.csv`). Controller "
+             "θ nominal; `plant` is the simulated robot's θ." % args.seeds, "",
+             "| scenario | preset | profile | plant | max median | max p95 | RMS median | "
+             "RMS p95 | reached | paper (max, experiment) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for sc in SCENARIOS:
+        for pr in PRESETS:
+            for pf in PROFILES:
+                for pl in PLANTS:
+                    g = [r for r in rows if (r["scenario"], r["preset"], r["profile"],
+                                             r["plant"]) == (sc, pr, pf, pl)]
+                    ok = [r for r in g if r["reached"]]
+                    if ok:
+                        mx = [1000 * r["max_error_m"] for r in ok]
+                        rm = [1000 * r["rms_error_m"] for r in ok]
+                        stats = "%.1f | %.1f | %.1f | %.1f" % (median(mx), percentile(mx, 0.95), median(rm),
+                                                               percentile(rm, 0.95))
+                    else:
+                        stats = "— | — | — | —"
+                    lines.append("| %s | %s | %s | %s | %s | %d/%d | %d |" % (
+                        sc, pr, pf, pl, stats, len(ok), len(g), PAPER_MM[sc]))
+    table = "\n".join(lines) + "\n"
+    if not publish_table(table, os.path.join(args.out, "results.md"), "results", not args.no_readme):
+        return 1
+    if not args.no_readme:
+        print("README.md updated; raw runs: %s" % os.path.join(args.out, "runs.csv"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
