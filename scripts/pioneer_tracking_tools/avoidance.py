@@ -20,6 +20,7 @@ import sys
 from . import pt_results  # (read_run, load_obstacles, draw_obstacles)
 from .blocks import replace_readme_block
 from .runner import ROOT, DEFAULT_RUNNER, run_parallel, run_runner, scenario_path
+from .stats import median
 
 # Table I of the paper: (c_f, rho, cover distance [m], collision)
 TABLE1 = [(0.99, 0.467, 8.630, False), (0.99, 0.167, 8.484, False), (0.85, 0.167, 8.078, False),
@@ -228,10 +229,10 @@ def main(argv=None):
         clear = min(x["min_clearance_m"] for x in labs)
         arrived = sum(1 for x in labs if x["final_distance_to_end_m"] <= 0.25)
         mrows.append("| %s | %s (%s) [%s] | %.0f %% | %d / %d | %.3f | %d/%d |"
-                     % (name, "%.1f" % errs[len(errs) // 2] if errs else "—",
+                     % (name, "%.1f" % median(errs) if errs else "—",
                         PAPER_MOVING[name],
                         "%.1f" % (1000.0 * ide["max_error_m"]) if ide["max_error_m"] is not None
-                        else "—", 100.0 * share[len(share) // 2], fault, other, clear, arrived,
+                        else "—", 100.0 * median(share), fault, other, clear, arrived,
                         len(labs)))
     table += "\n".join(mrows) + "\n"
     with open(os.path.join(args.out, "avoidance.md"), "w") as f:

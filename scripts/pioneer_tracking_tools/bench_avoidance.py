@@ -47,13 +47,13 @@ import json
 import math
 import os
 import shutil
-import statistics
 import sys
 import tempfile
 
 from . import episodes
 from .blocks import replace_readme_block
 from .runner import ROOT, DEFAULT_RUNNER, run_parallel, run_runner
+from .stats import median, percentile
 
 METHODS = ("force_field", "potential_field", "dwa")
 LABELS = {"force_field": "force field (paper)", "potential_field": "potential field (Khatib)",
@@ -154,11 +154,6 @@ def trajectory_end(params, obs_family, scen_path):
     return (10.0, 0.0), 10.0 / params["u_ref"]  # part 2's 10 m line
 
 
-def median(v):
-    v = [a for a in v if not (isinstance(a, float) and math.isnan(a))]
-    return statistics.median(v) if v else float("nan")
-
-
 FAMILIES = ("moving", "clutter", "oncoming", "doorway")
 
 
@@ -217,7 +212,7 @@ def table(rows, methods, seed, n, oncoming=0, doorway=0):
                                    for r in arr]),
                    median([r["path_length_m"] for r in arr]),
                    median([r["mean_abs_accel"] for r in arr]), median(calls),
-                   calls[min(len(calls) - 1, int(math.ceil(0.95 * (len(calls) - 1))))]))
+                   percentile(calls, 0.95)))
     return "\n".join(lines) + "\n"
 
 

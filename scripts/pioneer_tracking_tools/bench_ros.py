@@ -21,6 +21,7 @@ import time
 
 from .blocks import publish_table
 from .runner import ROOT
+from .stats import median, percentile
 
 RUNS = [  # (key, mode, relay, what)
     ("node", "node", False, "tracker_node (own process, TCP)"),
@@ -28,11 +29,6 @@ RUNS = [  # (key, mode, relay, what)
     ("nodelet", "nodelet", False, "TrackerNodelet in the probe's manager (intra-process)"),
     ("nodelet_relay", "nodelet", True, "relay nodelet instead of the tracker (intra-process only)"),
 ]
-
-
-def quantile(xs, q):
-    s = sorted(xs)
-    return s[min(len(s) - 1, int(q * len(s)))] if s else float("nan")
 
 
 def run_one(key, mode, relay, cycles, rate, out, overrides=()):
@@ -59,8 +55,8 @@ def summary(d, period_us=1e5):
     lat = d["latency_us"]
     cycles = len(lat) + d["missing"]
     within = sum(1 for x in lat if x <= period_us)
-    return {"n": len(lat), "median": quantile(lat, 0.5), "p99": quantile(lat, 0.99),
-            "p999": quantile(lat, 0.999), "max": max(lat) if lat else float("nan"),
+    return {"n": len(lat), "median": median(lat), "p99": percentile(lat, 0.99),
+            "p999": percentile(lat, 0.999), "max": max(lat) if lat else float("nan"),
             "missing": d["missing"], "extra": d["extra"], "bad": d["bad"],
             "within": within / cycles if cycles else float("nan")}
 

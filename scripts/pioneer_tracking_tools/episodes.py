@@ -33,6 +33,7 @@ import sys
 
 from .blocks import publish_table
 from .runner import ROOT, DEFAULT_RUNNER, run_parallel, run_runner
+from .stats import median
 
 U_MAX = 0.6
 # Arrived: as the tracker judges it (TrackerParams finish_behind): stopped at the line's end or just
@@ -377,7 +378,7 @@ def main(argv=None):
                     other=sum(r["hit_not_at_fault"] for r in sel),
                     success=sum(r["success"] for r in sel),
                     clear_min=clear[0] if clear else float("nan"),
-                    clear_med=clear[len(clear) // 2] if clear else float("nan"))
+                    clear_med=median(clear))
 
     lines = ["%d generated episodes (seed %d; `python3 scripts/episodes.py`), lab profile: "
              "robot-at-fault collisions (aim 0), hits while stopped or retreating, success (no "

@@ -37,6 +37,7 @@ from xml.sax.saxutils import escape, quoteattr
 import yaml
 
 from .runner import SCRIPTS
+from .stats import median, percentile, rms
 
 POSE = "/RosAria/pose"
 CMD = "/RosAria/cmd_vel"
@@ -259,8 +260,8 @@ def rate_stats(values):
     values = sorted(values)
     if not values:
         return None
-    q = lambda f: values[min(len(values) - 1, int(f * (len(values) - 1)))]
-    return {"n": len(values), "median": q(0.5), "p90": q(0.9), "max": values[-1]}
+    return {"n": len(values), "median": median(values), "p90": percentile(values, 0.9),
+            "max": values[-1]}
 
 
 def driver_facts(pose, status):
@@ -287,7 +288,7 @@ def driver_facts(pose, status):
             diffs = [pose[i][4 + k] - cmd_at[i - n][k] for i in range(n, len(pose)) if i - n in cmd_at]
             if not diffs:
                 continue
-            rms = math.sqrt(sum(d * d for d in diffs) / len(diffs))
+            rms_d = rms(diffs)
             equal = sum(abs(d) <= tol for d in diffs) / len(diffs)
             # only where that command differed from the one before it: a command held for
             # several samples (a stop, a saturation) equals the twist at every n
@@ -295,7 +296,7 @@ def driver_facts(pose, status):
                      if i - n in cmd_at and i - n - 1 in cmd_at
                      and abs(cmd_at[i - n][k] - cmd_at[i - n - 1][k]) > tol]
             lat.setdefault(str(n), {})[axis] = {
-                "rms": rms, "equal_share": equal,
+                "rms": rms_d, "equal_share": equal,
                 "equal_share_where_changed": sum(moved) / len(moved) if moved else 0.0}
     facts["twist_vs_command_n_samples_earlier"] = lat
     # the n at which the twist most often equals a new command exactly (to the protocol's units):
@@ -334,7 +335,7 @@ def driver_facts(pose, status):
     for mm in range(-3, 4):
         d = sorted(abs(v - pose[k + mm][4]) for k, v in vpos.items() if 0 <= k + mm < len(pose))
         if d:
-            pos_twist[str(mm)] = {"median_abs": d[len(d) // 2],
+            pos_twist[str(mm)] = {"median_abs": median(d),
                                   "within_10mm_s": sum(x < 0.01 for x in d) / len(d)}
     facts["position_speed_vs_twist_m_samples_later"] = pos_twist
     if pos_twist:

@@ -22,7 +22,7 @@ import sys
 
 from .blocks import publish_table
 from .runner import ROOT, DEFAULT_RUNNER, run_parallel, run_runner, scenario_path
-from .stats import percentile
+from .stats import median, percentile
 
 CASES = [  # (label, extra runner args, latency the controller compensates [s])
     ("lab_jitter (100 +- 20 ms)", (), 0.1),
@@ -71,7 +71,7 @@ def run(runner, scenario, plant, extra, comp, adaptive, seed, out):
 def cell(values):
     """median / p95 in mm of the values given (None: not reached), with the count reached."""
     errs = [1000.0 * x for x in values if x is not None]
-    c = "%.1f / %.1f" % (percentile(errs, 0.5), percentile(errs, 0.95)) if errs else "—"
+    c = "%.1f / %.1f" % (median(errs), percentile(errs, 0.95)) if errs else "—"
     if len(errs) < len(values):
         c += " (%d/%d reached)" % (len(errs), len(values))
     return c

@@ -16,11 +16,11 @@ import json
 import math
 import os
 import re
-import statistics
 import sys
 import time
 
 from .runner import ROOT
+from .stats import median, percentile
 RSS_EVERY = 10.0  # [sim s]
 WARMUP = 600.0  # [sim s] memory is judged after this
 
@@ -228,7 +228,7 @@ def report(out, label, md, period=0.1):
                 minutes.append((counts[k][col] - counts[j][col]) / (counts[k][0] - counts[j][0]))
         r[key + "_hz_per_minute"] = {
             "min": min(minutes) if minutes else None,
-            "median": statistics.median(minutes) if minutes else None,
+            "median": median(minutes) if minutes else None,
             "max": max(minutes) if minutes else None, "minutes": len(minutes)}
         if len(counts) > 1:
             r[key + "_overall_hz"] = ((counts[-1][col] - counts[0][col]) /
@@ -247,8 +247,8 @@ def report(out, label, md, period=0.1):
                       if s["mode"] == "tracking" and s["excluded"] == "0" and float(s["sim_t"]) > 70)
         if errs:
             r["error_outside_avoidance_mm"] = {
-                "median": 1000 * statistics.median(errs),
-                "p95": 1000 * errs[int(0.95 * (len(errs) - 1))], "max": 1000 * errs[-1],
+                "median": 1000 * median(errs),
+                "p95": 1000 * percentile(errs, 0.95), "max": 1000 * errs[-1],
                 "samples_1hz": len(errs)}
         r["excluded_fraction"] = sum(1 for s in status if s["excluded"] == "1") / len(status)
     json.dump(r, open(os.path.join(out, "report.json"), "w"), indent=1)

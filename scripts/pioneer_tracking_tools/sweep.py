@@ -22,7 +22,7 @@ import tempfile
 import time
 
 from .runner import ROOT, DEFAULT_RUNNER
-from .stats import percentile
+from .stats import median, percentile
 
 
 def run_one(runner, scenario, sets, seed, profile, tmp):
@@ -107,8 +107,8 @@ def main():
         rm = [1000 * r["rms_error_m"] for r in ok]
         lines.append("| %s | %s | %d | %d | %d | %.1f | %.1f | %.1f | %.1f |" % (
             os.path.basename(sc), grid or "—", len(group),
-            sum("error" in r for r in group), len(ok), percentile(mx, 0.5), percentile(mx, 0.95),
-            percentile(rm, 0.5), percentile(rm, 0.95)))
+            sum("error" in r for r in group), len(ok), median(mx), percentile(mx, 0.95),
+            median(rm), percentile(rm, 0.95)))
     table = "\n".join(lines) + "\n"
     with open(os.path.join(args.out, "sweep.md"), "w") as f:
         f.write(table)

@@ -19,6 +19,7 @@ import tempfile
 
 from . import bench_avoidance as ba
 from .runner import ROOT, DEFAULT_RUNNER
+from .stats import median
 
 
 def main(argv=None):
@@ -60,10 +61,10 @@ def main(argv=None):
                    no_contact=sum(r["no_contact"] for r in rows),
                    at_fault=sum(r["at_fault"] for r in rows),
                    timeouts=sum(r["timeout"] for r in rows),
-                   delay_s=round(ba.median([r["travel_time_s"] - r["nominal_time_s"]
-                                            for r in arr]), 2),
+                   delay_s=round(median([r["travel_time_s"] - r["nominal_time_s"]
+                                         for r in arr]), 2),
                    min_clear=round(min(r["min_clearance_m"] for r in rows), 3),
-                   rms_mm=round(ba.median([r["rms_outside_mm"] for r in rows]), 1))
+                   rms_mm=round(median([r["rms_outside_mm"] for r in rows]), 1))
         results.append(res)
         print(res, flush=True)
     results.sort(key=lambda r: (r["success"], -r["at_fault"], -r["delay_s"]))

@@ -29,6 +29,7 @@ import tempfile
 
 from . import bench_tracking as bt
 from .runner import ROOT, DEFAULT_RUNNER, run_parallel
+from .stats import mean, percentile
 
 GRIDS = {
     "kanayama": [("kanayama_k_x", [0.5, 1.0, 2.0, 3.0, 5.0, 8.0]),
@@ -85,8 +86,8 @@ def evaluate(runner, methods, gains, seeds, tmp, scen_dir, jobs, profiles=("lab"
                 v = [1e3 * res[(m, tr, pf, s)]["max_error_m"]
                      if (m, tr, pf, s) in res and res[(m, tr, pf, s)]["reached"] else PENALTY_MM
                      for s in seeds]
-                per.append(("%s %s %s" % (m, tr, pf), bt.percentile(v, 0.95)))
-    return sum(c for _, c in per) / len(per), per
+                per.append(("%s %s %s" % (m, tr, pf), percentile(v, 0.95)))
+    return mean(c for _, c in per), per
 
 
 def main(argv=None):
