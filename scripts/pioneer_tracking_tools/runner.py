@@ -16,14 +16,24 @@ def scenario_path(name):
     return os.path.join(ROOT, "config", "scenarios", name + ".yaml")
 
 
+class RunnerError(RuntimeError):
+    """A runner call that failed: the message is the command and the runner's stderr; `line` is
+    the runner's last line on stderr (its one-line refusal), or the exit status."""
+
+    def __init__(self, cmd, returncode, stderr):
+        super().__init__("%s: %s" % (" ".join(cmd), stderr.strip()))
+        self.returncode = returncode
+        self.line = (stderr.strip().splitlines() or ["exit %d" % returncode])[-1]
+
+
 def run_runner(runner, scenario, out, args=()):
-    """pioneer_tracking_run SCENARIO ARGS --out OUT --quiet; RuntimeError (with the runner's one
-    line) when it fails."""
+    """pioneer_tracking_run SCENARIO ARGS --out OUT --quiet; RunnerError (a RuntimeError) when it
+    fails."""
     cmd = [runner, scenario] + list(args) + ["--out", out, "--quiet"]
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                        universal_newlines=True)
     if p.returncode != 0:
-        raise RuntimeError("%s: %s" % (" ".join(cmd), p.stderr.strip()))
+        raise RunnerError(cmd, p.returncode, p.stderr)
 
 
 def run_parallel(calls, jobs=None, every=20, what="runs"):

@@ -16,12 +16,11 @@ import csv
 import itertools
 import json
 import os
-import subprocess
 import sys
 import tempfile
 import time
 
-from .runner import ROOT, DEFAULT_RUNNER
+from .runner import ROOT, DEFAULT_RUNNER, RunnerError, run_runner
 from .stats import median, percentile
 
 
@@ -29,16 +28,14 @@ def run_one(runner, scenario, sets, seed, profile, tmp):
     name = "%s-%s-s%d" % (os.path.splitext(os.path.basename(scenario))[0],
                           "-".join(s.replace("=", "_") for s in sets) or "base", seed)
     out = os.path.join(tmp, name)
-    cmd = [runner, scenario, "--seed", str(seed), "--out", out, "--quiet"]
-    if profile:
-        cmd += ["--profile", profile]
+    args = ["--seed", str(seed)] + (["--profile", profile] if profile else [])
     for s in sets:
-        cmd += ["--set", s]
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                       universal_newlines=True)
+        args += ["--set", s]
     row = {"scenario": scenario, "grid": " ".join(sets), "seed": seed}
-    if p.returncode != 0:
-        row["error"] = (p.stderr.strip().splitlines() or ["exit %d" % p.returncode])[-1]
+    try:
+        run_runner(runner, scenario, out, args)
+    except RunnerError as e:
+        row["error"] = e.line
         return row
     with open(os.path.join(out, "summary.json")) as f:
         s = json.load(f)
