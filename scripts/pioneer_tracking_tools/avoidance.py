@@ -9,8 +9,8 @@ pair of the paper's Table I), ideal profile, and again under the lab profile wit
   DIR/<run>/log.csv, summary.json   every run
   DIR/avoidance.md                   the table
   docs/images/avoid_{line,vshape,table1}.png and avoid_vshape_velocities.png   paper-style pictures
-and replaces the block between `<!-- avoidance:begin -->` and `<!-- avoidance:end -->` in
-README.md. Exit status 1 when a run fails.
+and replaces the block between `<!-- avoidance:begin -->` and `<!-- avoidance:end -->` of
+docs/avoidance.md (not with --no-readme). Exit status 1 when a run fails.
 """
 import argparse
 import math
@@ -18,7 +18,7 @@ import os
 import sys
 
 from . import pt_results  # (read_run, load_obstacles, draw_obstacles)
-from .blocks import replace_readme_block
+from .blocks import check_block, replace_block
 from .runner import ROOT, DEFAULT_RUNNER, run_parallel, run_runner, scenario_path
 from .stats import median
 
@@ -154,8 +154,11 @@ def main(argv=None):
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "avoidance"))
     ap.add_argument("--img", default=os.path.join(ROOT, "docs", "images"))
-    ap.add_argument("--no-readme", action="store_true")
+    ap.add_argument("--no-readme", action="store_true",
+                    help="do not rewrite the block of the docs page (blocks.BLOCK_FILES)")
     args = ap.parse_args(argv)
+    if not args.no_readme:
+        check_block("avoidance")
     os.makedirs(args.out, exist_ok=True)
     os.makedirs(args.img, exist_ok=True)
     todo = jobs(args.seeds)
@@ -268,7 +271,7 @@ def main(argv=None):
             os.path.join(args.img, "avoid_table1.png"), "table1 (Fig. 9): the five (c_f, rho) pairs")
 
     if not args.no_readme:
-        replace_readme_block("avoidance", table)
+        replace_block("avoidance", table)
     return 0
 
 

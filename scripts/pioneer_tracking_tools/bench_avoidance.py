@@ -51,7 +51,7 @@ import sys
 import tempfile
 
 from . import episodes
-from .blocks import replace_readme_block
+from .blocks import check_block, replace_block
 from .runner import ROOT, DEFAULT_RUNNER, run_parallel, run_runner
 from .stats import median, percentile
 
@@ -60,7 +60,6 @@ LABELS = {"force_field": "force field (paper)", "potential_field": "potential fi
           "dwa": "DWA (Fox et al.)"}
 SAFETY_DISTANCE = 0.2  # [m] the danger zone: footprint clearance below this
 START_SKIP = 3.0       # [s] the start from rest, not counted in the tracking error
-DOCS = os.path.join(ROOT, "docs", "benchmarks.md")
 PICTURE = os.path.join(ROOT, "docs", "images", "bench_avoid_clutter.png")
 
 
@@ -314,7 +313,11 @@ def main(argv=None):
     ap.add_argument("--doorway", type=int, default=50, help="episodes of a wall with a doorway")
     ap.add_argument("--smoke", action="store_true")
     ap.add_argument("--no-docs", action="store_true")
+    ap.add_argument("--from-csv", help="no runs: the table from this episodes.csv (the picture "
+                    "is kept: it needs the runs' logs)")
     args = ap.parse_args(argv)
+    if args.from_csv:
+        return from_csv(args)
     methods = [m for m in args.methods.split(",") if m]
     if any(m not in METHODS for m in methods) or not methods:
         print("bench_avoidance.py: --methods takes %s" % ",".join(METHODS), file=sys.stderr)
@@ -326,6 +329,8 @@ def main(argv=None):
     if args.episodes < 2:
         print("bench_avoidance.py: --episodes must be >= 2", file=sys.stderr)
         return 2
+    if not args.no_docs:
+        check_block("bench_avoidance")
     try:
         rows, eps, failures = run_suite(args.episodes, args.seed, methods, args.set, args.runner,
                                         args.jobs, args.out, oncoming=args.oncoming,
@@ -351,13 +356,47 @@ def main(argv=None):
             print("smoke: %d runs, picture %s" % (len(rows), "made" if ok else "skipped"))
         if not args.no_docs:
             picture(rows, eps, args.out, PICTURE)
-            body = text + "\n![example: the three methods in one clutter episode](images/%s)\n" \
-                % os.path.basename(PICTURE)
-            replace_readme_block("bench_avoidance", body, readme=DOCS)
+            publish(text)
         return 0
     finally:
         if tmp:
             shutil.rmtree(tmp, ignore_errors=True)
+
+
+def publish(text):
+    """The block `bench_avoidance`: the table and the example picture."""
+    replace_block("bench_avoidance", text + "\n![example: the three methods in one clutter "
+                  "episode](images/%s)\n" % os.path.basename(PICTURE))
+
+
+def _value(text):
+    """A number of episodes.csv (int when it is one; an empty cell is nan)."""
+    if text == "":
+        return float("nan")
+    try:
+        return int(text)
+    except ValueError:
+        return float(text)
+
+
+def from_csv(args):
+    """The table (and unless --no-docs the block) from an episodes.csv of an earlier run: the
+    families' sizes are read from it, the seed is --seed."""
+    with open(args.from_csv) as f:
+        rows = [{k: (v if k in ("method", "name", "family") else _value(v)) for k, v in r.items()}
+                for r in csv.DictReader(f)]
+    methods = [m for m in METHODS if any(r["method"] == m for r in rows)]
+    if not methods:
+        print("bench_avoidance.py: %s has no rows" % args.from_csv, file=sys.stderr)
+        return 2
+    first = [r for r in rows if r["method"] == methods[0]]
+    count = {fam: sum(r["family"] == fam for r in first) for fam in FAMILIES}
+    text = table(rows, methods, args.seed, count["moving"] + count["clutter"], count["oncoming"],
+                 count["doorway"])
+    print(text)
+    if not args.no_docs:
+        publish(text)
+    return 0
 
 
 if __name__ == "__main__":

@@ -144,8 +144,7 @@ def main():
         "",
         "![latency distribution](images/bench_ros_latency.png)",
     ])
-    publish_table(body, os.path.join(a.out, "bench_ros.md"), "bench_ros", not a.no_readme,
-                  readme=os.path.join(ROOT, "docs", "benchmarks.md"))
+    publish_table(body, os.path.join(a.out, "bench_ros.md"), "bench_ros", not a.no_readme)
     return 0
 
 

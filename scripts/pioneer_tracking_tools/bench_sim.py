@@ -11,8 +11,7 @@ import os
 import re
 import sys
 
-from .blocks import replace_readme_block
-from .runner import ROOT
+from .blocks import replace_block
 
 
 def main(argv=None):
@@ -68,7 +67,7 @@ def main(argv=None):
     ])
     print(body)
     if docs:
-        replace_readme_block("bench_sim", body, readme=os.path.join(ROOT, "docs", "benchmarks.md"))
+        replace_block("bench_sim", body)
     if smoke:
         finite = all(v > 0 for v in (c0["real_time_factor"], c10["real_time_factor"]))
         print("bench_sim smoke: %s (harness only, not speed)" % ("ok" if ok and finite else "FAILED"))

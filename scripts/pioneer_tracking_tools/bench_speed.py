@@ -9,7 +9,7 @@ import argparse
 import json
 import sys
 
-from .blocks import replace_readme_block
+from .blocks import replace_block
 
 WHAT = {
     "BM_ControllerStep": "one controller step",
@@ -94,7 +94,7 @@ def main():
         body = table(json.load(f))
     print(body)
     if a.readme:
-        replace_readme_block("bench_speed", body, readme=a.readme)
+        replace_block("bench_speed", body, a.readme)
     return 0
 
 

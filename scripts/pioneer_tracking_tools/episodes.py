@@ -21,7 +21,8 @@ closing speed > 0.05 m/s) and "hit while stopped or retreating". Success: no col
 and arrived (within 0.25 m of the line's end, where the tracker finishes, when the run ends).
 
 Writes DIR/episodes.csv (one row per episode), DIR/episodes.md (the table) and replaces the
-block between `<!-- episodes:begin -->` and `<!-- episodes:end -->` in README.md.
+block between `<!-- episodes:begin -->` and `<!-- episodes:end -->` of docs/avoidance.md (not with
+--no-readme).
 """
 import argparse
 import csv
@@ -31,7 +32,7 @@ import os
 import random
 import sys
 
-from .blocks import publish_table
+from .blocks import check_block, publish_table
 from .runner import ROOT, DEFAULT_RUNNER, run_parallel, run_runner
 from .stats import median
 
@@ -332,11 +333,14 @@ def main(argv=None):
     ap.add_argument("--runner", default=DEFAULT_RUNNER)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "episodes"))
-    ap.add_argument("--no-readme", action="store_true")
+    ap.add_argument("--no-readme", action="store_true",
+                    help="do not rewrite the block of the docs page (blocks.BLOCK_FILES)")
     args = ap.parse_args(argv)
     if args.episodes < 1:
         print("episodes.py: --episodes must be >= 1", file=sys.stderr)
         return 2
+    if not args.no_readme:
+        check_block("episodes")
     os.makedirs(os.path.join(args.out, "scenarios"), exist_ok=True)
     todo = []
     for i in range(args.episodes):

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""The README's fault table (issue 11) from the fault rostests' result files: each row's fault,
+"""The fault table of docs/faults.md from the fault rostests' result files: each row's fault,
 its test, what it promises and what it measured (the stop distance against its bound, the time to
 rest), as recorded by test/ros/test_fault_rows.cpp.
 
 Usage: fault_table.py [RESULTS_DIR] [--no-readme]
 RESULTS_DIR: where the test command left the rostest results (default
 .ws/build/test_results/pioneer_tracking). Replaces the block between `<!-- faults:begin -->` and
-`<!-- faults:end -->` in README.md. Run after `bash scripts/test.sh`.
+`<!-- faults:end -->` of docs/faults.md (not with --no-readme). Run after `bash scripts/test.sh`.
 """
 import argparse
 import glob
@@ -15,7 +15,7 @@ import re
 import sys
 import xml.etree.ElementTree as ET
 
-from .blocks import replace_readme_block
+from .blocks import replace_block
 from .runner import ROOT
 
 WHAT = {  # fault_injector's kinds, in words
@@ -65,14 +65,15 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("results", nargs="?",
                     default=os.path.join(ROOT, ".ws", "build", "test_results", "pioneer_tracking"))
-    ap.add_argument("--no-readme", action="store_true")
+    ap.add_argument("--no-readme", action="store_true",
+                    help="do not rewrite the block of the docs page (blocks.BLOCK_FILES)")
     args = ap.parse_args(argv)
     md = ["| fault | test | promise | measured (lab, the circle at ~0.36 m/s) |", "|---|---|---|---|"]
     md += ["| %s | `fault_%s` | %s | %s |" % r for r in rows(args.results)]
     text = "\n".join(md) + "\n"
     print(text)
     if not args.no_readme:
-        replace_readme_block("faults", text)
+        replace_block("faults", text)
     return 0
 
 

@@ -5,13 +5,13 @@ between 80 and 120 ms; the controller assumes 100 ms) with the laser and the loa
 to show where the predictor matters, with 3 samples (300 +- 20 ms) of latency.
 
 Usage: latency_table.py [--runner PATH] [--seeds N] [--out DIR] [--no-readme]
-Three tables: (1) the max error after reaching the path (the issue's metric; it is set by the
+Three tables: (1) the max error after reaching the path (the headline metric; it is set by the
 start-up transient, before an estimate of theta can be trusted); (2) the max error over the counted
 samples from t = 30 s on (settled: what online theta changes); (3) the run whose load changes at
 t = 30 s (the laser plant, then the loaded one; the controller is not told): max error from the
 change on, and from 15 s after it.
-Writes DIR/latency.csv, DIR/latency.md and the README block between `<!-- latency:begin -->` and
-`<!-- latency:end -->`.
+Writes DIR/latency.csv, DIR/latency.md and the block between `<!-- latency:begin -->` and
+`<!-- latency:end -->` of docs/results.md (not with --no-readme). Cells: median / nearest-rank p95.
 """
 import argparse
 import csv
@@ -20,7 +20,7 @@ import math
 import os
 import sys
 
-from .blocks import publish_table
+from .blocks import check_block, publish_table
 from .runner import ROOT, DEFAULT_RUNNER, run_parallel, run_runner, scenario_path
 from .stats import median, percentile
 
@@ -87,8 +87,11 @@ def main(argv=None):
     ap.add_argument("--runner", default=DEFAULT_RUNNER)
     ap.add_argument("--seeds", type=int, default=20)
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "latency"))
-    ap.add_argument("--no-readme", action="store_true")
+    ap.add_argument("--no-readme", action="store_true",
+                    help="do not rewrite the block of the docs page (blocks.BLOCK_FILES)")
     args = ap.parse_args(argv)
+    if not args.no_readme:
+        check_block("latency")
     os.makedirs(args.out, exist_ok=True)
     seeds = range(1, args.seeds + 1)
     cells = [(label, extra, lat, scenario, plant) for label, extra, lat in CASES

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Regenerate the README's results table from the headless runner's output.
+"""Regenerate the results table (docs/results.md) from the headless runner's output.
 
 Usage: results_table.py [--runner PATH] [--seeds N] [--jobs N] [--out DIR] [--no-readme]
 
@@ -8,7 +8,8 @@ Runs pioneer_tracking_run for every combination of scenario (circle, eight), con
 1..N (default 20), reads every summary.json, and writes
   DIR/runs.csv       one row per run (the raw numbers)
   DIR/results.md     the table: median and p95 of the max and RMS error after reaching the path
-and replaces the block between `<!-- results:begin -->` and `<!-- results:end -->` in README.md.
+and replaces the block between `<!-- results:begin -->` and `<!-- results:end -->` of
+docs/results.md (not with --no-readme).
 p95 is the nearest-rank 95th percentile (with 20 seeds: the 19th smallest value). A run that
 never reached the path is counted in the "reached" column and left out of the statistics.
 """
@@ -17,12 +18,11 @@ import concurrent.futures as cf
 import csv
 import json
 import os
-import subprocess
 import sys
 import tempfile
 
-from .blocks import publish_table
-from .runner import ROOT, DEFAULT_RUNNER
+from .blocks import block_file, check_block, publish_table
+from .runner import ROOT, DEFAULT_RUNNER, run_runner, scenario_path
 from .stats import median, percentile
 
 SCENARIOS = ["circle", "eight"]
@@ -34,13 +34,8 @@ PAPER_MM = {"circle": 20, "eight": 60}  # the paper's experimental maxima (Secti
 
 def run_one(runner, scenario, preset, profile, plant, seed, tmp):
     out = os.path.join(tmp, "%s-%s-%s-%s-%d" % (scenario, preset, profile, plant, seed))
-    cmd = [runner, os.path.join(ROOT, "config", "scenarios", scenario + ".yaml"),
-           "--preset", preset, "--profile", profile, "--plant", plant, "--seed", str(seed),
-           "--out", out, "--quiet"]
-    proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                          universal_newlines=True)
-    if proc.returncode != 0:
-        raise RuntimeError("%s failed (%d): %s" % (" ".join(cmd), proc.returncode, proc.stderr))
+    run_runner(runner, scenario_path(scenario), out, ["--preset", preset, "--profile", profile,
+                                                      "--plant", plant, "--seed", str(seed)])
     with open(os.path.join(out, "summary.json")) as f:
         s = json.load(f)
     return dict(scenario=scenario, preset=preset, profile=profile, plant=plant, seed=seed,
@@ -54,11 +49,14 @@ def main():
     ap.add_argument("--seeds", type=int, default=20)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "table"))
-    ap.add_argument("--no-readme", action="store_true")
+    ap.add_argument("--no-readme", action="store_true",
+                    help="do not rewrite the block of the docs page (blocks.BLOCK_FILES)")
     args = ap.parse_args()
     if not os.access(args.runner, os.X_OK):
         print("results_table: no runner at %s (build first: bash scripts/build.sh)" % args.runner)
         return 2
+    if not args.no_readme:
+        check_block("results")
     combos = [(sc, pr, pf, pl, seed) for sc in SCENARIOS for pr in PRESETS for pf in PROFILES
               for pl in PLANTS for seed in range(1, args.seeds + 1)]
     rows = []
@@ -100,10 +98,10 @@ def main():
                     lines.append("| %s | %s | %s | %s | %s | %d/%d | %d |" % (
                         sc, pr, pf, pl, stats, len(ok), len(g), PAPER_MM[sc]))
     table = "\n".join(lines) + "\n"
-    if not publish_table(table, os.path.join(args.out, "results.md"), "results", not args.no_readme):
-        return 1
+    publish_table(table, os.path.join(args.out, "results.md"), "results", not args.no_readme)
     if not args.no_readme:
-        print("README.md updated; raw runs: %s" % os.path.join(args.out, "runs.csv"))
+        print("%s updated; raw runs: %s" % (os.path.relpath(block_file("results"), ROOT),
+                                            os.path.join(args.out, "runs.csv")))
     return 0
 
 

@@ -19,6 +19,7 @@ import re
 import sys
 import time
 
+from .blocks import replace_block
 from .runner import ROOT
 from .stats import median, percentile
 RSS_EVERY = 10.0  # [sim s]
@@ -255,7 +256,7 @@ def report(out, label, md, period=0.1):
     block = markdown(r)
     print(block)
     if md:
-        write_block(md, label, block)
+        replace_block("soak:" + label, block, md)
     return r
 
 
@@ -306,20 +307,6 @@ def markdown(r):
     if len(r["collisions_list"]) > 10:
         lines.append("| … | %d more (report.json) |" % (len(r["collisions_list"]) - 10))
     return "\n".join(lines)
-
-
-def write_block(md, label, block):
-    begin, end = "<!-- soak:%s:begin -->" % label, "<!-- soak:%s:end -->" % label
-    text = open(md).read() if os.path.exists(md) else ""
-    new = begin + "\n" + block + "\n" + end
-    if begin in text and end in text:
-        a = text.index(begin)
-        b = text.index(end) + len(end)
-        text = text[:a] + new + text[b:]
-    else:
-        text = text.rstrip("\n") + "\n\n" + new + "\n"
-    with open(md, "w") as f:
-        f.write(text)
 
 
 def main():

@@ -1,8 +1,11 @@
 """pytest for the tools' shared modules (scripts/pioneer_tracking_tools): the statistics every
 published table uses, and the publishing of a generated block into its documentation file."""
 import math
+import os
 
-from pioneer_tracking_tools import stats
+import pytest
+
+from pioneer_tracking_tools import blocks, stats
 
 
 def test_percentile_is_the_nearest_rank():
@@ -36,3 +39,67 @@ def test_nan_is_left_out_and_no_values_give_nan():
         assert math.isnan(f([]))
         assert math.isnan(f([nan]))
     assert math.isnan(stats.percentile(iter([]), 0.95))
+
+
+DOC = """# A page
+
+Text before.
+
+<!-- results:begin -->
+old table
+<!-- results:end -->
+
+Text after, and another block:
+<!-- latency:begin -->
+kept
+<!-- latency:end -->
+"""
+
+
+def test_a_block_is_replaced_between_its_markers_only(tmp_path):
+    page = tmp_path / "page.md"
+    page.write_text(DOC)
+    md = tmp_path / "results.md"
+    blocks.publish_table("| new | table |\n", str(md), "results", path=str(page))
+    text = page.read_text()
+    assert text == DOC.replace("old table", "| new | table |")
+    assert md.read_text() == "| new | table |\n"  # the run's own copy
+    blocks.replace_block("latency", "changed\n\n", str(page))  # trailing blank lines dropped
+    assert "<!-- latency:begin -->\nchanged\n<!-- latency:end -->" in page.read_text()
+
+
+def test_a_file_without_the_markers_is_refused_and_left_alone(tmp_path):
+    page = tmp_path / "page.md"
+    page.write_text(DOC)
+    for name in ("faults", "episodes"):  # markers absent
+        with pytest.raises(blocks.BlockError) as err:
+            blocks.replace_block(name, "x", str(page))
+        assert str(page) in str(err.value) and "<!-- %s:begin -->" % name in str(err.value)
+    broken = tmp_path / "broken.md"
+    broken.write_text("<!-- results:end -->\n<!-- results:begin -->\n")  # end before begin
+    with pytest.raises(blocks.BlockError):
+        blocks.replace_block("results", "x", str(broken))
+    with pytest.raises(blocks.BlockError):
+        blocks.replace_block("results", "x", str(tmp_path / "missing.md"))
+    with pytest.raises(blocks.BlockError):
+        blocks.block_file("no_such_block")
+    assert page.read_text() == DOC
+    assert broken.read_text() == "<!-- results:end -->\n<!-- results:begin -->\n"
+
+
+def test_every_block_has_its_file_and_the_files_have_the_markers():
+    """The mapping: the tables moved out of the README live in docs/ pages; the benchmark
+    blocks in docs/benchmarks.md. Every mapped file that exists has the markers of its blocks."""
+    files = blocks.BLOCK_FILES
+    assert files["results"] == files["latency"] == "docs/results.md"
+    assert files["avoidance"] == files["episodes"] == "docs/avoidance.md"
+    assert files["faults"] == "docs/faults.md"
+    assert all(f == "docs/benchmarks.md" for n, f in files.items() if n.startswith("bench_"))
+    checked = 0
+    for name in files:
+        path = blocks.block_file(name)
+        assert os.path.isabs(path) and not path.endswith("README.md")
+        if os.path.exists(path):
+            blocks.check_block(name)  # refuses (BlockError) when the markers are missing
+            checked += 1
+    assert checked >= 7  # at least the benchmark blocks
