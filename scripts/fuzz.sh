@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzz the tracker's message -> validate -> control-cycle path for a fixed budget (issue 11 item 3):
+# Fuzz the tracker's message -> validate -> control-cycle path for a fixed budget:
 #   bash scripts/fuzz.sh [SECONDS]      (default 300)
 # Builds test/fuzz/fuzz_tracker_cycle.cpp with Debian's clang++ and libFuzzer, AddressSanitizer
 # and UndefinedBehaviorSanitizer (every UB report aborts), outside catkin: the core's sources,

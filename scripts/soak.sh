@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The soak (issue 11 item 4): simulator_node + tracker_node (sim.launch) in the office world with
+# The soak test: simulator_node + tracker_node (sim.launch) in the office world with
 # its three walking people, lockstep pace on sim time, for SIM_SECONDS (default 7200 = 2 h):
 #   bash scripts/soak.sh [--asan] [SIM_SECONDS]
 # The office loop (config/trajectories/office.csv, 69.6 s, closed) is repeated end to end for the

@@ -26,7 +26,7 @@ from .stats import median
 TABLE1 = [(0.99, 0.467, 8.630, False), (0.99, 0.167, 8.484, False), (0.85, 0.167, 8.078, False),
           (0.85, 0.937, 8.243, False), (0.23, 0.167, 7.716, True)]
 AVOIDING = 2  # the CSV's avoidance code (run_output.hpp)
-# The moving-obstacle scenarios (issue 9) and the paper's figure of merit for each.
+# The moving-obstacle scenarios and the paper's figure of merit for each.
 MOVING = ["bigcircle", "corridor_010", "corridor_020", "corridor_030", "office", "crossing_left",
           "crossing_right"]
 PAPER_MOVING = {"bigcircle": "no collision, small error", "corridor_010": "36 mm",

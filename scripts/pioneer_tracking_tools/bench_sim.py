@@ -63,7 +63,7 @@ def main(argv=None):
         "",
         "Wall time (the core's figures are medians of 5 repetitions). The node figures are without "
         "subscribers to `scan` (no serialisation); the odometry, ground truth, tf and clock are always "
-        "sent. Stage's figures are the issue's, not measured here.",
+        "sent. Stage's figures are quoted, not measured here.",
     ])
     print(body)
     if docs:

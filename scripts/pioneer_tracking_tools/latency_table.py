@@ -144,7 +144,7 @@ def main(argv=None):
     md = ["Paper preset, %d seeds (`python3 scripts/latency_table.py`, %d runs), circle 9 laps "
           "(%.0f s), eight 3 eights (%.0f s). The aim set for it (lab + loaded): p95 <= 10 mm circle, "
           "<= 15 mm eight." % (args.seeds, len(calls), DURATION["circle"], DURATION["eight"]), "",
-          "**1. Max error after reaching the path** (the issue's metric):", ""] + table(t1) + [
+          "**1. Max error after reaching the path** (the headline metric):", ""] + table(t1) + [
           "", "**2. Max error from t = %g s on** (settled; online theta is trusted by then in most "
           "runs):" % SETTLED, ""] + table(t2) + [
           "", "**3. Load change at t = %g s** (laser plant, then loaded; the controller is not "

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The soak's helpers (scripts/soak.sh; issue 11 item 4).
+"""The soak test's helpers (scripts/soak.sh).
 
     soak.py scenario OUT_DIR SIM_SECONDS   the office scenario with its loop repeated to cover
                                            SIM_SECONDS: OUT_DIR/office_soak.yaml (+ .csv)
