@@ -47,23 +47,26 @@ def main(argv=None):
     c0, c10 = get("BM_SimulatorCore/moving:0"), get("BM_SimulatorCore/moving:10")
     s0, s10 = get("BM_Scan361/circles:0"), get("BM_Scan361/circles:10")
     ctx = d["context"]
+    load = ", ".join("%.2f" % x for x in ctx.get("load_avg", []))
     body = "\n".join([
-        "`bash scripts/bench_sim.sh` (machine: %d × %.0f MHz, load average %s at the start; %s):" % (
-            ctx["num_cpus"], ctx["mhz_per_cpu"], ", ".join("%.2f" % x for x in ctx.get("load_avg", [])),
-            ctx["date"][:10]),
+        "`bash scripts/bench_sim.sh` (machine: %d × %.0f MHz, load average %s at the start; %s):"
+        % (ctx["num_cpus"], ctx["mhz_per_cpu"], load, ctx["date"][:10]),
         "",
         "| what | ours | aim |",
         "|---|---|---|",
-        "| core: one robot, 361-beam laser at 10 Hz (`pioneer_tracking_bench_world`) | %.0f× real time | ≥ 2000× |" % c0["real_time_factor"],
+        "| core: one robot, 361-beam laser at 10 Hz (`pioneer_tracking_bench_world`) "
+        "| %.0f× real time | ≥ 2000× |" % c0["real_time_factor"],
         "| core: the same with 10 moving obstacles | %.0f× | ≥ 2000× |" % c10["real_time_factor"],
-        "| one 361-beam scan (room, 7 static shapes; 10 moving circles) | %.1f µs; %.1f µs | |" % (
-            s0["real_time"] / 1e3, s10["real_time"] / 1e3),
-        "| `simulator_node`, pace fast, room (1 person), no subscribers (`scripts/bench_sim_node.sh`) | %s | ≥ 1000× (Stage 580–670×) |" % node("room"),
-        "| `simulator_node`, pace fast, 10 moving people | %s | ≥ 500× (Stage 240–310×) |" % node("room10"),
+        "| one 361-beam scan (room, 7 static shapes; 10 moving circles) | %.1f µs; %.1f µs | |"
+        % (s0["real_time"] / 1e3, s10["real_time"] / 1e3),
+        "| `simulator_node`, pace fast, room (1 person), no subscribers "
+        "(`scripts/bench_sim_node.sh`) | %s | ≥ 1000× (Stage 580–670×) |" % node("room"),
+        "| `simulator_node`, pace fast, 10 moving people | %s | ≥ 500× (Stage 240–310×) |"
+        % node("room10"),
         "",
-        "Wall time (the core's figures are medians of 5 repetitions). The node figures are without "
-        "subscribers to `scan` (no serialisation); the odometry, ground truth, tf and clock are always "
-        "sent. Stage's figures are quoted, not measured here.",
+        "Wall time (the core's figures are medians of 5 repetitions). The node figures are "
+        "without subscribers to `scan` (no serialisation); the odometry, ground truth, tf and "
+        "clock are always sent. Stage's figures are quoted, not measured here.",
     ])
     print(body)
     if docs:
