@@ -60,6 +60,143 @@ double coverDistance(const ClosedLoopResult& r) {
 // JSON has no NaN/Inf: write null for them.
 std::string jnum(double v) { return std::isfinite(v) ? f(v) : "null"; }
 
+// The scenario's identity and settings: what ran, under which profile, plant, preset and seed.
+void writeScenarioHead(std::ostream& os, const Scenario& sc) {
+  os << "  \"scenario\": " << jsonString(sc.name) << ",\n";
+  os << "  \"source\": " << jsonString(sc.source) << ",\n";
+  os << "  \"description\": " << jsonString(sc.description) << ",\n";
+  os << "  \"trajectory\": " << jsonString(sc.trajectory ? sc.trajectory->describe() : "") << ",\n";
+  os << "  \"profile\": " << jsonString(sc.profile_name) << ",\n";
+  os << "  \"plant\": "
+     << jsonString(sc.plant_name == "auto" ? sc.profile.default_plant : sc.plant_name) << ",\n";
+  if (sc.load_change_time >= 0.0) {
+    os << "  \"load_change\": {\"time\": " << sc.load_change_time
+       << ", \"theta\": " << jsonString(sc.load_change_name) << "},\n";
+  }
+  os << "  \"preset\": " << jsonString(sc.preset) << ",\n";
+  os << "  \"method\": " << jsonString(toString(sc.controller.method)) << ",\n";
+  os << "  \"controller_theta\": " << jsonString(sc.controller_theta_name) << ",\n";
+  os << "  \"seed\": " << sc.seed << ",\n";
+}
+
+// The controller's and the profile's parameter tables, every entry by name.
+void writeParamTables(std::ostream& os, const Scenario& sc) {
+  os << "  \"controller_params\": {";
+  bool first = true;
+  for (const auto& p : ControllerParams::params()) {
+    os << (first ? "" : ",") << "\n    " << jsonString(p.name) << ": ";
+    if (p.type == ParamType::kBool) {
+      os << (p.get(sc.controller) != 0.0 ? "true" : "false");
+    } else if (p.type == ParamType::kEnum) {
+      os << jsonString(enumName(p, p.get(sc.controller)));
+    } else {
+      os << jnum(p.get(sc.controller));
+    }
+    first = false;
+  }
+  os << "\n  },\n";
+  os << "  \"profile_params\": {";
+  first = true;
+  for (const auto& p : ProfileParams::params()) {
+    os << (first ? "" : ",") << "\n    " << jsonString(p.name) << ": " << jnum(p.get(sc.profile));
+    first = false;
+  }
+  os << "\n  },\n";
+}
+
+// The tracking metrics of Remarks 5 and 6, the commands at a limit once on the path (a limit
+// cycle saturates), how the law adapted, and the intervals the metrics leave out.
+void writeTrackingMetrics(std::ostream& os, const ClosedLoopResult& r) {
+  const TrackingSummary& m = r.summary;
+  os << "  \"reached\": " << (m.reached ? "true" : "false") << ",\n";
+  os << "  \"reach_time_s\": " << (m.reached ? jnum(m.reach_time) : "null") << ",\n";
+  os << "  \"max_error_m\": " << (m.reached ? jnum(m.max_error) : "null") << ",\n";
+  os << "  \"max_error_time_s\": " << (m.reached ? jnum(m.max_error_time) : "null") << ",\n";
+  os << "  \"rms_error_m\": " << (m.reached ? jnum(m.rms_error) : "null") << ",\n";
+  os << "  \"integral_error_m_s\": " << (m.reached ? jnum(m.integral_error) : "null") << ",\n";
+  os << "  \"final_error_m\": " << jnum(m.final_error) << ",\n";
+  std::size_t on_path = 0, at_limit = 0;
+  bool degraded = false;
+  for (const auto& smp : r.log) {
+    degraded = degraded || smp.output.degraded;
+    if (!m.reached || smp.t < m.reach_time) continue;
+    ++on_path;
+    at_limit += smp.output.saturated_u || smp.output.saturated_omega;
+  }
+  os << "  \"saturated_fraction\": "
+     << (on_path ? jnum(static_cast<double>(at_limit) / static_cast<double>(on_path)) : "null")
+     << ",\n";
+  os << "  \"limit_cycle_guard_tripped\": " << (degraded ? "true" : "false") << ",\n";
+  if (!r.log.empty()) {
+    const ControllerOutput& last = r.log.back().output;
+    os << "  \"latency_in_use_s\": " << jnum(last.latency) << ",\n";
+    os << "  \"response_scale\": [" << jnum(last.response_scale.x()) << ", "
+       << jnum(last.response_scale.y()) << "],\n";
+  }
+  os << "  \"excluded_time_s\": " << jnum(m.excluded_time) << ",\n";
+  os << "  \"excluded_intervals\": [";
+  for (size_t i = 0; i < m.excluded.size(); ++i) {
+    os << (i ? ", " : "") << "[" << jnum(m.excluded[i].begin) << ", " << jnum(m.excluded[i].end)
+       << "]";
+  }
+  os << "],\n";
+}
+
+// The world, the nearest laser return and clearance, and every collision.
+void writeWorldAndCollisions(std::ostream& os, const Scenario& sc, const ClosedLoopResult& r) {
+  double min_range = kInf;
+  for (const auto& smp : r.log) min_range = std::min(min_range, smp.min_range);
+  os << "  \"world\": " << jsonString(sc.world.name) << ",\n";
+  os << "  \"obstacles\": " << sc.world.obstacles.size() << ",\n";
+  os << "  \"min_laser_range_m\": " << jnum(min_range) << ",\n";
+  os << "  \"min_clearance_m\": " << jnum(r.min_clearance) << ",\n";
+  size_t at_fault = 0;
+  for (const auto& c : r.collisions) at_fault += c.robot_at_fault;
+  os << "  \"collisions\": " << r.collisions.size() << ",\n";
+  os << "  \"collisions_robot_at_fault\": " << at_fault << ",\n";
+  os << "  \"collision_list\": [";
+  for (size_t i = 0; i < r.collisions.size(); ++i) {
+    const Collision& c = r.collisions[i];
+    os << (i ? ", " : "") << "{\"t\": " << jnum(c.time)
+       << ", \"obstacle\": " << jsonString(c.obstacle) << ", \"x\": " << jnum(c.position.x())
+       << ", \"y\": " << jnum(c.position.y()) << ", \"closing_speed\": " << jnum(c.closing_speed)
+       << ", \"robot_at_fault\": " << (c.robot_at_fault ? "true" : "false") << "}";
+  }
+  os << "],\n";
+}
+
+// The whole run (also after the trajectory's end): the avoidance episodes, what the paper's
+// Table I calls the cover distance, where the robot ended, and the sample counts.
+void writeWholeRun(std::ostream& os, const Scenario& sc, const ClosedLoopResult& r) {
+  const TrackingSummary& m = r.summary;
+  const double cover = coverDistance(r);
+  double avoiding = 0.0;
+  int avoidances = 0;
+  for (size_t i = 1; i < r.log.size(); ++i) {
+    const bool on = r.log[i].avoidance.mode == AvoidanceMode::kAvoiding;
+    if (on) avoiding += r.log[i].t - r.log[i - 1].t;
+    if (on && r.log[i - 1].avoidance.mode != AvoidanceMode::kAvoiding) ++avoidances;
+  }
+  const double t_end = sc.trajectory ? sc.trajectory->duration() : 0.0;
+  const double to_end =
+      r.log.empty() || !sc.trajectory
+          ? kInf
+          : (r.log.back().state.position() - sc.trajectory->position(t_end)).norm();
+  os << "  \"avoidance_enabled\": " << (sc.laser_enabled && sc.avoidance.enabled ? "true" : "false")
+     << ",\n";
+  os << "  \"avoidances\": " << avoidances << ",\n";
+  os << "  \"avoiding_time_s\": " << jnum(avoiding) << ",\n";
+  os << "  \"cover_distance_m\": " << jnum(cover) << ",\n";
+  os << "  \"final_distance_to_end_m\": " << jnum(to_end) << ",\n";
+  os << "  \"path_length_m\": " << jnum(m.path_length) << ",\n";
+  os << "  \"duration_s\": " << jnum(m.duration) << ",\n";
+  std::size_t fallbacks = 0;
+  for (const auto& s : r.log) fallbacks += s.output.fallback ? 1 : 0;
+  os << "  \"solver_fallbacks\": " << fallbacks << ",\n";
+  os << "  \"samples\": " << m.samples << ",\n";
+  os << "  \"counted_samples\": " << m.counted << "\n";
+}
+
 }  // namespace
 
 std::string runCsvHeader() {
@@ -96,124 +233,12 @@ void writeRunCsv(std::ostream& os, const ClosedLoopResult& r) {
 }
 
 void writeRunSummaryJson(std::ostream& os, const Scenario& sc, const ClosedLoopResult& r) {
-  const TrackingSummary& m = r.summary;
   os << "{\n";
-  os << "  \"scenario\": " << jsonString(sc.name) << ",\n";
-  os << "  \"source\": " << jsonString(sc.source) << ",\n";
-  os << "  \"description\": " << jsonString(sc.description) << ",\n";
-  os << "  \"trajectory\": " << jsonString(sc.trajectory ? sc.trajectory->describe() : "") << ",\n";
-  os << "  \"profile\": " << jsonString(sc.profile_name) << ",\n";
-  os << "  \"plant\": "
-     << jsonString(sc.plant_name == "auto" ? sc.profile.default_plant : sc.plant_name) << ",\n";
-  if (sc.load_change_time >= 0.0) {
-    os << "  \"load_change\": {\"time\": " << sc.load_change_time
-       << ", \"theta\": " << jsonString(sc.load_change_name) << "},\n";
-  }
-  os << "  \"preset\": " << jsonString(sc.preset) << ",\n";
-  os << "  \"method\": " << jsonString(toString(sc.controller.method)) << ",\n";
-  os << "  \"controller_theta\": " << jsonString(sc.controller_theta_name) << ",\n";
-  os << "  \"seed\": " << sc.seed << ",\n";
-  os << "  \"controller_params\": {";
-  bool first = true;
-  for (const auto& p : ControllerParams::params()) {
-    os << (first ? "" : ",") << "\n    " << jsonString(p.name) << ": ";
-    if (p.type == ParamType::kBool) {
-      os << (p.get(sc.controller) != 0.0 ? "true" : "false");
-    } else if (p.type == ParamType::kEnum) {
-      os << jsonString(enumName(p, p.get(sc.controller)));
-    } else {
-      os << jnum(p.get(sc.controller));
-    }
-    first = false;
-  }
-  os << "\n  },\n";
-  os << "  \"profile_params\": {";
-  first = true;
-  for (const auto& p : ProfileParams::params()) {
-    os << (first ? "" : ",") << "\n    " << jsonString(p.name) << ": " << jnum(p.get(sc.profile));
-    first = false;
-  }
-  os << "\n  },\n";
-  os << "  \"reached\": " << (m.reached ? "true" : "false") << ",\n";
-  os << "  \"reach_time_s\": " << (m.reached ? jnum(m.reach_time) : "null") << ",\n";
-  os << "  \"max_error_m\": " << (m.reached ? jnum(m.max_error) : "null") << ",\n";
-  os << "  \"max_error_time_s\": " << (m.reached ? jnum(m.max_error_time) : "null") << ",\n";
-  os << "  \"rms_error_m\": " << (m.reached ? jnum(m.rms_error) : "null") << ",\n";
-  os << "  \"integral_error_m_s\": " << (m.reached ? jnum(m.integral_error) : "null") << ",\n";
-  os << "  \"final_error_m\": " << jnum(m.final_error) << ",\n";
-  // The commands at a limit once on the path (a limit cycle saturates), and how the law adapted.
-  std::size_t on_path = 0, at_limit = 0;
-  bool degraded = false;
-  for (const auto& smp : r.log) {
-    degraded = degraded || smp.output.degraded;
-    if (!m.reached || smp.t < m.reach_time) continue;
-    ++on_path;
-    at_limit += smp.output.saturated_u || smp.output.saturated_omega;
-  }
-  os << "  \"saturated_fraction\": "
-     << (on_path ? jnum(static_cast<double>(at_limit) / static_cast<double>(on_path)) : "null")
-     << ",\n";
-  os << "  \"limit_cycle_guard_tripped\": " << (degraded ? "true" : "false") << ",\n";
-  if (!r.log.empty()) {
-    const ControllerOutput& last = r.log.back().output;
-    os << "  \"latency_in_use_s\": " << jnum(last.latency) << ",\n";
-    os << "  \"response_scale\": [" << jnum(last.response_scale.x()) << ", "
-       << jnum(last.response_scale.y()) << "],\n";
-  }
-  os << "  \"excluded_time_s\": " << jnum(m.excluded_time) << ",\n";
-  os << "  \"excluded_intervals\": [";
-  for (size_t i = 0; i < m.excluded.size(); ++i) {
-    os << (i ? ", " : "") << "[" << jnum(m.excluded[i].begin) << ", " << jnum(m.excluded[i].end)
-       << "]";
-  }
-  os << "],\n";
-  double min_range = kInf;
-  for (const auto& smp : r.log) min_range = std::min(min_range, smp.min_range);
-  os << "  \"world\": " << jsonString(sc.world.name) << ",\n";
-  os << "  \"obstacles\": " << sc.world.obstacles.size() << ",\n";
-  os << "  \"min_laser_range_m\": " << jnum(min_range) << ",\n";
-  os << "  \"min_clearance_m\": " << jnum(r.min_clearance) << ",\n";
-  size_t at_fault = 0;
-  for (const auto& c : r.collisions) at_fault += c.robot_at_fault;
-  os << "  \"collisions\": " << r.collisions.size() << ",\n";
-  os << "  \"collisions_robot_at_fault\": " << at_fault << ",\n";
-  os << "  \"collision_list\": [";
-  for (size_t i = 0; i < r.collisions.size(); ++i) {
-    const Collision& c = r.collisions[i];
-    os << (i ? ", " : "") << "{\"t\": " << jnum(c.time)
-       << ", \"obstacle\": " << jsonString(c.obstacle) << ", \"x\": " << jnum(c.position.x())
-       << ", \"y\": " << jnum(c.position.y()) << ", \"closing_speed\": " << jnum(c.closing_speed)
-       << ", \"robot_at_fault\": " << (c.robot_at_fault ? "true" : "false") << "}";
-  }
-  os << "],\n";
-  // The whole run (also after the trajectory's end): what the paper's Table I calls the cover
-  // distance, and where the robot ended.
-  const double cover = coverDistance(r);
-  double avoiding = 0.0;
-  int avoidances = 0;
-  for (size_t i = 1; i < r.log.size(); ++i) {
-    const bool on = r.log[i].avoidance.mode == AvoidanceMode::kAvoiding;
-    if (on) avoiding += r.log[i].t - r.log[i - 1].t;
-    if (on && r.log[i - 1].avoidance.mode != AvoidanceMode::kAvoiding) ++avoidances;
-  }
-  const double t_end = sc.trajectory ? sc.trajectory->duration() : 0.0;
-  const double to_end =
-      r.log.empty() || !sc.trajectory
-          ? kInf
-          : (r.log.back().state.position() - sc.trajectory->position(t_end)).norm();
-  os << "  \"avoidance_enabled\": " << (sc.laser_enabled && sc.avoidance.enabled ? "true" : "false")
-     << ",\n";
-  os << "  \"avoidances\": " << avoidances << ",\n";
-  os << "  \"avoiding_time_s\": " << jnum(avoiding) << ",\n";
-  os << "  \"cover_distance_m\": " << jnum(cover) << ",\n";
-  os << "  \"final_distance_to_end_m\": " << jnum(to_end) << ",\n";
-  os << "  \"path_length_m\": " << jnum(m.path_length) << ",\n";
-  os << "  \"duration_s\": " << jnum(m.duration) << ",\n";
-  std::size_t fallbacks = 0;
-  for (const auto& s : r.log) fallbacks += s.output.fallback ? 1 : 0;
-  os << "  \"solver_fallbacks\": " << fallbacks << ",\n";
-  os << "  \"samples\": " << m.samples << ",\n";
-  os << "  \"counted_samples\": " << m.counted << "\n";
+  writeScenarioHead(os, sc);
+  writeParamTables(os, sc);
+  writeTrackingMetrics(os, r);
+  writeWorldAndCollisions(os, sc, r);
+  writeWholeRun(os, sc, r);
   os << "}\n";
 }
 

@@ -113,13 +113,16 @@ const std::vector<double>* column(const std::map<std::string, std::vector<double
   return ia != cols.end() ? &ia->second : nullptr;  // present, all zero (a robot at rest)
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// What the command line asks for.
+struct Options {
   std::string log, out = "theta.yaml", prior_name = "nominal";
   double period = 0.1;
   int latency = 0, latency_max = CalibrationParams{}.latency_max;
   bool latency_given = false, latency_auto = false;
+};
+
+// Reads and checks the command line; -1 to go on, else bad()'s status.
+int parseArgs(int argc, char** argv, Options& o) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
@@ -127,81 +130,72 @@ int main(int argc, char** argv) {
         a == "--latency-max") {
       const char* v = value();
       if (!v) return bad(a + " needs a value");
-      if (a == "--period") period = std::atof(v);
+      if (a == "--period") o.period = std::atof(v);
       if (a == "--latency") {
-        latency_auto = std::string(v) == "auto";
-        latency = latency_auto ? 0 : std::atoi(v);
-        latency_given = true;
+        o.latency_auto = std::string(v) == "auto";
+        o.latency = o.latency_auto ? 0 : std::atoi(v);
+        o.latency_given = true;
       }
-      if (a == "--latency-max") latency_max = std::atoi(v);
-      if (a == "--prior") prior_name = v;
-      if (a == "--out") out = v;
+      if (a == "--latency-max") o.latency_max = std::atoi(v);
+      if (a == "--prior") o.prior_name = v;
+      if (a == "--out") o.out = v;
     } else if (!a.empty() && a[0] == '-') {
       return bad("unknown option " + a);
-    } else if (log.empty()) {
-      log = a;
+    } else if (o.log.empty()) {
+      o.log = a;
     } else {
       return bad("one log only");
     }
   }
-  if (log.empty()) return bad("no log given");
-  if (!(period > 0.0) || latency < 0 || latency > 50) return bad("bad --period or --latency");
-  if (latency_max < 0 || latency_max > 20) return bad("bad --latency-max (0 .. 20)");
-  Theta prior;
-  try {
-    prior = Theta::named(prior_name);
-  } catch (const InvalidParameter& e) {
-    return bad(e.what());
+  if (o.log.empty()) return bad("no log given");
+  if (!(o.period > 0.0) || o.latency < 0 || o.latency > 50) return bad("bad --period or --latency");
+  if (o.latency_max < 0 || o.latency_max > 20) return bad("bad --latency-max (0 .. 20)");
+  return -1;
+}
+
+// The columns the estimators read: measured velocities and the commands.
+struct Columns {
+  const std::vector<double>* u = nullptr;
+  const std::vector<double>* w = nullptr;
+  const std::vector<double>* uc = nullptr;
+  const std::vector<double>* wc = nullptr;
+  bool applied = false;  ///< the commands are u_applied/omega_applied (what acted), not u_c/omega_c
+};
+
+// θ and the latency together (core/calibration.hpp), written as a calibration file.
+int calibrateWithLatency(const Options& o, const Theta& prior, const Columns& c) {
+  std::vector<CalibrationSample> samples;
+  for (std::size_t k = 0; k < c.u->size(); ++k)
+    samples.push_back({(*c.u)[k], (*c.w)[k], (*c.uc)[k], (*c.wc)[k]});
+  CalibrationParams cal;
+  cal.latency_max = o.latency_max;
+  const CalibrationResult r = calibrate(samples, prior, o.period, cal);
+  if (!r.trusted) {
+    std::string why;
+    for (const auto& s : r.reasons) why += (why.empty() ? "" : "; ") + s;
+    std::printf("%s: NOT trusted (%s): %s; nothing written to %s\n", o.log.c_str(),
+                r.summary().c_str(), why.c_str(), o.out.c_str());
+    return 3;
   }
-  std::map<std::string, std::vector<double>> cols;
-  std::string error;
-  if (!readCsv(log, cols, error)) return bad(error);
-  const std::vector<double>* u = column(cols, "u_meas", "u");
-  const std::vector<double>* w = column(cols, "omega_meas", "omega");
-  const std::vector<double>* uc = column(cols, "u_applied", "u_c");
-  const std::vector<double>* wc = column(cols, "omega_applied", "omega_c");
-  const bool applied = cols.count("u_applied") && uc == &cols.at("u_applied");
-  if (!u || !w || !uc || !wc) {
-    return bad(log +
-               ": needs columns u_meas|u, omega_meas|omega, u_applied|u_c, "
-               "omega_applied|omega_c");
-  }
-  if (applied && latency_given) {
-    return bad("--latency shifts the commands sent (u_c, omega_c), but " + log +
-               " has u_applied/omega_applied, the set-points that acted: nothing to shift; "
-               "leave --latency out (or give the log without the u_applied columns)");
-  }
-  if (latency_auto) {
-    // θ and the latency together (core/calibration.hpp), written as a calibration file.
-    std::vector<CalibrationSample> samples;
-    for (std::size_t k = 0; k < u->size(); ++k)
-      samples.push_back({(*u)[k], (*w)[k], (*uc)[k], (*wc)[k]});
-    CalibrationParams cal;
-    cal.latency_max = latency_max;
-    const CalibrationResult r = calibrate(samples, prior, period, cal);
-    if (!r.trusted) {
-      std::string why;
-      for (const auto& s : r.reasons) why += (why.empty() ? "" : "; ") + s;
-      std::printf("%s: NOT trusted (%s): %s; nothing written to %s\n", log.c_str(),
-                  r.summary().c_str(), why.c_str(), out.c_str());
-      return 3;
-    }
-    std::printf("%s: %s\n", log.c_str(), r.summary().c_str());
-    std::ofstream f(out);
-    f << calibrationYaml(r, period, "pioneer_tracking_identify --latency auto " + log, "");
-    if (!f) return bad(out + ": cannot write");
-    return 0;
-  }
+  std::printf("%s: %s\n", o.log.c_str(), r.summary().c_str());
+  std::ofstream f(o.out);
+  f << calibrationYaml(r, o.period, "pioneer_tracking_identify --latency auto " + o.log, "");
+  if (!f) return bad(o.out + ": cannot write");
+  return 0;
+}
+
+// θ alone (the latency as given), written as a tracker parameter overlay.
+int identifyTheta(const Options& o, const Theta& prior, const Columns& c) {
   IdentificationParams ip;
   ip.forgetting = 1.0;  // the whole log counts alike
-  ThetaIdentifier id(prior, period, ip);
+  ThetaIdentifier id(prior, o.period, ip);
   // u_applied is the set-point that acted over [k, k+1]; u_c the command sent at k, which acts
   // `latency` samples later.
-  const int shift = applied ? 0 : latency;
-  const std::size_t n = u->size();
+  const int shift = c.applied ? 0 : o.latency;
+  const std::size_t n = c.u->size();
   for (std::size_t k = static_cast<std::size_t>(shift); k + 1 < n; ++k) {
     const std::size_t j = k - static_cast<std::size_t>(shift);
-    id.add((*u)[k], (*w)[k], Command{(*uc)[j], (*wc)[j]}, (*u)[k + 1], (*w)[k + 1]);
+    id.add((*c.u)[k], (*c.w)[k], Command{(*c.uc)[j], (*c.wc)[j]}, (*c.u)[k + 1], (*c.w)[k + 1]);
   }
   const ThetaEstimate e = id.estimate();
   const Theta& t = e.theta;
@@ -212,23 +206,23 @@ int main(int argc, char** argv) {
         "%s: %ld samples, NOT trusted: the log does not excite the model enough to estimate theta "
         "(excite the robot more: turns and speed steps, forward and back in speed); nothing "
         "written to %s\n",
-        log.c_str(), e.samples, out.c_str());
+        o.log.c_str(), e.samples, o.out.c_str());
     return 3;
   }
   std::printf(
       "%s: %ld samples, theta1 %.4f (+-%.0f %%), theta2 %.4f (+-%.0f %%), theta3 %.4f, "
       "theta4 %.4f, theta5 %.4f, theta6 %.4f; trusted%s\n",
-      log.c_str(), e.samples, t.theta1, 100.0 * e.error_theta1, t.theta2, 100.0 * e.error_theta2,
+      o.log.c_str(), e.samples, t.theta1, 100.0 * e.error_theta1, t.theta2, 100.0 * e.error_theta2,
       t.theta3, t.theta4, t.theta5, t.theta6,
-      applied ? " (u_applied/omega_applied)"
-              : (" (u_c/omega_c shifted by " + std::to_string(latency) + " samples)").c_str());
-  std::ofstream f(out);
-  f << "# theta identified by pioneer_tracking_identify from " << log << " (" << e.samples
+      c.applied ? " (u_applied/omega_applied)"
+                : (" (u_c/omega_c shifted by " + std::to_string(o.latency) + " samples)").c_str());
+  std::ofstream f(o.out);
+  f << "# theta identified by pioneer_tracking_identify from " << o.log << " (" << e.samples
     << " samples; relative standard errors theta1 " << e.error_theta1 << ", theta2 "
     << e.error_theta2 << ").\n"
     << "# A tracker overlay (on top of a scenario too): roslaunch pioneer_tracking robot.launch "
        "overlay:="
-    << out << "\n"
+    << o.out << "\n"
     << "controller:\n  model:\n";
   char buf[64];
   const double v[6] = {t.theta1, t.theta2, t.theta3, t.theta4, t.theta5, t.theta6};
@@ -236,6 +230,40 @@ int main(int argc, char** argv) {
     std::snprintf(buf, sizeof(buf), "    theta%d: %.6g\n", i + 1, v[i]);
     f << buf;
   }
-  if (!f) return bad(out + ": cannot write");
+  if (!f) return bad(o.out + ": cannot write");
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  const int args_status = parseArgs(argc, argv, o);
+  if (args_status >= 0) return args_status;
+  Theta prior;
+  try {
+    prior = Theta::named(o.prior_name);
+  } catch (const InvalidParameter& e) {
+    return bad(e.what());
+  }
+  std::map<std::string, std::vector<double>> cols;
+  std::string error;
+  if (!readCsv(o.log, cols, error)) return bad(error);
+  Columns c;
+  c.u = column(cols, "u_meas", "u");
+  c.w = column(cols, "omega_meas", "omega");
+  c.uc = column(cols, "u_applied", "u_c");
+  c.wc = column(cols, "omega_applied", "omega_c");
+  c.applied = cols.count("u_applied") && c.uc == &cols.at("u_applied");
+  if (!c.u || !c.w || !c.uc || !c.wc) {
+    return bad(o.log +
+               ": needs columns u_meas|u, omega_meas|omega, u_applied|u_c, "
+               "omega_applied|omega_c");
+  }
+  if (c.applied && o.latency_given) {
+    return bad("--latency shifts the commands sent (u_c, omega_c), but " + o.log +
+               " has u_applied/omega_applied, the set-points that acted: nothing to shift; "
+               "leave --latency out (or give the log without the u_applied columns)");
+  }
+  return o.latency_auto ? calibrateWithLatency(o, prior, c) : identifyTheta(o, prior, c);
 }

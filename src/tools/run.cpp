@@ -53,20 +53,52 @@ bool makeDirs(const std::string& path) {
   return true;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// What the command line asks for.
+struct Options {
   std::string file, out;
-  ScenarioOverrides ov;
-  bool quiet = false;
+  ScenarioOverrides overrides;
   std::vector<std::string> sets;
+  bool quiet = false;
+};
+
+// Checks the value of an option that takes one (--profile, --plant, --preset, --seed, --out) and
+// stores it; 0 when it is good, else bad()'s status.
+int optionValue(const std::string& arg, const std::string& s, Options& o) {
+  ScenarioOverrides& ov = o.overrides;
+  if (arg == "--profile") {
+    const auto names = ProfileParams::names();
+    if (std::find(names.begin(), names.end(), s) == names.end())
+      return bad("--profile must be one of " + joinNames(names) + ", not '" + s + "'");
+    ov.profile = s;
+  } else if (arg == "--plant") {
+    if (s != "nominal" && s != "laser" && s != "loaded") {
+      return bad("--plant must be nominal, laser or loaded, not '" + s + "'");
+    }
+    ov.plant = s;
+  } else if (arg == "--preset") {
+    if (s != "paper" && s != "default")
+      return bad("--preset must be paper or default, not '" + s + "'");
+    ov.preset = s;
+  } else if (arg == "--seed") {
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long n = std::strtoull(s.c_str(), &end, 10);
+    if (s.empty() || *end != '\0' || errno != 0 || s[0] == '-') {
+      return bad("--seed must be a non-negative integer, not '" + s + "'");
+    }
+    ov.has_seed = true;
+    ov.seed = n;
+  } else {
+    o.out = s;
+  }
+  return 0;
+}
+
+// Reads the command line into `o`. Returns -1 to go on, else the exit status (--format and --help
+// print and end with 0; a bad argument ends with 2).
+int parseArgs(int argc, char** argv, Options& o) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    auto value = [&](const char* what) -> const char* {
-      if (i + 1 >= argc) return nullptr;
-      (void)what;
-      return argv[++i];
-    };
     if (arg == "--format") {
       std::cout << scenarioFormatMarkdown();
       return 0;
@@ -75,68 +107,28 @@ int main(int argc, char** argv) {
       return 0;
     } else if (arg == "--profile" || arg == "--plant" || arg == "--preset" || arg == "--seed" ||
                arg == "--out") {
-      const char* v = value(arg.c_str());
-      if (!v) return bad(arg + " needs a value");
-      const std::string s = v;
-      if (arg == "--profile") {
-        const auto names = ProfileParams::names();
-        if (std::find(names.begin(), names.end(), s) == names.end())
-          return bad("--profile must be one of " + joinNames(names) + ", not '" + s + "'");
-        ov.profile = s;
-      } else if (arg == "--plant") {
-        if (s != "nominal" && s != "laser" && s != "loaded") {
-          return bad("--plant must be nominal, laser or loaded, not '" + s + "'");
-        }
-        ov.plant = s;
-      } else if (arg == "--preset") {
-        if (s != "paper" && s != "default")
-          return bad("--preset must be paper or default, not '" + s + "'");
-        ov.preset = s;
-      } else if (arg == "--seed") {
-        char* end = nullptr;
-        errno = 0;
-        const unsigned long long n = std::strtoull(s.c_str(), &end, 10);
-        if (s.empty() || *end != '\0' || errno != 0 || s[0] == '-') {
-          return bad("--seed must be a non-negative integer, not '" + s + "'");
-        }
-        ov.has_seed = true;
-        ov.seed = n;
-      } else {
-        out = s;
-      }
+      if (i + 1 >= argc) return bad(arg + " needs a value");
+      const int status = optionValue(arg, argv[++i], o);
+      if (status != 0) return status;
     } else if (arg == "--set") {
       if (i + 1 >= argc) return bad("--set needs KEY=VALUE");
-      sets.push_back(argv[++i]);
+      o.sets.push_back(argv[++i]);
     } else if (arg == "--quiet") {
-      quiet = true;
+      o.quiet = true;
     } else if (!arg.empty() && arg[0] == '-') {
       return bad("unknown option '" + arg + "'");
-    } else if (file.empty()) {
-      file = arg;
+    } else if (o.file.empty()) {
+      o.file = arg;
     } else {
-      return bad("only one scenario file, got '" + file + "' and '" + arg + "'");
+      return bad("only one scenario file, got '" + o.file + "' and '" + arg + "'");
     }
   }
-  if (file.empty()) return bad("no scenario file given");
+  if (o.file.empty()) return bad("no scenario file given");
+  return -1;
+}
 
-  Scenario sc;
-  try {
-    sc = loadScenario(file, ov, sets);
-  } catch (const ScenarioError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  }
-  if (out.empty()) out = "results/run/" + sc.name;
-
-  ClosedLoopResult result;
-  try {
-    const auto controller = makeController(sc.controller);
-    result = runClosedLoop(*sc.trajectory, *controller, sc.closedLoopConfig());
-  } catch (const InvalidParameter& e) {  // validated by the loader; kept as a last line of defence
-    std::cerr << file << ": " << e.what() << "\n";
-    return 2;
-  }
-
+// DIR/log.csv, DIR/summary.json and DIR/timing.json; 0 when written, else 1 (with a message).
+int writeOutputs(const std::string& out, const Scenario& sc, const ClosedLoopResult& result) {
   if (!makeDirs(out)) {
     std::cerr << "pioneer_tracking_run: cannot create " << out << ": " << std::strerror(errno)
               << "\n";
@@ -155,6 +147,35 @@ int main(int argc, char** argv) {
     std::cerr << "pioneer_tracking_run: could not write " << out << "/log.csv or summary.json\n";
     return 1;
   }
-  if (!quiet) std::cout << runSummaryLine(sc, result) << " -> " << out << "/\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  const int args_status = parseArgs(argc, argv, o);
+  if (args_status >= 0) return args_status;
+
+  Scenario sc;
+  try {
+    sc = loadScenario(o.file, o.overrides, o.sets);
+  } catch (const ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  const std::string out = o.out.empty() ? "results/run/" + sc.name : o.out;
+
+  ClosedLoopResult result;
+  try {
+    const auto controller = makeController(sc.controller);
+    result = runClosedLoop(*sc.trajectory, *controller, sc.closedLoopConfig());
+  } catch (const InvalidParameter& e) {  // validated by the loader; kept as a last line of defence
+    std::cerr << o.file << ": " << e.what() << "\n";
+    return 2;
+  }
+  const int write_status = writeOutputs(out, sc, result);
+  if (write_status != 0) return write_status;
+  if (!o.quiet) std::cout << runSummaryLine(sc, result) << " -> " << out << "/\n";
   return 0;
 }
