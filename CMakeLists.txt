@@ -98,6 +98,10 @@ add_library(${PROJECT_NAME}_io
   src/io/robot_description.cpp
   src/io/run_output.cpp
   src/io/scenario_loader.cpp
+  src/io/scenario_overrides.cpp
+  src/io/scenario_parser.cpp
+  src/io/scenario_sections.cpp
+  src/io/scenario_world.cpp
 )
 target_include_directories(${PROJECT_NAME}_io SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_io PUBLIC ${PROJECT_NAME}_core yaml-cpp ${urdfdom_LIBRARIES})

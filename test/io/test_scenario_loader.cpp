@@ -1,9 +1,12 @@
 // The scenario format: every key is read, every rejection names file, line and key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <sstream>
 
 #include "pioneer_tracking/io/scenario_loader.hpp"
@@ -607,4 +610,116 @@ TEST(ScenarioFormat, EveryKeyDocumentedAndDocUpToDate) {
   buf << f.rdbuf();
   EXPECT_EQ(buf.str(), scenarioFormatMarkdown())
       << "regenerate: pioneer_tracking_run --format > docs/scenario_format.md";
+}
+
+namespace {
+
+// `value` at the dotted `path`, as nested YAML maps: "robot.laser.enabled" -> "robot: {laser:
+// {enabled: VALUE}}".
+std::string nested(const std::string& path, const std::string& value) {
+  const auto dot = path.find('.');
+  if (dot == std::string::npos) return path + ": " + value;
+  return path.substr(0, dot) + ": {" + nested(path.substr(dot + 1), value) + "}";
+}
+
+const ScenarioKey* findKey(const std::string& path) {
+  for (const auto& k : scenarioKeys()) {
+    if (k.path == path) return &k;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+TEST(ScenarioFormat, EveryScalarKeyOfTheTableIsRead) {
+  // A map where the table says number, integer or true/false is an error naming the key: the
+  // loader reads every such key the table lists (outside the sections whose keys depend on their
+  // type, tested below).
+  int checked = 0;
+  for (const auto& k : scenarioKeys()) {
+    if (k.type != "double" && k.type != "int" && k.type != "bool") continue;
+    if (k.path.rfind("trajectory.", 0) == 0 || k.path.rfind("world.", 0) == 0) continue;
+    const std::string e = error(std::string(kMinimal) + nested(k.path, "{bad: 1}") + "\n");
+    EXPECT_NE(e.find(": " + k.path + ": "), std::string::npos) << k.path << ": " << e;
+    EXPECT_EQ(e.find("unknown key"), std::string::npos) << k.path << ": " << e;
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(ScenarioFormat, EachTypeTakesTheKeysTheTableListsForIt) {
+  // For each type of a trajectory, an obstacle and an obstacle's path: every key the table lists
+  // for that type is read (a map as its value is an error naming it), every other key of the
+  // section is unknown for that type.
+  using Keys = std::vector<std::pair<std::string, std::string>>;  // name, a valid value
+  struct Section {
+    std::string table;                                    // path in the key table
+    std::string key;                                      // as messages name it
+    std::function<std::string(const std::string&)> yaml;  // the section's map body -> a file
+    std::map<std::string, Keys> required;                 // type -> the keys it needs
+  };
+  const std::string csv = (std::filesystem::temp_directory_path() / "pt_keys.csv").string();
+  {
+    std::ofstream f(csv);
+    f << "t,x,y\n0,0,0\n1,1,0\n2,2,1\n";
+  }
+  const std::vector<Section> sections = {
+      {"trajectory",
+       "trajectory",
+       [](const std::string& b) { return "trajectory: {" + b + "}\n"; },
+       {{"polyline", {{"waypoints", "[[0, 0], [1, 0]]"}}}, {"csv", {{"file", csv}}}}},
+      {"world.obstacles[]",
+       "world.obstacles[0]",
+       [](const std::string& b) {
+         return std::string(kMinimal) + "world: {obstacles: [{" + b + "}]}\n";
+       },
+       {{"segment", {{"points", "[[0, 0], [1, 0]]"}}},
+        {"polygon", {{"points", "[[0, 0], [1, 0], [0, 1]]"}}},
+        {"box", {{"size", "[1, 1]"}}},
+        {"circle", {{"radius", "0.1"}}}}},
+      {"world.obstacles[].path",
+       "world.obstacles[0].path",
+       [](const std::string& b) {
+         return std::string(kMinimal) + "world: {obstacles: [{type: circle, radius: 0.1, path: {" +
+                b + "}}]}\n";
+       },
+       {{"pingpong", {{"points", "[[0, 0], [1, 0]]"}, {"speed", "0.1"}}},
+        {"circle", {{"center", "[0, 0]"}, {"radius", "1"}, {"speed", "0.1"}}},
+        {"loop", {{"points", "[[0, 0], [1, 0]]"}, {"speed", "0.1"}}}}},
+  };
+  // "type: T" and the keys T needs, but for `skip`.
+  auto body = [](const std::string& t, const Keys& required, const std::string& skip) {
+    std::string b = "type: " + t;
+    for (const auto& kv : required) {
+      if (kv.first != skip) b += ", " + kv.first + ": " + kv.second;
+    }
+    return b;
+  };
+  for (const auto& s : sections) {
+    const ScenarioKey* type = findKey(s.table + ".type");
+    ASSERT_TRUE(type) << s.table;
+    ASSERT_GE(type->choices.size(), 3u) << s.table;
+    for (const auto& t : type->choices) {
+      const Keys required = s.required.count(t) ? s.required.at(t) : Keys{};
+      EXPECT_EQ(error(s.yaml(body(t, required, ""))), "accepted") << "a valid " << t;
+      const std::string prefix = s.table + ".";
+      for (const auto& k : scenarioKeys()) {
+        if (k.path.rfind(prefix, 0) != 0 || k.path == type->path) continue;
+        const std::string name = k.path.substr(prefix.size());
+        if (name.find('.') != std::string::npos) continue;
+        const std::string e = error(s.yaml(body(t, required, name) + ", " + name + ": {bad: 1}"));
+        const bool listed = k.only_for.empty() ||
+                            std::find(k.only_for.begin(), k.only_for.end(), t) != k.only_for.end();
+        if (listed) {
+          EXPECT_NE(e.find(": " + s.key + "." + name), std::string::npos)
+              << t << " " << name << ": " << e;
+          EXPECT_EQ(e.find("unknown key"), std::string::npos) << t << " " << name << ": " << e;
+        } else {
+          EXPECT_NE(e.find(": " + s.key + "." + name + ": unknown key for a"), std::string::npos)
+              << t << " " << name << ": " << e;
+        }
+      }
+    }
+  }
+  std::filesystem::remove(csv);
 }

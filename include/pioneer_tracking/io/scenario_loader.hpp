@@ -1,11 +1,11 @@
 // The scenario file format (YAML) and its loader. Outside the core: it needs yaml-cpp.
 //
-// A scenario file has the sections `trajectory`, `robot`, `profile`, `controller`, `metrics`, and
-// the reserved `world` and `avoidance` (filled by the simulator and force-field issues; they must
-// be empty maps until then), plus the top-level keys `name`, `description`, `duration`, `seed`,
-// `substeps`. Every key, its type, default, range and meaning is listed by scenarioKeys() — the
-// single source from which docs/scenario_format.md is generated and against which every file is
-// checked: an unknown key, a value of the wrong type or out of range is an error.
+// A scenario file has the sections `trajectory`, `robot`, `profile`, `controller`, `metrics`,
+// `world` (the obstacles) and `avoidance` (the force field and the other local planners), plus the
+// top-level keys `name`, `description`, `duration`, `seed`, `substeps`. Every key, its type,
+// default, range and meaning is listed by scenarioKeys() — the single source from which
+// docs/scenario_format.md is generated and against which every file is checked: an unknown key, a
+// value of the wrong type or out of range is an error.
 //
 // Errors are ScenarioError with one line "FILE:LINE: KEY: PROBLEM".
 #pragma once
@@ -42,9 +42,17 @@ struct ScenarioKey {
   std::string allowed;  ///< allowed values or range, as text
   std::string unit;     ///< SI unit or empty
   std::string doc;      ///< one line
+  /// The values of the section's `type` this key applies to (e.g. circle, eight); empty: all.
+  std::vector<std::string> only_for = {};
+  /// A choice key's values, in order (`allowed` lists them).
+  std::vector<std::string> choices = {};
+  /// Documented in its parent's row (robot.initial's x, y, …), not in a row of its own.
+  bool folded = false;
 };
 
-/// Every key of the format, in documentation order.
+/// Every key of the format, in documentation order. The loader takes from it which keys each
+/// section allows (for each `type` of a trajectory, obstacle or path) and the values of each
+/// choice key: a key is spelled here once, and the parsers read what it lists.
 const std::vector<ScenarioKey>& scenarioKeys();
 
 /// The format reference as Markdown (what docs/scenario_format.md contains).
