@@ -117,6 +117,62 @@ class Parser {
   std::string base_dir_;
 };
 
+/// A map section being read: its node and its dotted path, so that a reader names each key once
+/// (messages name key `k` as PATH.k).
+class Section {
+ public:
+  Section(const Parser& P, const YAML::Node& n, std::string path)
+      : P_(P), n_(n), path_(std::move(path)) {}
+
+  const YAML::Node& node() const { return n_; }
+  const Parser& parser() const { return P_; }
+  bool has(const std::string& k) const { return static_cast<bool>(n_[k]); }
+  YAML::Node operator[](const std::string& k) const { return n_[k]; }
+  std::string key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
+
+  /// Fails on key `k`, at its line.
+  [[noreturn]] void fail(const std::string& k, const std::string& problem) const {
+    P_.fail(n_[k], key(k), problem);
+  }
+  /// Key `k` must be given: else "missing" (+ " (DETAIL)"), at the section's line.
+  void require(const std::string& k, const std::string& detail = "") const {
+    if (!has(k)) P_.fail(n_, key(k), detail.empty() ? "missing" : "missing (" + detail + ")");
+  }
+
+  /// Each reads key `k` into `v` when it is given (else leaves `v` as it is) and says whether it
+  /// was.
+  bool read(const std::string& k, double& v) const { return readWith(k, v, &Parser::getDouble); }
+  bool read(const std::string& k, bool& v) const { return readWith(k, v, &Parser::getBool); }
+  bool read(const std::string& k, std::string& v) const {
+    return readWith(k, v, &Parser::getString);
+  }
+  bool read(const std::string& k, Vec2& v) const { return readWith(k, v, &Parser::getVec2); }
+  /// A choice key of the key table (PATH.k): one of its values.
+  bool readChoice(const std::string& k, std::string& v) const {
+    if (!has(k)) return false;
+    v = P_.getChoice(n_[k], key(k), keyChoices(key(k)));
+    return true;
+  }
+  bool readInRange(const std::string& k, double& v, const Range& r) const {
+    if (!has(k)) return false;
+    v = P_.getInRange(n_[k], key(k), r);
+    return true;
+  }
+
+ private:
+  template <class V>
+  bool readWith(const std::string& k, V& v,
+                V (Parser::*get)(const YAML::Node&, const std::string&) const) const {
+    if (!has(k)) return false;
+    v = (P_.*get)(n_[k], key(k));
+    return true;
+  }
+
+  const Parser& P_;
+  const YAML::Node n_;
+  std::string path_;
+};
+
 template <class T>
 void Parser::applyTable(const YAML::Node& n, const std::string& section, const ParamTable<T>& table,
                         T& obj, bool (*hidden)(const std::string&)) const {

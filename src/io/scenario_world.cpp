@@ -6,43 +6,51 @@ namespace pioneer_tracking {
 namespace scenario_detail {
 namespace {
 
-// The points of a segment or polygon, checked by kind.
-Shape parsePointShape(const Parser& P, const YAML::Node& o, const std::string& key,
-                      const std::string& type) {
-  if (!o["points"] || !o["points"].IsSequence()) {
-    P.fail(o, key + ".points", "missing (a list of [x, y])");
+// `k`: a list of [x, y] (PATH.k[i] in messages).
+std::vector<Vec2> readPoints(const Section& o, const std::string& k) {
+  if (!o.has(k) || !o[k].IsSequence()) {
+    o.parser().fail(o.node(), o.key(k), "missing (a list of [x, y])");
   }
   std::vector<Vec2> pts;
-  for (size_t i = 0; i < o["points"].size(); ++i) {
-    pts.push_back(P.getVec2(o["points"][i], key + ".points[" + std::to_string(i) + "]"));
+  for (size_t i = 0; i < o[k].size(); ++i) {
+    pts.push_back(o.parser().getVec2(o[k][i], o.key(k) + "[" + std::to_string(i) + "]"));
   }
+  return pts;
+}
+
+// The points of a segment or polygon, checked by kind.
+Shape parsePointShape(const Section& o, const std::string& type) {
+  const std::vector<Vec2> pts = readPoints(o, "points");
   if (type == "segment") {
-    if (pts.size() != 2) P.fail(o["points"], key + ".points", "a segment needs exactly 2 points");
-    if ((pts[1] - pts[0]).norm() < 1e-9)
-      P.fail(o["points"], key + ".points", "the 2 points must differ");
+    if (pts.size() != 2) o.fail("points", "a segment needs exactly 2 points");
+    if ((pts[1] - pts[0]).norm() < 1e-9) o.fail("points", "the 2 points must differ");
     return Shape::segment(pts[0], pts[1]);
   }
-  if (pts.size() < 3) P.fail(o["points"], key + ".points", "a polygon needs at least 3 points");
+  if (pts.size() < 3) o.fail("points", "a polygon needs at least 3 points");
   return Shape::polygon(pts);
 }
 
-Shape parseShape(const Parser& P, const YAML::Node& o, const std::string& key) {
-  const std::string type = P.getType(o, key, "world.obstacles[]");
-  auto vec2 = [&](const char* k, const Vec2& def) {
-    return o[k] ? P.getVec2(o[k], key + "." + k) : def;
-  };
-  P.onlyKeys(o, key, sectionKeys("world.obstacles[]", type), " for a " + type);
-  if (type == "segment" || type == "polygon") return parsePointShape(P, o, key, type);
+Shape parseShape(const Parser& P, const YAML::Node& n, const std::string& key) {
+  const std::string type = P.getType(n, key, "world.obstacles[]");
+  P.onlyKeys(n, key, sectionKeys("world.obstacles[]", type), " for a " + type);
+  const Section o(P, n, key);
+  if (type == "segment" || type == "polygon") return parsePointShape(o, type);
+  Vec2 center = Vec2::Zero();
   if (type == "box") {
-    if (!o["size"]) P.fail(o, key + ".size", "missing ([length, width])");
-    const Vec2 size = P.getVec2(o["size"], key + ".size");
-    if (!(size.x() > 0.0 && size.y() > 0.0)) P.fail(o["size"], key + ".size", "must be positive");
-    const double yaw = o["yaw"] ? P.getDouble(o["yaw"], key + ".yaw") : 0.0;
-    return Shape::box(vec2("center", Vec2::Zero()), size.x(), size.y(), yaw);
+    o.require("size", "[length, width]");
+    Vec2 size;
+    o.read("size", size);
+    if (!(size.x() > 0.0 && size.y() > 0.0)) o.fail("size", "must be positive");
+    double yaw = 0.0;
+    o.read("yaw", yaw);
+    o.read("center", center);
+    return Shape::box(center, size.x(), size.y(), yaw);
   }
-  if (!o["radius"]) P.fail(o, key + ".radius", "missing");
-  const double r = P.getInRange(o["radius"], key + ".radius", Range::positive());
-  return Shape::circle(vec2("center", Vec2::Zero()), r);
+  o.require("radius");
+  double r = 0.0;
+  o.readInRange("radius", r, Range::positive());
+  o.read("center", center);
+  return Shape::circle(center, r);
 }
 
 MotionPath parsePath(const Parser& P, const YAML::Node& n, const std::string& key) {
@@ -51,23 +59,20 @@ MotionPath parsePath(const Parser& P, const YAML::Node& n, const std::string& ke
   P.requireType(n, key, "world.obstacles[].path");
   const std::string type = P.getType(n, key, "world.obstacles[].path");
   P.onlyKeys(n, key, sectionKeys("world.obstacles[].path", type), " for a " + type + " path");
+  const Section p(P, n, key);
   if (type == "circle") {
     m.kind = MotionPath::Kind::kCircle;
-    if (!n["center"]) P.fail(n, key + ".center", "missing");
-    if (!n["radius"]) P.fail(n, key + ".radius", "missing");
-    m.center = P.getVec2(n["center"], key + ".center");
-    m.radius = P.getInRange(n["radius"], key + ".radius", Range::positive());
+    p.require("center");
+    p.require("radius");
+    p.read("center", m.center);
+    p.readInRange("radius", m.radius, Range::positive());
   } else {
     m.kind = type == "pingpong" ? MotionPath::Kind::kPingPong : MotionPath::Kind::kLoop;
-    if (!n["points"] || !n["points"].IsSequence())
-      P.fail(n, key + ".points", "missing (a list of [x, y])");
-    for (size_t i = 0; i < n["points"].size(); ++i) {
-      m.points.push_back(P.getVec2(n["points"][i], key + ".points[" + std::to_string(i) + "]"));
-    }
+    m.points = readPoints(p, "points");
   }
-  if (!n["speed"]) P.fail(n, key + ".speed", "missing");
-  m.speed = P.getInRange(n["speed"], key + ".speed", Range::positive());
-  if (n["phase"]) m.phase = P.getDouble(n["phase"], key + ".phase");
+  p.require("speed");
+  p.readInRange("speed", m.speed, Range::positive());
+  p.read("phase", m.phase);
   const std::string problem = m.problem();
   if (!problem.empty()) P.fail(n, key, problem);
   return m;
@@ -76,20 +81,21 @@ MotionPath parsePath(const Parser& P, const YAML::Node& n, const std::string& ke
 void parseObstacles(const Parser& P, const YAML::Node& list, const std::string& key, World& w) {
   if (!list.IsSequence()) P.fail(list, key, "must be a list of obstacles");
   for (size_t i = 0; i < list.size(); ++i) {
-    const YAML::Node o = list[i];
+    const YAML::Node n = list[i];
     const std::string k = key + "[" + std::to_string(i) + "]";
-    P.requireMap(o, k);
-    P.requireType(o, k, "world.obstacles[]");
+    P.requireMap(n, k);
+    P.requireType(n, k, "world.obstacles[]");
+    const Section o(P, n, k);
     Obstacle ob;
-    ob.name = o["name"] ? P.getString(o["name"], k + ".name")
-                        : "obstacle_" + std::to_string(w.obstacles.size());
+    ob.name = "obstacle_" + std::to_string(w.obstacles.size());
+    o.read("name", ob.name);
     for (const auto& other : w.obstacles) {
       if (other.name == ob.name)
-        P.fail(o["name"] ? o["name"] : o, k + ".name", "'" + ob.name + "' is used twice");
+        P.fail(o.has("name") ? o["name"] : n, o.key("name"), "'" + ob.name + "' is used twice");
     }
-    ob.moving = static_cast<bool>(o["path"]);
-    ob.shape = parseShape(P, o, k);
-    if (ob.moving) ob.path = parsePath(P, o["path"], k + ".path");
+    ob.moving = o.has("path");
+    ob.shape = parseShape(P, n, k);
+    if (ob.moving) ob.path = parsePath(P, o["path"], o.key("path"));
     w.obstacles.push_back(ob);
   }
 }
@@ -98,23 +104,23 @@ void parseObstacles(const Parser& P, const YAML::Node& list, const std::string& 
 
 World parseWorldMap(const Parser& P, const YAML::Node& n, const std::string& key,
                     const std::string& default_name) {
-  auto sub = [&](const char* k) { return key.empty() ? std::string(k) : key + "." + k; };
   World w;
   w.name = default_name;
   if (n.IsNull()) return w;
   P.requireMap(n, key.empty() ? "world" : key);
   P.onlyKeys(n, key, sectionKeys("world"));
-  if (n["file"]) {
-    const std::string path = P.resolvePath(P.getString(n["file"], sub("file")));
+  const Section s(P, n, key);
+  std::string file;
+  if (s.read("file", file)) {
     try {
-      w = loadWorld(path);
+      w = loadWorld(P.resolvePath(file));
     } catch (const ScenarioError& e) {
-      P.fail(n["file"], sub("file"), e.what());
+      s.fail("file", e.what());
     }
   }
-  if (n["name"]) w.name = P.getString(n["name"], sub("name"));
-  if (n["description"]) w.description = P.getString(n["description"], sub("description"));
-  if (n["obstacles"]) parseObstacles(P, n["obstacles"], sub("obstacles"), w);
+  s.read("name", w.name);
+  s.read("description", w.description);
+  if (s.has("obstacles")) parseObstacles(P, s["obstacles"], s.key("obstacles"), w);
   return w;
 }
 
