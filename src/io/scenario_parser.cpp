@@ -65,10 +65,9 @@ void Parser::onlyKeys(const YAML::Node& n, const std::string& path,
   }
 }
 
-void Parser::checkSection(const YAML::Node& n, const std::string& path, const std::string& variant,
-                          const std::string& why) const {
+void Parser::checkSection(const YAML::Node& n, const std::string& path) const {
   requireMap(n, path);
-  onlyKeys(n, path, sectionKeys(path, variant), why);
+  onlyKeys(n, path, sectionKeys(path));
 }
 
 double Parser::getDouble(const YAML::Node& n, const std::string& key) const {

@@ -25,7 +25,7 @@ bool controllerKeyHidden(const std::string& name);
 /// Keys of nested tables ("obstacles/…"): written as a nested map in the scenario file.
 bool nestedKeyHidden(const std::string& name);
 
-// --- The key table (scenario_keys.cpp), which the parsers ask what a section allows -----------
+// --- The key table (scenario_loader.cpp), which the parsers ask what a section allows ---------
 
 /// The names of the keys directly under `section` (a dotted path; "" is the top level) that the
 /// table lists for `variant` (the value of the section's `type`; "" for every key).
@@ -74,9 +74,8 @@ class Parser {
   /// Rejects keys of map `n` (named `path`) outside `allowed`.
   void onlyKeys(const YAML::Node& n, const std::string& path, const std::set<std::string>& allowed,
                 const std::string& why = "") const;
-  /// requireMap, then onlyKeys with what the key table lists under `path` (for `variant`).
-  void checkSection(const YAML::Node& n, const std::string& path, const std::string& variant = "",
-                    const std::string& why = "") const;
+  /// requireMap, then onlyKeys with what the key table lists under `path`.
+  void checkSection(const YAML::Node& n, const std::string& path) const;
 
   double getDouble(const YAML::Node& n, const std::string& key) const;
   long long getInt(const YAML::Node& n, const std::string& key) const;

@@ -567,6 +567,43 @@ TEST(ScenarioLoader, SetIntoAScalarIsAClearError) {
   std::filesystem::remove(path);
 }
 
+TEST(ScenarioLoader, SetMergesValuesIntoTheFileBeforeTheChecks) {
+  const std::string path = (std::filesystem::temp_directory_path() / "pt_set_merge.yaml").string();
+  {
+    std::ofstream f(path);
+    f << kMinimal << "controller: {k_x: 0.5}\n";
+  }
+  auto load = [&](const std::vector<std::string>& sets) {
+    return loadScenario(path, ScenarioOverrides{}, sets);
+  };
+  auto message = [&](const std::vector<std::string>& sets) -> std::string {
+    try {
+      load(sets);
+    } catch (const ScenarioError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  // A key the file has is replaced, maps the file lacks are made, a flow map takes a new key.
+  const Scenario s = load({"controller.k_x=0.8", "robot.initial.x=0.25", "trajectory.radius=1.5"});
+  EXPECT_EQ(s.controller.k_x, 0.8);
+  EXPECT_EQ(s.initial.x, 0.25);
+  EXPECT_NE(s.trajectory->describe().find("r 1.5 m"), std::string::npos)
+      << s.trajectory->describe();
+  EXPECT_EQ(load({"controller.k_x=0.7", "controller.k_x=0.9"}).controller.k_x, 0.9);  // last wins
+  EXPECT_EQ(load({}).controller.k_x, 0.5);
+  // A merged value is checked like the file's own.
+  EXPECT_NE(message({"controller.k_x=1.5"}).find("controller.k_x: 1.5 is out of range"),
+            std::string::npos);
+  EXPECT_NE(message({"controller.bogus=1"}).find("controller.bogus: unknown key"),
+            std::string::npos);
+  EXPECT_EQ(message({"nokey"}),
+            path + ": nokey: --set needs KEY=VALUE (KEY dotted, e.g. controller.k_x)");
+  EXPECT_NE(message({"controller.k_x={"}).find(path + ": controller.k_x: --set value: YAML syntax"),
+            std::string::npos);
+  std::filesystem::remove(path);
+}
+
 TEST(ScenarioLoader, DriverProfile) {
   const Scenario s =
       parseScenario(std::string(kMinimal) + "profile: {name: driver}", "d.yaml", ".");
