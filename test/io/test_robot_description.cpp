@@ -40,7 +40,7 @@ TEST(RobotDescription, UrdfMatchesTheCoreDefaults) {
   EXPECT_NEAR(u.laser_mount.yaw, d.laser_mount.yaw, 1e-12);
   EXPECT_NEAR(u.wheel_separation, d.wheel_separation, 1e-12);
   EXPECT_NEAR(u.wheel_radius, d.wheel_radius, 1e-12);
-  // interfaces.md: 0.511 m long (0.210 ahead of the axle, 0.301 behind), 0.425 m wide.
+  // The Pioneer 3-DX body: 0.511 m long (0.210 ahead of the axle, 0.301 behind), 0.425 m wide.
   double minx = 1e9, maxx = -1e9, miny = 1e9, maxy = -1e9;
   for (const auto& p : u.footprint.points) {
     minx = std::min(minx, p.x());

@@ -107,7 +107,8 @@ TEST(Runner, MalformedScenarioExitsTwoWithOneLine) {
 }
 
 // Independent check of the loop: the paper preset, ideal profile, nominal plant, stays below
-// 15 mm on the paper's circle after reaching it (algorithm.md: ≈ 11 mm steady state).
+// 15 mm on the paper's circle after reaching it (its steady state is ≈ 11 mm: eq. (15) uses
+// the heading at the start of the period, a bias that feedback turns into a steady error).
 TEST(Runner, IdealCirclePaperPresetBelow15mm) {
   ScenarioOverrides ov;
   ov.profile = "ideal";
