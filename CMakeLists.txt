@@ -120,7 +120,9 @@ target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_io ${catkin_LIB
 add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 strict_warnings(${PROJECT_NAME}_ros)
 
-add_executable(simulator_node src/ros/simulator_node.cpp)
+add_executable(simulator_node src/ros/simulator_node.cpp src/ros/simulator_init.cpp
+  src/ros/simulator_params.cpp src/ros/simulator_publish.cpp src/ros/simulator_results.cpp
+  src/ros/simulator_run.cpp)
 target_include_directories(simulator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(simulator_node ${PROJECT_NAME}_ros)
 add_dependencies(simulator_node ${PROJECT_NAME}_generate_messages_cpp)
@@ -209,6 +211,13 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_dependencies(test_runner ${PROJECT_NAME}_run)
 
+  catkin_add_gtest(test_simulator_params test/ros/test_simulator_params.cpp
+    src/ros/simulator_params.cpp)
+  target_include_directories(test_simulator_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_simulator_params ${PROJECT_NAME}_ros GTest::gtest_main)
+  target_compile_definitions(test_simulator_params PRIVATE PT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_simulator_params ${PROJECT_NAME}_generate_messages_cpp)
+  strict_warnings(test_simulator_params)
   catkin_add_gtest(test_tracker_params test/ros/test_tracker_params.cpp)
   target_include_directories(test_tracker_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_tracker_params ${PROJECT_NAME}_ros GTest::gtest_main)
