@@ -42,7 +42,9 @@ bool SimulatorNode::readParams(ParamReader& r) {
   multi_ = !p_.robots.empty();
   checkModes(r);
   checkSimulatorParams(r, p_);
-  return true;
+  // A value the table refuses (a profile or plant that does not exist) would be refused again,
+  // in other words, by the scenario's building: one line is enough.
+  return !refuse(r);
 }
 
 void SimulatorNode::checkRobotNames(ParamReader& r) {
