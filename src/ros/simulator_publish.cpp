@@ -6,6 +6,8 @@
 #include <sensor_msgs/LaserScan.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
+
 #include "pioneer_tracking/CollisionEvent.h"
 #include "pioneer_tracking/ros/conversions.hpp"
 #include "pioneer_tracking/ros/simulator_node.hpp"
@@ -36,6 +38,9 @@ void SimulatorNode::publishObservation(size_t i, double t) {
   fillScan(io.scenario.laser, ranges_, io.laser_frame, t, scan);
   io.scan_pub.publish(scan);
   const Measurement m = sim_->measure(i);
+  io.measured = m.measured;  // for the results (record())
+  io.min_range = kInf;
+  for (double r : ranges_) io.min_range = std::min(io.min_range, r);
 
   auto odometry = [&](const std::string& frame, const Pose2& pose, const State& vel) {
     nav_msgs::Odometry o;

@@ -40,6 +40,7 @@ void SimulatorNode::run() {
       std::lock_guard<std::mutex> lock(mutex_);
       if (reset_requested_) continue;  // reset before stepping on
       sim_->step();
+      recordStep();
       publishCollisions();
       t = sim_->time();
     }
@@ -208,7 +209,9 @@ void SimulatorNode::onCommand(size_t i, const geometry_msgs::Twist::ConstPtr& ms
   if (reset_requested_) return;
   RobotIo& io = *robots_[i];
   const Command c = toCommand(*msg);
-  if (!sim_->command(i, c)) {
+  if (sim_->command(i, c)) {
+    io.command = c;
+  } else {
     ++io.rejected;
     if (io.rejected == 1) {
       ROS_WARN(

@@ -114,20 +114,19 @@ struct RobotIo {
   double wheel_left = 0.0, wheel_right = 0.0, last_joint_time = 0.0;
   bool metrics = false;  ///< results_dir only: the samples below are kept
   std::string results_dir;
-  /// The true state of every observation (sim time t), judged at the end against the trajectory
-  /// as the tracker started it (`start`), so that a late start (any pace but lockstep) is not
-  /// counted as tracking error.
-  struct Sample {
-    double t;
-    State x;
-    double u_setpoint;
-  };
-  std::vector<Sample> samples;
+  /// Every observation as the runner logs a sample (t: sim time until judged), judged at the end
+  /// against the trajectory as the tracker started it (`start`), so that a late start (any pace
+  /// but lockstep) is not counted as tracking error.
+  std::vector<ClosedLoopSample> samples;
+  State measured;           ///< the last observation's odometry (the controlled point)
+  double min_range = kInf;  ///< the last scan's nearest return [m]
+  Command command;          ///< the last command the simulator accepted
+  /// commands − rejected when the last sample was taken (a finite command arrived since: valid)
+  std::uint64_t commands_at_observation = 0;
   ros::Subscriber start_sub;
   bool have_start = false;  ///< the tracker's ~trajectory_start arrived
   double start = 0.0;       ///< [s] sim time at which the tracker's trajectory started
   double duration = 0.0;    ///< [s] the scenario's duration (duration:=-1: run until start + it)
-  double min_clearance = kInf;
 };
 
 class SimulatorNode {
@@ -190,6 +189,8 @@ class SimulatorNode {
 
   // Results (simulator_results.cpp).
   void record();
+  void recordStep();
+  ClosedLoopResult judge(const RobotIo& io) const;
   void writeResults(size_t i);
 
   ros::NodeHandle nh_, pnh_;
