@@ -38,7 +38,7 @@ base_frame: base_link
 laser_frame: laser
 # where the URDF is (required: footprint, laser mount and wheels come from it; with robots: under each robot's namespace). (string)
 robot_description_param: robot_description
-# at the end write truth.csv and summary.json there (with robots: one folder per robot; "": none). (string)
+# at the end write truth.csv (the runner's log.csv columns, t from the tracker's trajectory start) and summary.json there (with robots: one folder per robot; "": none). (string)
 results_dir: ""
 # where the tracker says when its trajectory started (per robot, under its namespace): the results are judged from there. (string)
 trajectory_start_topic: tracker/trajectory_start

@@ -172,7 +172,8 @@ std::vector<Spec> makeTable() {
                    "where the URDF is (required: footprint, laser mount and wheels come from "
                    "it; with robots: under each robot's namespace)"));
   t.push_back(text("results_dir", &P::results_dir,
-                   "at the end write truth.csv and summary.json there (with robots: one folder "
+                   "at the end write truth.csv (the runner's log.csv columns, t from the "
+                   "tracker's trajectory start) and summary.json there (with robots: one folder "
                    "per robot; \"\": none)"));
   t.push_back(text("trajectory_start_topic", &P::trajectory_start_topic,
                    "where the tracker says when its trajectory started (per robot, under its "
