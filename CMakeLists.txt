@@ -69,6 +69,7 @@ add_library(${PROJECT_NAME}_core
   src/core/force_field.cpp
   src/core/geometry.cpp
   src/core/identification.cpp
+  src/core/input_pairing.cpp
   src/core/laser.cpp
   src/core/local_planners.cpp
   src/core/metrics.cpp
@@ -198,6 +199,11 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
     strict_warnings(test_${name})
   endforeach()
+
+  # The tracker's pairing of odometry with scans (core/input_pairing.hpp).
+  catkin_add_gtest(test_input_pairing test/core/test_input_pairing.cpp)
+  target_link_libraries(test_input_pairing ${PROJECT_NAME}_core GTest::gtest_main)
+  strict_warnings(test_input_pairing)
 
   foreach(name scenario_loader runner robot_description calibration_file)
     catkin_add_gtest(test_${name} test/io/test_${name}.cpp)
