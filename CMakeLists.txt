@@ -115,7 +115,15 @@ strict_warnings(${PROJECT_NAME}_identify)
 
 ###########################################################################
 # The ROS nodes: thin shells around the core (message conversions in src/ros/conversions.cpp).
-add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/tracker.cpp src/ros/visualization.cpp)
+add_library(${PROJECT_NAME}_ros
+  src/ros/conversions.cpp
+  src/ros/reconfigure.cpp
+  src/ros/tracker.cpp
+  src/ros/tracker_messages.cpp
+  src/ros/tracker_params_doc.cpp
+  src/ros/tracker_setup.cpp
+  src/ros/visualization.cpp
+)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_io ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)

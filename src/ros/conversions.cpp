@@ -1,5 +1,8 @@
 #include "pioneer_tracking/ros/conversions.hpp"
 
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2/utils.h>
+
 #include <cmath>
 
 namespace pioneer_tracking {
@@ -28,6 +31,11 @@ double yawOf(const geometry_msgs::Quaternion& q) {
 
 Pose2 toPose2(const geometry_msgs::Pose& p) {
   return {p.position.x, p.position.y, yawOf(p.orientation)};
+}
+
+Pose2 toPose2(const geometry_msgs::Transform& t) {
+  const tf2::Quaternion q(t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w);
+  return {t.translation.x, t.translation.y, tf2::getYaw(q)};
 }
 
 Pose2 inverse(const Pose2& p) {

@@ -25,6 +25,8 @@ geometry_msgs::Transform toTransformMsg(const Pose2& p);
 /// Yaw of a quaternion (assumed vertical-axis); the caller validates the quaternion first.
 double yawOf(const geometry_msgs::Quaternion& q);
 Pose2 toPose2(const geometry_msgs::Pose& p);
+/// A transform (from tf2) as a planar pose: its translation's x, y and its rotation's yaw.
+Pose2 toPose2(const geometry_msgs::Transform& t);
 /// The inverse of a planar pose.
 Pose2 inverse(const Pose2& p);
 

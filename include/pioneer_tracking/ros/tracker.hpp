@@ -1,6 +1,11 @@
 // The tracker's ROS shell, shared by tracker_node and the nodelet pioneer_tracking/TrackerNodelet:
 // parameters (strict types, the core's ranges, every effective value logged), subscriptions,
-// publications, services, diagnostics. All logic is in pioneer_tracking::TrackerCore.
+// publications, services, diagnostics. The control logic is in pioneer_tracking::TrackerCore,
+// the pairing of odometry with scans in pioneer_tracking::InputPairing.
+//
+// Files: tracker_setup.cpp (init: reading the parameters, building the core, connecting),
+// tracker.cpp (the callbacks), tracker_messages.cpp (status and diagnostics),
+// tracker_params_doc.cpp (config/tracker.yaml, cfg/*.cfg), reconfigure.hpp (live tuning).
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -20,40 +25,87 @@
 #include "pioneer_tracking/AvoidanceConfig.h"
 #include "pioneer_tracking/ControllerConfig.h"
 #include "pioneer_tracking/SafetyConfig.h"
+#include "pioneer_tracking/TrackerStatus.h"
+#include "pioneer_tracking/core/input_pairing.hpp"
 #include "pioneer_tracking/core/tracker.hpp"
+#include "pioneer_tracking/ros/tracker_params_doc.hpp"
 #include "pioneer_tracking/ros/visualization.hpp"
 
 namespace pioneer_tracking {
 
-/// One documented ROS parameter of the tracker that is not in a core table.
-struct NodeParamDoc {
-  std::string name, type, def, doc;
-};
-/// The node's own parameters (frames, trajectory source, timer), for config/tracker.yaml.
-const std::vector<NodeParamDoc>& trackerNodeParams();
-/// config/tracker.yaml as generated from the core tables and trackerNodeParams().
-std::string trackerParamsYaml();
-/// cfg/Controller.cfg ("Controller"), cfg/Safety.cfg ("Safety") or cfg/Avoidance.cfg
-/// ("Avoidance") for dynamic_reconfigure.
-std::string dynamicReconfigureCfg(const std::string& which);
+class ParamReader;
 
-class Tracker {
+/// The status message of one step (~status), with the tracker's counters and the law's θ.
+pioneer_tracking::TrackerStatus statusMessage(const TrackerStep& s, const TrackerCore& core,
+                                              const std::string& frame, double period_jitter);
+
+class Tracker : private PairingHost<nav_msgs::Odometry::ConstPtr> {
  public:
   /// Reads parameters and connects. Returns false (after one ROS_FATAL line per problem) when a
   /// parameter is invalid: the caller must not go on (the node exits; the nodelet stays inert).
   bool init(ros::NodeHandle nh, ros::NodeHandle pnh);
   /// Publishes one zero command (shutdown, ~stop).
   void publishZero();
-  ~Tracker();
+  ~Tracker() override;
 
  private:
-  void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
-  void handleOdometry(const nav_msgs::Odometry::ConstPtr& msg);  ///< with mutex_ held
-  nav_msgs::Odometry::ConstPtr releaseHeld();                    ///< with mutex_ held
-  void onPairTimeout(const ros::WallTimerEvent& e);
+  using OdometryPtr = nav_msgs::Odometry::ConstPtr;
+
+  /// Everything init() reads before it builds the core.
+  struct Setup {
+    std::string scenario_file, scenario_preset, scenario_note, preset = "default";
+    std::vector<std::string> overrides;
+    std::string description_param = "robot_description", calibration_file, calibration_note;
+    ControllerParams cp;
+    TrackerParams tp;
+    ForceFieldParams ap;
+    TrajectoryPtr trajectory;
+    RobotGeometry geometry;
+    bool scenario_controller = false;  ///< the controller settings are the scenario's
+    bool overlay = false;              ///< ~overlay/ is set
+    bool calibrated = false;           ///< a calibration file was applied
+  };
+  // init(), reading (tracker_setup.cpp), in this order:
+  void readNodeParams(ParamReader& r, Setup& s);   ///< the node's own parameters, checked
+  void readTrajectory(ParamReader& r, Setup& s);   ///< the scenario file or ~trajectory
+  void readTables(ParamReader& r, Setup& s);       ///< controller/, safety, avoidance/
+  void readCalibration(ParamReader& r, Setup& s);  ///< the calibration file's θ and latency
+  void readOverlay(ParamReader& r, Setup& s);      ///< ~overlay/: the keys it sets, last
+  void readRobotDescription(ParamReader& r, Setup& s);
+  void crossCheck(ParamReader& r, const Setup& s);  ///< rules across parameters
+  // building and connecting:
+  bool build(ParamReader& r, const Setup& s);  ///< the core, and the start-up log
+  void advertise();
+  void subscribe();
+  void startReconfigure();
+
+  // callbacks (tracker.cpp)
+  void onOdometry(const OdometryPtr& msg);
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
+  /// The laser's mount in the base frame (tf2, else the URDF's); false: the scan is rejected.
+  bool laserMount(const sensor_msgs::LaserScan& msg, Pose2& mount);
+  void onPairTimeout(const ros::WallTimerEvent& e);
   void onTimer(const ros::TimerEvent& e);
   void onWaitTimer(const ros::WallTimerEvent& e);
+  bool onStart(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  bool onStop(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  void onControllerConfig(pioneer_tracking::ControllerConfig& cfg);
+  void onSafetyConfig(pioneer_tracking::SafetyConfig& cfg);
+  void onAvoidanceConfig(pioneer_tracking::AvoidanceConfig& cfg);
+
+  // PairingHost, with mutex_ held
+  PairingView pairingView() const override;
+  /// One odometry through the core: to the trajectory's frame, the period's jitter, the step.
+  void answerOdometry(const OdometryPtr& msg) override;
+  void restartPairWait() override;
+  void stopPairWait() override;
+  /// The odometry's base pose moved into the trajectory's frame (tf2, latest transform).
+  void toTrajectoryFrame(const nav_msgs::Odometry& msg, OdometryInput& in);
+
+  /// Sends one step's command, then its log lines, markers and status.
+  void publish(const TrackerStep& s);
+  /// The log lines of a step: start, avoidance, finish, faults, solver fallbacks.
+  void logStep(const TrackerStep& s);
   /// Before the start: what the tracker still waits for, by topic name, with counts and ages (""
   /// when nothing is missing or the trajectory has started). With mutex_ held.
   std::string waitingFor() const;
@@ -62,24 +114,17 @@ class Tracker {
   static std::string adaptationWarning(const ControllerOutput& o);
   /// Logs a new adaptation warning once, and keeps the last output for the diagnostics.
   void reportAdaptation(const TrackerStep& s);
-  bool onStart(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
-  bool onStop(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
-  void publish(const TrackerStep& s);
-  void onControllerConfig(pioneer_tracking::ControllerConfig& cfg);
-  void onSafetyConfig(pioneer_tracking::SafetyConfig& cfg);
-  void onAvoidanceConfig(pioneer_tracking::AvoidanceConfig& cfg);
+  /// The diagnostics (tracker_messages.cpp).
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   ros::NodeHandle nh_, pnh_;
   std::unique_ptr<TrackerCore> core_;
+  std::unique_ptr<InputPairing<OdometryPtr>> pairing_;
   std::string calibration_;  ///< which calibration file was used (or why none), for diagnostics
   std::string frame_ = "odom", base_frame_ = "base_link";
   double timer_rate_ = 20.0;
   double last_publish_ = -1.0;  ///< [s] ros::Time of the last command sent (any path)
   double pair_wait_ = 0.1;      ///< [wall s] see trackerNodeParams()
-  static constexpr int kPairEvidence = 3;
-  int paired_ = 0;  ///< consecutive odometry messages that found their same-stamp scan
-  std::uint64_t pair_timeouts_ = 0;
   ros::WallTimer pair_timer_;
   ros::Subscriber odom_sub_, scan_sub_;
   ros::Publisher cmd_pub_, status_pub_, markers_pub_, start_pub_;
@@ -114,7 +159,6 @@ class Tracker {
   ControllerOutput last_output_;  ///< the law's last output while tracking (diagnostics)
   AvoidanceMode last_avoidance_ = AvoidanceMode::kFree;
   std::uint64_t avoidances_ = 0;
-  nav_msgs::Odometry::ConstPtr held_odom_;  ///< an odometry waiting for its scan
   bool have_urdf_ = false;
   std::string urdf_laser_frame_ = "laser";
   Pose2 urdf_laser_mount_;
