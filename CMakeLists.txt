@@ -229,6 +229,11 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_tracker_params PRIVATE PT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   strict_warnings(test_tracker_params)
 
+  catkin_add_gtest(test_visualization test/ros/test_visualization.cpp)
+  target_include_directories(test_visualization SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_visualization ${PROJECT_NAME}_ros GTest::gtest_main)
+  strict_warnings(test_visualization)
+
   # The fuzz target's seed corpus replayed with gcc (scripts/fuzz.sh fuzzes it with clang).
   catkin_add_gtest(test_fuzz_replay test/fuzz/test_fuzz_replay.cpp test/fuzz/fuzz_tracker_cycle.cpp)
   target_include_directories(test_fuzz_replay SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

@@ -53,6 +53,17 @@ void TrackerMarkers::add(const TrackerStep& s) {
 visualization_msgs::MarkerArray TrackerMarkers::build(const TrackerCore& core,
                                                       const TrackerStep& last) const {
   visualization_msgs::MarkerArray arr;
+  addPaths(arr, core, last);
+  addZones(arr, core.avoidanceParams(), last);
+  addObstacles(arr, core.obstacles(), last.stamp);
+  addAvoidance(arr, last);
+  return arr;
+}
+
+// The desired path (sampled from the trajectory and its anchor), the travelled path, the
+// reference and the controlled point.
+void TrackerMarkers::addPaths(visualization_msgs::MarkerArray& arr, const TrackerCore& core,
+                              const TrackerStep& last) const {
   using M = visualization_msgs::Marker;
   M desired = markerBase(frame_, "desired_path", 0, M::LINE_STRIP, last.stamp, 0.1f, 0.3f, 0.9f);
   desired.scale.x = 0.012;
@@ -79,9 +90,12 @@ visualization_msgs::MarkerArray TrackerMarkers::build(const TrackerCore& core,
   cp.pose.position = point(last.point, 0.05);
   cp.scale.x = cp.scale.y = cp.scale.z = 0.07;
   arr.markers.push_back(cp);
+}
 
-  // The force field.
-  const ForceFieldParams& ap = core.avoidanceParams();
+// The force field's zones: circles of radius d and D round the controlled point.
+void TrackerMarkers::addZones(visualization_msgs::MarkerArray& arr, const ForceFieldParams& ap,
+                              const TrackerStep& last) const {
+  using M = visualization_msgs::Marker;
   M zd = markerBase(frame_, "zone_d", 0, M::LINE_STRIP, last.stamp, 0.9f, 0.2f, 0.2f);
   M zD = markerBase(frame_, "zone_D", 0, M::LINE_STRIP, last.stamp, 0.9f, 0.6f, 0.1f);
   zd.scale.x = zD.scale.x = 0.008;
@@ -93,10 +107,14 @@ visualization_msgs::MarkerArray TrackerMarkers::build(const TrackerCore& core,
   }
   arr.markers.push_back(zd);
   arr.markers.push_back(zD);
+}
 
-  const ObstacleSet& obs = core.obstacles();
-  M compact = markerBase(frame_, "obstacles", 0, M::POINTS, last.stamp, 1.0f, 0.5f, 0.0f);
-  M walls = markerBase(frame_, "obstacles", 1, M::POINTS, last.stamp, 0.5f, 0.5f, 0.5f);
+// The latest scan's returns (compact clusters, walls) and their fitted segments.
+void TrackerMarkers::addObstacles(visualization_msgs::MarkerArray& arr, const ObstacleSet& obs,
+                                  double stamp) const {
+  using M = visualization_msgs::Marker;
+  M compact = markerBase(frame_, "obstacles", 0, M::POINTS, stamp, 1.0f, 0.5f, 0.0f);
+  M walls = markerBase(frame_, "obstacles", 1, M::POINTS, stamp, 0.5f, 0.5f, 0.5f);
   compact.scale.x = compact.scale.y = walls.scale.x = walls.scale.y = 0.03;
   for (std::size_t i = 0; i < obs.points.size(); ++i) {
     const bool wall = obs.cluster[i] < obs.clusters.size() && obs.clusters[obs.cluster[i]].wall;
@@ -106,7 +124,7 @@ visualization_msgs::MarkerArray TrackerMarkers::build(const TrackerCore& core,
     if (m->points.empty()) m->action = M::DELETE;
   arr.markers.push_back(compact);
   arr.markers.push_back(walls);
-  M segs = markerBase(frame_, "segments", 0, M::LINE_LIST, last.stamp, 0.2f, 0.7f, 0.2f);
+  M segs = markerBase(frame_, "segments", 0, M::LINE_LIST, stamp, 0.2f, 0.7f, 0.2f);
   segs.scale.x = 0.015;
   for (const auto& sg : obs.segments) {
     if (sg.first == sg.last) continue;
@@ -115,7 +133,13 @@ visualization_msgs::MarkerArray TrackerMarkers::build(const TrackerCore& core,
   }
   if (segs.points.empty()) segs.action = M::DELETE;
   arr.markers.push_back(segs);
+}
 
+// The latest avoidance: the modified desired points (eq. 18), the arrow along the reference's
+// direction rotated by alpha, and the return the field acts on.
+void TrackerMarkers::addAvoidance(visualization_msgs::MarkerArray& arr,
+                                  const TrackerStep& last) const {
+  using M = visualization_msgs::Marker;
   M mod = markerBase(frame_, "modified_path", 0, M::LINE_STRIP, last.stamp, 0.9f, 0.1f, 0.8f);
   mod.scale.x = 0.015;
   for (const auto& p : modified_) mod.points.push_back(point(p, 0.04));
@@ -144,7 +168,6 @@ visualization_msgs::MarkerArray TrackerMarkers::build(const TrackerCore& core,
   }
   arr.markers.push_back(arrow);
   arr.markers.push_back(nearest);
-  return arr;
 }
 
 }  // namespace pioneer_tracking

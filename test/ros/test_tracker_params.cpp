@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "pioneer_tracking/ros/param_reader.hpp"
+#include "pioneer_tracking/ros/param_text.hpp"
+#include "pioneer_tracking/ros/reconfigure.hpp"
 #include "pioneer_tracking/ros/tracker.hpp"
 
 using namespace pioneer_tracking;
@@ -72,4 +74,51 @@ TEST(UserPath, RelativeIsFoundFromWhereRoslaunchWasStarted) {
   EXPECT_NE(note.find("$PWD " + dir + "/launched_here"), std::string::npos) << note;
   ASSERT_EQ(chdir(cwd), 0);
   setenv("PWD", restore.c_str(), 1);
+}
+
+// Every live name is an entry of its table, and a Config carries the values both ways: what the
+// server reports is what the core has.
+TEST(TrackerReconfigure, LiveValuesRoundTripThroughTheConfig) {
+  ControllerParams cp = ControllerParams::defaults();
+  for (const auto& name : liveParams(&cp).names)
+    EXPECT_NE(findParam(ControllerParams::params(), name), nullptr) << name;
+  cp.k_x = 0.55;
+  cp.u_max = 0.31;
+  cp.allow_reverse = !cp.allow_reverse;
+  cp.method = TrackingMethod::kKanayama;
+  const auto cfg = toConfig<pioneer_tracking::ControllerConfig>(cp);
+  EXPECT_DOUBLE_EQ(cfg.k_x, 0.55);
+  EXPECT_EQ(cfg.allow_reverse, cp.allow_reverse);
+  EXPECT_EQ(cfg.method, static_cast<int>(TrackingMethod::kKanayama));
+  const ControllerParams back = applied(cfg, ControllerParams::defaults());
+  EXPECT_DOUBLE_EQ(back.k_x, 0.55);
+  EXPECT_DOUBLE_EQ(back.u_max, 0.31);
+  EXPECT_EQ(back.allow_reverse, cp.allow_reverse);
+  EXPECT_EQ(back.method, TrackingMethod::kKanayama);
+  // A value outside the live lists stays as it was.
+  ControllerParams other = ControllerParams::defaults();
+  other.period = 0.2;
+  EXPECT_DOUBLE_EQ(applied(cfg, other).period, 0.2);
+  TrackerParams tp;
+  tp.stop_distance = 0.42;
+  EXPECT_DOUBLE_EQ(
+      applied(toConfig<pioneer_tracking::SafetyConfig>(tp), TrackerParams{}).stop_distance, 0.42);
+}
+
+// The one formatting of a table entry that tracker.yaml and the .cfg files are written with.
+TEST(TrackerYaml, ParamTextOfEachKind) {
+  const ControllerParams def = ControllerParams::defaults();
+  const ParamText kx = paramText(*findParam(ControllerParams::params(), "k_x"), def);
+  EXPECT_EQ(kx.value, "0.8");
+  EXPECT_EQ(kx.range, "(0, 1)");
+  EXPECT_EQ(kx.allowed, "range (0, 1)");
+  EXPECT_EQ(kx.unit, "");
+  const ParamText rev = paramText(*findParam(ControllerParams::params(), "allow_reverse"), def);
+  EXPECT_EQ(rev.allowed, "bool");
+  EXPECT_TRUE(rev.value == "true" || rev.value == "false") << rev.value;
+  const ParamText m = paramText(*findParam(ControllerParams::params(), "method"), def);
+  EXPECT_EQ(m.value, "linear_algebra");
+  EXPECT_EQ(m.allowed.rfind("one of linear_algebra, kanayama", 0), 0u) << m.allowed;
+  const ParamText u = paramText(*findParam(ControllerParams::params(), "u_max"), def);
+  EXPECT_EQ(u.unit, "[m/s]");
 }

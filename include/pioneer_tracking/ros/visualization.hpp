@@ -36,6 +36,14 @@ class TrackerMarkers {
   std::size_t travelledPoints() const { return real_.size(); }
 
  private:
+  void addPaths(visualization_msgs::MarkerArray& arr, const TrackerCore& core,
+                const TrackerStep& last) const;
+  void addZones(visualization_msgs::MarkerArray& arr, const ForceFieldParams& ap,
+                const TrackerStep& last) const;
+  void addObstacles(visualization_msgs::MarkerArray& arr, const ObstacleSet& obs,
+                    double stamp) const;
+  void addAvoidance(visualization_msgs::MarkerArray& arr, const TrackerStep& last) const;
+
   std::string frame_;
   std::size_t max_points_;
   std::vector<Vec2> real_;
