@@ -69,6 +69,7 @@ add_library(${PROJECT_NAME}_core
   src/core/force_field.cpp
   src/core/geometry.cpp
   src/core/identification.cpp
+  src/core/input_pairing.cpp
   src/core/laser.cpp
   src/core/local_planners.cpp
   src/core/metrics.cpp
@@ -118,7 +119,15 @@ strict_warnings(${PROJECT_NAME}_identify)
 
 ###########################################################################
 # The ROS nodes: thin shells around the core (message conversions in src/ros/conversions.cpp).
-add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/tracker.cpp src/ros/visualization.cpp)
+add_library(${PROJECT_NAME}_ros
+  src/ros/conversions.cpp
+  src/ros/reconfigure.cpp
+  src/ros/tracker.cpp
+  src/ros/tracker_messages.cpp
+  src/ros/tracker_params_doc.cpp
+  src/ros/tracker_setup.cpp
+  src/ros/visualization.cpp
+)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_io ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
@@ -205,6 +214,11 @@ if(CATKIN_ENABLE_TESTING)
     strict_warnings(test_${name})
   endforeach()
 
+  # The tracker's pairing of odometry with scans (core/input_pairing.hpp).
+  catkin_add_gtest(test_input_pairing test/core/test_input_pairing.cpp)
+  target_link_libraries(test_input_pairing ${PROJECT_NAME}_core GTest::gtest_main)
+  strict_warnings(test_input_pairing)
+
   foreach(name scenario_loader runner robot_description calibration_file)
     catkin_add_gtest(test_${name} test/io/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_io GTest::gtest_main)
@@ -227,6 +241,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_tracker_params ${PROJECT_NAME}_ros GTest::gtest_main)
   target_compile_definitions(test_tracker_params PRIVATE PT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   strict_warnings(test_tracker_params)
+
+  catkin_add_gtest(test_visualization test/ros/test_visualization.cpp)
+  target_include_directories(test_visualization SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_visualization ${PROJECT_NAME}_ros GTest::gtest_main)
+  strict_warnings(test_visualization)
 
   # The fuzz target's seed corpus replayed with gcc (scripts/fuzz.sh fuzzes it with clang).
   catkin_add_gtest(test_fuzz_replay test/fuzz/test_fuzz_replay.cpp test/fuzz/fuzz_tracker_cycle.cpp)
