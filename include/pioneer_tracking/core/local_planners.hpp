@@ -56,7 +56,7 @@
 
 #include "pioneer_tracking/core/obstacles.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
-#include "pioneer_tracking/core/sim_robot.hpp"
+#include "pioneer_tracking/core/robot_geometry.hpp"
 #include "pioneer_tracking/core/types.hpp"
 
 namespace pioneer_tracking {

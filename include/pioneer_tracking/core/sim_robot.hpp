@@ -26,22 +26,10 @@
 #include "pioneer_tracking/core/dynamic_model.hpp"
 #include "pioneer_tracking/core/geometry.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
+#include "pioneer_tracking/core/robot_geometry.hpp"
 #include "pioneer_tracking/core/world.hpp"
 
 namespace pioneer_tracking {
-
-/// Geometry of the robot, from the URDF (the single source of geometry); defaults are the
-/// Pioneer 3-DX of interfaces.md.
-struct RobotGeometry {
-  /// Footprint in base_link (the axle centre): 0.511 m × 0.425 m, 0.210 m ahead of the axle and
-  /// 0.301 m behind (ARIA's p3dx-sh.p).
-  Shape footprint = Shape::box(Vec2(-0.0455, 0.0), 0.511, 0.425);
-  Pose2 laser_mount{0.02, 0.0, 0.0};  ///< laser frame in base_link (LMS200 ≈ 0.02 m ahead)
-  double wheel_separation = 0.33;     ///< [m]
-  double wheel_radius = 0.0975;       ///< [m]
-  std::string left_wheel_joint = "left_wheel_joint";  ///< URDF joint names (joint_states)
-  std::string right_wheel_joint = "right_wheel_joint";
-};
 
 struct SimRobotParams {
   double watchdog_timeout = 0.6;  ///< [s] RosAria stops the robot this long after the last command

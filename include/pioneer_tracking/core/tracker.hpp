@@ -22,7 +22,7 @@
 #include "pioneer_tracking/core/controller.hpp"
 #include "pioneer_tracking/core/force_field.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
-#include "pioneer_tracking/core/sim_robot.hpp"
+#include "pioneer_tracking/core/robot_geometry.hpp"
 #include "pioneer_tracking/core/trajectory.hpp"
 #include "pioneer_tracking/core/validators.hpp"
 
