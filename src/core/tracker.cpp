@@ -149,22 +149,7 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   s.stamp = in.stamp;
   s.avoidance.mode = field_.mode();  // (the step below fills the rest when it runs)
   const double period = controller_->params().period;
-  // Time went back by more than a second (a simulator reset, a replayed bag): everything that
-  // remembers time starts over — the validator, the controller's ψez, the trajectory clock.
-  if (have_odom_ && std::isfinite(in.stamp) && in.stamp < last_odom_stamp_ - 1.0) {
-    odom_check_.reset();
-    controller_->reset();
-    field_.reset();
-    baseline_mode_ = AvoidanceMode::kFree;
-    baseline_last_error_ = kInf;
-    obstacles_.reset();
-    have_odom_ = have_scan_ = false;
-    last_cmd_ = Command{};
-    if (mode_ != TrackerMode::kStopped) {
-      mode_ = TrackerMode::kWaiting;
-      start_requested_ = params_.start_on_odometry || start_requested_;
-    }
-  }
+  restartIfTimeWentBack(in.stamp);
   double yaw = 0.0;
   const Reject r = odom_check_.check(in, yaw);
   if (r != Reject::kNone) {
@@ -190,23 +175,7 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   s.has_point = true;
   obstacles_.addPose(in.stamp, Pose2{in.x, in.y, yaw}, in.u, in.omega);
   obstacles_.update();
-
-  // The trajectory's clock starts at the first valid odometry from which the robot can move: with
-  // require_scan, once a scan has been seen (a blind robot does not start).
-  const bool can_move = !params_.require_scan || have_scan_;
-  if (start_requested_ && can_move && mode_ != TrackerMode::kTracking) {
-    start_requested_ = false;
-    start_stamp_ = in.stamp;
-    ++starts_;
-    controller_->reset();
-    field_.reset();
-    baseline_mode_ = AvoidanceMode::kFree;
-    baseline_last_error_ = kInf;
-    anchor_ = params_.anchor_at_robot ? Vec2(cp - trajectory_->position(0.0)) : Vec2::Zero();
-    mode_ = TrackerMode::kTracking;
-    end_best_error_ = kInf;
-    finish_reason_.clear();
-  }
+  startIfRequested(in.stamp, cp);
   if (mode_ == TrackerMode::kWaiting || mode_ == TrackerMode::kStopped ||
       mode_ == TrackerMode::kFinished) {
     s.mode = mode_;
@@ -217,52 +186,14 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   s.t_trajectory = t;
   s.reference = trajectory_->position(t) + anchor_;
   s.error = (s.reference - cp).norm();
-  const double t_end = trajectory_->duration();
-  if (t >= t_end - 1e-9) {
-    // After the end: arrived (slow and close, or stopped just past it), timed out, or stalled —
-    // the error no longer falling, a robot hunting the end point rather than arriving.
-    // (An avoidance going round something is not hunting: its time does not count.)
-    const bool avoiding =
-        field_.mode() == AvoidanceMode::kAvoiding || field_.mode() == AvoidanceMode::kReturning ||
-        baseline_mode_ == AvoidanceMode::kAvoiding || baseline_mode_ == AvoidanceMode::kReturning;
-    if (!(end_best_error_ < kInf) || avoiding ||
-        s.error < end_best_error_ - std::max(0.005, 0.1 * end_best_error_)) {
-      end_best_error_ = s.error;
-      end_best_time_ = t;
-    }
-    const bool slow = std::abs(in.u) <= params_.finish_speed;
-    if (slow && s.error <= params_.finish_distance) {
-      finish_reason_ = "arrived";
-    } else if (slow && passedEnd(s.reference, cp, yaw)) {
-      finish_reason_ = "passed_end";
-    } else if (!slow && params_.finish_stall_time > 0.0 &&
-               t >= end_best_time_ + params_.finish_stall_time - 1e-9) {
-      // (moving: a robot waiting for a person to pass is slow, and still arrives)
-      finish_reason_ = "stalled";
-    } else if (t >= t_end + params_.finish_timeout - 1e-9) {
-      finish_reason_ = "timeout";
-    }
-  }
+  if (t >= trajectory_->duration() - 1e-9) checkFinish(t, x, s.reference, s.error);
   if (!finish_reason_.empty()) {
     mode_ = TrackerMode::kFinished;
     s.mode = mode_;
     last_cmd_ = s.command = Command{};
     return s;
   }
-  // Blind without a fresh scan — or with scans too far apart, a rate dropped below 1/scan_timeout
-  // (fresh for a moment after each one, blind between: never "blind = free") — decelerate to
-  // zero (the trajectory clock keeps running). Odometry too far apart: the same.
-  const double scan_age = in.stamp - last_scan_stamp_;
-  const char* fault = nullptr;
-  if (params_.require_scan &&
-      (!have_scan_ || scan_age > params_.scan_timeout || scan_age < -params_.scan_timeout)) {
-    fault = have_scan_ ? "stale_scan" : "no_scan";
-  } else if (params_.require_scan && scan_gap_ > params_.scan_timeout) {
-    fault = "scan_rate";
-  } else if (odom_gap > params_.odom_timeout) {
-    fault = "odometry_rate";
-  }
-  if (fault) {
+  if (const char* fault = inputFault(in.stamp, odom_gap)) {
     mode_ = TrackerMode::kStopping;
     s.mode = mode_;
     s.fault = fault;
@@ -270,13 +201,100 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
     return s;
   }
   mode_ = TrackerMode::kTracking;
-  // With latency compensation the law runs on the state predicted `latency` ahead, so it is given
-  // the reference of that instant (controller.hpp).
+  const Command c = control(t, x, s);
+  s.mode = mode_;
+  last_cmd_ = s.command = capped(t, c, s);
+  controller_->sent(s.command);  // the predictor must know what the robot was told
+  return s;
+}
+
+void TrackerCore::restartIfTimeWentBack(double stamp) {
+  // Time went back by more than a second (a simulator reset, a replayed bag): everything that
+  // remembers time starts over — the validator, the controller's ψez, the trajectory clock.
+  if (!(have_odom_ && std::isfinite(stamp) && stamp < last_odom_stamp_ - 1.0)) return;
+  odom_check_.reset();
+  controller_->reset();
+  field_.reset();
+  baseline_mode_ = AvoidanceMode::kFree;
+  baseline_last_error_ = kInf;
+  obstacles_.reset();
+  have_odom_ = have_scan_ = false;
+  last_cmd_ = Command{};
+  if (mode_ != TrackerMode::kStopped) {
+    mode_ = TrackerMode::kWaiting;
+    start_requested_ = params_.start_on_odometry || start_requested_;
+  }
+}
+
+void TrackerCore::startIfRequested(double stamp, const Vec2& cp) {
+  // The trajectory's clock starts at the first valid odometry from which the robot can move: with
+  // require_scan, once a scan has been seen (a blind robot does not start).
+  const bool can_move = !params_.require_scan || have_scan_;
+  if (!(start_requested_ && can_move && mode_ != TrackerMode::kTracking)) return;
+  start_requested_ = false;
+  start_stamp_ = stamp;
+  ++starts_;
+  controller_->reset();
+  field_.reset();
+  baseline_mode_ = AvoidanceMode::kFree;
+  baseline_last_error_ = kInf;
+  anchor_ = params_.anchor_at_robot ? Vec2(cp - trajectory_->position(0.0)) : Vec2::Zero();
+  mode_ = TrackerMode::kTracking;
+  end_best_error_ = kInf;
+  finish_reason_.clear();
+}
+
+void TrackerCore::checkFinish(double t, const State& x, const Vec2& reference, double error) {
+  // After the end: arrived (slow and close, or stopped just past it), timed out, or stalled —
+  // the error no longer falling, a robot hunting the end point rather than arriving.
+  // (An avoidance going round something is not hunting: its time does not count.)
+  const double t_end = trajectory_->duration();
+  const bool avoiding =
+      field_.mode() == AvoidanceMode::kAvoiding || field_.mode() == AvoidanceMode::kReturning ||
+      baseline_mode_ == AvoidanceMode::kAvoiding || baseline_mode_ == AvoidanceMode::kReturning;
+  if (!(end_best_error_ < kInf) || avoiding ||
+      error < end_best_error_ - std::max(0.005, 0.1 * end_best_error_)) {
+    end_best_error_ = error;
+    end_best_time_ = t;
+  }
+  const bool slow = std::abs(x.u) <= params_.finish_speed;
+  if (slow && error <= params_.finish_distance) {
+    finish_reason_ = "arrived";
+  } else if (slow && passedEnd(reference, Vec2(x.x, x.y), x.psi)) {
+    finish_reason_ = "passed_end";
+  } else if (!slow && params_.finish_stall_time > 0.0 &&
+             t >= end_best_time_ + params_.finish_stall_time - 1e-9) {
+    // (moving: a robot waiting for a person to pass is slow, and still arrives)
+    finish_reason_ = "stalled";
+  } else if (t >= t_end + params_.finish_timeout - 1e-9) {
+    finish_reason_ = "timeout";
+  }
+}
+
+const char* TrackerCore::inputFault(double stamp, double odom_gap) const {
+  // Blind without a fresh scan — or with scans too far apart, a rate dropped below 1/scan_timeout
+  // (fresh for a moment after each one, blind between: never "blind = free") — decelerate to
+  // zero (the trajectory clock keeps running). Odometry too far apart: the same.
+  const double scan_age = stamp - last_scan_stamp_;
+  if (params_.require_scan &&
+      (!have_scan_ || scan_age > params_.scan_timeout || scan_age < -params_.scan_timeout)) {
+    return have_scan_ ? "stale_scan" : "no_scan";
+  } else if (params_.require_scan && scan_gap_ > params_.scan_timeout) {
+    return "scan_rate";
+  } else if (odom_gap > params_.odom_timeout) {
+    return "odometry_rate";
+  }
+  return nullptr;
+}
+
+Command TrackerCore::control(double t, const State& x, TrackerStep& s) {
   // The field works on the measured robot and the reference of now; with latency compensation
   // the law runs on the state predicted `latency` ahead, so the field's two-point reference is
   // handed to it shifted by the reference's own motion over that time (controller.hpp). (Given
   // the reference of t + latency, the field compared the robot of now with a reference one
   // latency ahead — 4 cm at 0.4 m/s — and never saw it back on the trajectory.)
+  const double period = controller_->params().period;
+  const double t_end = trajectory_->duration();
   const double tl = t + controller_->latencyInUse();
   const ReferencePair ref{trajectory_->position(t) + anchor_,
                           trajectory_->position(t + period) + anchor_};
@@ -309,18 +327,19 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
     s.output.omega_d = c.omega;
     s.output.predicted = x;
   }
+  return c;
+}
+
+Command TrackerCore::capped(double t, Command c, TrackerStep& s) const {
   // After the trajectory's end the reference rests at its end point: brake into it (a robot
   // catching up at u_max would otherwise shoot past and, not reversing, have to turn round).
-  if (t >= t_end - 1e-9 && params_.arrival_decel > 0.0)
+  if (t >= trajectory_->duration() - 1e-9 && params_.arrival_decel > 0.0)
     c.u = std::min(c.u, std::sqrt(2.0 * params_.arrival_decel * s.error));
   if (obstacle_ahead_ && c.u > 0.0) {
     c.u = 0.0;
     s.obstacle_ahead = true;
   }
-  s.mode = mode_;
-  last_cmd_ = s.command = limited(c);
-  controller_->sent(s.command);  // the predictor must know what the robot was told
-  return s;
+  return limited(c);
 }
 
 ForceFieldOutput TrackerCore::baselineStep(double /*t*/, const State& x, const ReferencePair& ref,

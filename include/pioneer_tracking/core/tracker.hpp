@@ -143,6 +143,21 @@ class TrackerCore {
   Command decelerate(double dt) const;
   Command limited(const Command& c) const;
   bool passedEnd(const Vec2& end, const Vec2& point, double yaw) const;
+  // The phases of onOdometry, in their order.
+  /// Restart: time went back by more than a second; everything that remembers time starts over.
+  void restartIfTimeWentBack(double stamp);
+  /// Start: the trajectory's clock starts when a start was requested and the robot can move.
+  void startIfRequested(double stamp, const Vec2& cp);
+  /// Finish (after the trajectory's end): sets finish_reason_ when arrived, passed the end,
+  /// stalled or timed out.
+  void checkFinish(double t, const State& x, const Vec2& reference, double error);
+  /// Input fault: the reason to decelerate (no_scan, stale_scan, scan_rate, odometry_rate), or
+  /// nullptr when the inputs are fresh.
+  const char* inputFault(double stamp, double odom_gap) const;
+  /// Control: the force field (or a baseline planner) and the law; fills s.avoidance, s.output.
+  Command control(double t, const State& x, TrackerStep& s);
+  /// Cap: arrival braking after the end, the stop zone, the limits.
+  Command capped(double t, Command c, TrackerStep& s) const;
   /// The baselines (ForceFieldParams::method ≠ force_field): the command of the potential field
   /// or the dynamic window, and the avoidance state in the force field's terms.
   ForceFieldOutput baselineStep(double t, const State& x, const ReferencePair& ref,
