@@ -197,8 +197,6 @@ Vec2 rotate(const Vec2& v, double ang) {
 
 bool ForceField::giveWay(double t, const State& x, const ReferencePair& ref, const ObstacleSet& obs,
                          double period, const Vec2& vr) {
-  const ForceFieldParams& p = params_;
-  const Vec2 pr = x.position();
   // The robot's way: the reference's direction (its heading when the reference rests).
   Vec2 dir = ref.next - ref.now;
   const double vref = dir.norm() / period;
@@ -206,15 +204,27 @@ bool ForceField::giveWay(double t, const State& x, const ReferencePair& ref, con
     dir = Vec2(std::cos(x.psi), std::sin(x.psi));
   else
     dir /= dir.norm();
+  const GiveWayMeeting m = nearestMeeting(x.position(), ref, obs, dir, vr);
+  if (m.threat && !takeGiveWaySide(t, x, ref, obs, dir, vref, m)) return false;
+  if (gw_side_ != 0 && t > gw_until_) {
+    gw_side_ = 0;
+    gw_offset_ = 0.0;
+    gw_yield_ = false;
+  }
+  return gw_side_ != 0;
+}
+
+ForceField::GiveWayMeeting ForceField::nearestMeeting(const Vec2& pr, const ReferencePair& ref,
+                                                      const ObstacleSet& obs, const Vec2& dir,
+                                                      const Vec2& vr) {
+  const ForceFieldParams& p = params_;
   const Vec2 left(-dir.y(), dir.x());
   // The nearest predicted meeting with a mover coming at the robot: closest approach, at the
   // robot's own velocity (a robot that stopped aside is not where the reference is), within
   // give_way_time and closer than give_way_width + the mover's radius; the mover heading against
   // the robot's way (crossings are passed behind, Section 4.2). A mover given way to stays a
   // threat until it is past the robot.
-  bool threat = false;
-  double best_t = kInf, mover_lat = 0.0, need = 0.0, mover_reach = 0.0;
-  Vec2 mover_at = Vec2::Zero();
+  GiveWayMeeting m;
   for (const ObstacleCluster& c : obs.clusters) {
     if (!c.moving || c.size() == 0) continue;
     const Vec2 vo = c.velocity;
@@ -232,80 +242,82 @@ bool ForceField::giveWay(double t, const State& x, const ReferencePair& ref, con
       if (tc <= 0.0 || tc > p.give_way_time) continue;
       if ((r + w * tc).norm() >= width) continue;
     }
-    if (tc < best_t) {
-      best_t = tc;
-      threat = true;
+    if (tc < m.best_t) {
+      m.best_t = tc;
+      m.threat = true;
       gw_track_ = c.track;
       // Its lateral place, from the reference's path: where it is now (a person walking at the
       // robot keeps to its lane; the lateral part of a 2-s prediction is mostly velocity noise).
-      mover_lat = (c.centre - ref.now).dot(left);
-      need = width;
-      mover_at = c.centre;
-      mover_reach = c.radius + 0.3;
+      m.mover_lat = (c.centre - ref.now).dot(left);
+      m.need = width;
+      m.mover_at = c.centre;
+      m.mover_reach = c.radius + 0.3;
     }
   }
-  if (threat) {
-    // Room at each side of the reference's path: the static returns of the current scan ahead
-    // (within the meeting's distance + 1 m) and beside the robot.
-    double room_l = kInf, room_r = kInf;
-    const double ahead = std::max(vref, x.u) * best_t + 1.5;
-    for (std::size_t i = 0; i < obs.points.size(); ++i) {
-      // Not the mover given way to (also where it is not tracked as moving: merged with a wall
-      // close by); other movers do bound the room — giving way to one Pioneer in the paper's
-      // corridor took the robot into the other's lane.
-      if ((obs.points[i] - mover_at).norm() < mover_reach) continue;
-      const Vec2 v = obs.points[i] - pr;
-      const double along = v.dot(dir);
-      if (along < -0.3 || along > ahead) continue;
-      const double lat = (obs.points[i] - ref.now).dot(left);
-      if (lat > 0.0) room_l = std::min(room_l, lat);
-      if (lat < 0.0) room_r = std::min(room_r, -lat);
-    }
-    const double hi = room_l - p.wall_margin, lo = -(room_r - p.wall_margin);
-    const double yl = mover_lat + need, yr = mover_lat - need;  // the robot's place left / right
-    const bool ok_l = yl <= hi, ok_r = yr >= lo;
-    int side = 0;
-    if (gw_side_ != 0) {
-      side = gw_side_;  // the side taken is kept for this meeting (crossing back is the danger)
-    } else if (ok_l && ok_r) {
-      side = hi - yl > yr - lo ? +1 : -1;  // the side with more room to spare
-    } else if (ok_l) {
-      side = +1;
-    } else if (ok_r) {
-      side = -1;
-    } else {  // no room: as far out of its way as the room allows, and wait there
-      side = hi - mover_lat > mover_lat - lo ? +1 : -1;
-    }
-    gw_yield_ = side > 0 ? !ok_l : !ok_r;
-    if (gw_yield_ && !p.yield) {
-      // No room on the side to give way to: left to the force field (eq. 16 with dpred, the
-      // pass-behind rule). Waiting as far aside as there was room stood the robot in the path of
-      // the Pioneers of the paper's corridor, which ran into it (6 of 10 lab seeds).
-      gw_side_ = 0;
-      gw_offset_ = 0.0;
-      gw_yield_ = false;
-      gw_until_ = -kInf;
-      return false;
-    }
-    const double target = side > 0 ? std::min(yl, hi) : std::max(yr, lo);
-    // Never less of a shift than already taken for this meeting (no creeping back into it).
-    if (gw_side_ == side)
-      gw_offset_ = side > 0 ? std::max(gw_offset_, target) : std::min(gw_offset_, target);
-    else
-      gw_offset_ = target;
-    // … but never toward the mover's side of the path.
-    gw_offset_ = side > 0 ? std::max(gw_offset_, 0.0) : std::min(gw_offset_, 0.0);
-    gw_side_ = side;
-    // Held until the mover is predicted past (the closest approach + 1.5 s): close by, a person
-    // beside a wall merges with it in the scan and is no longer tracked as moving.
-    gw_until_ = std::max(gw_until_, t + best_t + 1.5);
+  return m;
+}
+
+bool ForceField::takeGiveWaySide(double t, const State& x, const ReferencePair& ref,
+                                 const ObstacleSet& obs, const Vec2& dir, double vref,
+                                 const GiveWayMeeting& m) {
+  const ForceFieldParams& p = params_;
+  const Vec2 pr = x.position();
+  const Vec2 left(-dir.y(), dir.x());
+  // Room at each side of the reference's path: the static returns of the current scan ahead
+  // (within the meeting's distance + 1 m) and beside the robot.
+  double room_l = kInf, room_r = kInf;
+  const double ahead = std::max(vref, x.u) * m.best_t + 1.5;
+  for (std::size_t i = 0; i < obs.points.size(); ++i) {
+    // Not the mover given way to (also where it is not tracked as moving: merged with a wall
+    // close by); other movers do bound the room — giving way to one Pioneer in the paper's
+    // corridor took the robot into the other's lane.
+    if ((obs.points[i] - m.mover_at).norm() < m.mover_reach) continue;
+    const Vec2 v = obs.points[i] - pr;
+    const double along = v.dot(dir);
+    if (along < -0.3 || along > ahead) continue;
+    const double lat = (obs.points[i] - ref.now).dot(left);
+    if (lat > 0.0) room_l = std::min(room_l, lat);
+    if (lat < 0.0) room_r = std::min(room_r, -lat);
   }
-  if (gw_side_ != 0 && t > gw_until_) {
+  const double hi = room_l - p.wall_margin, lo = -(room_r - p.wall_margin);
+  const double yl = m.mover_lat + m.need, yr = m.mover_lat - m.need;  // the place left / right
+  const bool ok_l = yl <= hi, ok_r = yr >= lo;
+  int side = 0;
+  if (gw_side_ != 0) {
+    side = gw_side_;  // the side taken is kept for this meeting (crossing back is the danger)
+  } else if (ok_l && ok_r) {
+    side = hi - yl > yr - lo ? +1 : -1;  // the side with more room to spare
+  } else if (ok_l) {
+    side = +1;
+  } else if (ok_r) {
+    side = -1;
+  } else {  // no room: as far out of its way as the room allows, and wait there
+    side = hi - m.mover_lat > m.mover_lat - lo ? +1 : -1;
+  }
+  gw_yield_ = side > 0 ? !ok_l : !ok_r;
+  if (gw_yield_ && !p.yield) {
+    // No room on the side to give way to: left to the force field (eq. 16 with dpred, the
+    // pass-behind rule). Waiting as far aside as there was room stood the robot in the path of
+    // the Pioneers of the paper's corridor, which ran into it (6 of 10 lab seeds).
     gw_side_ = 0;
     gw_offset_ = 0.0;
     gw_yield_ = false;
+    gw_until_ = -kInf;
+    return false;
   }
-  return gw_side_ != 0;
+  const double target = side > 0 ? std::min(yl, hi) : std::max(yr, lo);
+  // Never less of a shift than already taken for this meeting (no creeping back into it).
+  if (gw_side_ == side)
+    gw_offset_ = side > 0 ? std::max(gw_offset_, target) : std::min(gw_offset_, target);
+  else
+    gw_offset_ = target;
+  // … but never toward the mover's side of the path.
+  gw_offset_ = side > 0 ? std::max(gw_offset_, 0.0) : std::min(gw_offset_, 0.0);
+  gw_side_ = side;
+  // Held until the mover is predicted past (the closest approach + 1.5 s): close by, a person
+  // beside a wall merges with it in the scan and is no longer tracked as moving.
+  gw_until_ = std::max(gw_until_, t + m.best_t + 1.5);
+  return true;
 }
 
 ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair& ref,
@@ -324,7 +336,6 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
   const bool paced = p.variant == FieldVariant::kPaced;
   // The paper's robot position (x_k, y_k) is the controlled point of eq. (1).
   const Vec2 pr = x.position();
-  const Vec2& centre = pr;
   const bool sane = x.isFinite() && ref.now.allFinite() && ref.next.allFinite() &&
                     look.allFinite() && std::isfinite(t) && std::isfinite(a);
   if (!sane) {  // nothing to decide on: keep the state, pass the reference through
@@ -332,20 +343,44 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
     out.excluded = mode_ == AvoidanceMode::kAvoiding || mode_ == AvoidanceMode::kReturning;
     return out;
   }
-
-  // The nearest return (by the predicted distance of eq. 21 for a moving obstacle), and the
-  // cosine test of every return near enough to matter — for a mover also at its predicted place.
-  // Paced: only the current scan's returns (within force_cone of the heading) make |F|; the
-  // remembered ones still take part in the cosine test.
-  const double zone_hold = p.D + p.zone_hysteresis;
   // (ux, uy) of eq. (21): the velocity of the controlled point (paced; held: the axle's).
   const Vec2 head(std::cos(x.psi), std::sin(x.psi));
   const Vec2 vr =
       paced ? Vec2(x.u * head + a * x.omega * Vec2(-head.y(), head.x())) : Vec2(x.u * head);
+  bool start = false, hold = false;
+  const std::size_t nearest = eq21Nearest(x, look, obs, vr, start, hold, out);
+  // Paced: |F| > 0 (eq. 16) — the field acts; giving way to a mover coming at the robot.
+  const bool field_on = out.dist <= p.D || out.dist_now <= p.d;
+  const bool giving = paced && p.give_way && p.dynamic && giveWay(t, x, ref, obs, period, vr);
+  updateMode(t, pr, ref, start || giving, hold || (paced && (field_on || giving)), out);
+  if (mode_ != AvoidanceMode::kAvoiding) return out;
+
+  if (field_on) out.force = eq16Force(x.u, u_max, out.dist, out.dist_now);
+  eq19Alpha(x.psi, giving, out);
+  // distn: another obstacle in the normal direction (not the principal return's own segment).
+  // (Not while giving way: a mover beside a wall is not a pocket to turn back out of.)
+  if (p.escape && !giving && out.have_obstacle && out.dist <= p.D)
+    distnEscape(pr, obs, nearest, out);
+  const Vec2 b = eq18DesiredStep(ref, look, pr, head, u_max, period, giving, out);
+  eq18Advance(pr, b, field_on, out);
+  return out;
+}
+
+std::size_t ForceField::eq21Nearest(const State& x, const Vec2& look, const ObstacleSet& obs,
+                                    const Vec2& vr, bool& start, bool& hold,
+                                    ForceFieldOutput& out) const {
+  // The nearest return (by the predicted distance of eq. 21 for a moving obstacle), and the
+  // cosine test of every return near enough to matter — for a mover also at its predicted place.
+  // Paced: only the current scan's returns (within force_cone of the heading) make |F|; the
+  // remembered ones still take part in the cosine test.
+  const ForceFieldParams& p = params_;
+  const bool paced = p.variant == FieldVariant::kPaced;
+  const Vec2 centre = x.position();
+  const Vec2 head(std::cos(x.psi), std::sin(x.psi));
+  const double zone_hold = p.D + p.zone_hysteresis;
   const double cone_cos = std::cos(p.force_cone);
   const bool use_cone = paced && p.force_cone < M_PI;
   std::size_t nearest = 0;
-  bool start = false, hold = false;
   auto inWay = [&](const Vec2& q, double cos_limit, double width) {
     return cosPhi(centre, look, q) < cos_limit && distanceToSegment(q, centre, look) < width;
   };
@@ -395,20 +430,21 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
     out.moving = p.dynamic && ci < obs.clusters.size() && obs.clusters[ci].moving;
     if (out.moving) out.obstacle_velocity = obs.clusters[ci].velocity;
   }
-  // Paced: |F| > 0 (eq. 16) — the field acts; giving way to a mover coming at the robot.
-  const bool field_on = out.dist <= p.D || out.dist_now <= p.d;
-  const bool giving = paced && p.give_way && p.dynamic && giveWay(t, x, ref, obs, period, vr);
+  return nearest;
+}
 
-  // Mode changes.
-  if (mode_ != AvoidanceMode::kAvoiding && (start || giving)) {
+void ForceField::updateMode(double t, const Vec2& pr, const ReferencePair& ref, bool enter,
+                            bool keep, ForceFieldOutput& out) {
+  const ForceFieldParams& p = params_;
+  const bool paced = p.variant == FieldVariant::kPaced;
+  if (mode_ != AvoidanceMode::kAvoiding && enter) {
     mode_ = AvoidanceMode::kAvoiding;
     xd_alpha_ = pr;
     t_enter_ = t;
     side_ = 0;
     pocket_ = false;
     last_step_ = 0.0;
-  } else if (mode_ == AvoidanceMode::kAvoiding && !hold && !(paced && (field_on || giving)) &&
-             t - t_enter_ >= p.min_hold - 1e-9) {
+  } else if (mode_ == AvoidanceMode::kAvoiding && !keep && t - t_enter_ >= p.min_hold - 1e-9) {
     mode_ = AvoidanceMode::kReturning;
   }
   // Back on the trajectory: close to the reference, and no longer closing in on it (the error has
@@ -424,28 +460,32 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
   last_error_ = err;
   out.mode = mode_;
   out.excluded = mode_ == AvoidanceMode::kAvoiding || mode_ == AvoidanceMode::kReturning;
-  if (mode_ != AvoidanceMode::kAvoiding) return out;
+}
 
+double ForceField::eq17Eta(double u, double u_max) const {
+  return params_.rho * std::min(std::abs(u), u_max) / u_max;
+}
+
+double ForceField::eq16Force(double u, double u_max, double dist, double dist_now) const {
   // (16), (17): the magnitude, bounded, used as an angle (dist: dpred for a mover, eq. 21; what
   // is already within d now gets the full deflection whatever its prediction).
-  if (field_on) {
-    if (out.dist <= p.d || out.dist_now <= p.d) {
-      out.force = p.alpha_max;
-    } else {
-      const double eta = p.rho * std::min(std::abs(x.u), u_max) / u_max;
-      out.force = std::min(p.alpha_max, p.c_f * eta / (out.dist - p.d));
-      // The guard band: at dist → d the force reaches alpha_max whatever the speed (a slow robot
-      // has a weak field, eq. 17, and would otherwise jump between ~0 and alpha_max at d).
-      if (p.guard_band > 0.0)
-        out.force = std::max(
-            out.force,
-            p.alpha_max * std::clamp((p.d + p.guard_band - out.dist) / p.guard_band, 0.0, 1.0));
-    }
-  }
+  const ForceFieldParams& p = params_;
+  if (dist <= p.d || dist_now <= p.d) return p.alpha_max;
+  double force = std::min(p.alpha_max, p.c_f * eq17Eta(u, u_max) / (dist - p.d));
+  // The guard band: at dist → d the force reaches alpha_max whatever the speed (a slow robot
+  // has a weak field, eq. 17, and would otherwise jump between ~0 and alpha_max at d).
+  if (p.guard_band > 0.0)
+    force = std::max(
+        force, p.alpha_max * std::clamp((p.d + p.guard_band - dist) / p.guard_band, 0.0, 1.0));
+  return force;
+}
+
+void ForceField::eq19Alpha(double psi, bool giving, ForceFieldOutput& out) {
   // (19) with the sign pinned to turn away, and the dead-ahead tie-break; for a moving obstacle
   // the side that passes behind it: toward where it comes from (Section 4.2, Fig. 6). Giving way,
   // the side given way to.
-  const Vec2 robot_left(-std::sin(x.psi), std::cos(x.psi));
+  const ForceFieldParams& p = params_;
+  const Vec2 robot_left(-std::sin(psi), std::cos(psi));
   const double crossing = out.obstacle_velocity.dot(robot_left);
   if (giving && out.have_obstacle && out.moving) {
     side_ = gw_side_;
@@ -467,79 +507,46 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
   // lane — the place given way to already keeps wall_margin from it — unless it is within the
   // guard band of d.
   if (giving && !out.moving && out.dist > p.d + p.guard_band) out.alpha = 0.0;
+}
 
-  // distn: another obstacle in the normal direction (not the principal return's own segment).
-  // (Not while giving way: a mover beside a wall is not a pocket to turn back out of.)
-  if (p.escape && !giving && out.have_obstacle && out.dist <= p.D) {
-    const Vec2 n = (out.obstacle - centre) / std::max(out.dist, 1e-9);
-    const Vec2 left(-n.y(), n.x());
-    const double cone = std::cos(p.escape_cone);
-    const std::size_t own = obs.segment.size() > nearest ? obs.segment[nearest] : 0;
-    double dl = kInf, dr = kInf;
-    const double D2 = p.D * p.D * (1.0 + 1e-12);
-    for (std::size_t i = 0; i < obs.points.size(); ++i) {
-      if (i < obs.segment.size() && obs.segment[i] == own) continue;
-      const Vec2 v = obs.points[i] - centre;
-      if (v.squaredNorm() > D2) continue;  // surely r > D (see above): skipped unrooted
-      const double r = v.norm();
-      if (r > p.D || r < 1e-9) continue;
-      const double lat = v.dot(left) / r;
-      if (lat >= cone) dl = std::min(dl, r);
-      if (-lat >= cone) dr = std::min(dr, r);
-    }
-    // Turning away from the principal obstacle (side_) leads into the other one: deepen the turn
-    // by π/2 in the same direction, so the modified point heads back out of the pocket.
-    const int s = side_ == 0 ? 1 : side_;
-    const double toward = s > 0 ? dl : dr;
-    if (toward <= p.D) {
-      out.escape = s;
-      out.distn = toward;
-      side_ = s;
-      pocket_ = true;
-    }
-    out.alpha = std::clamp(out.alpha + out.escape * M_PI / 2.0, -M_PI, M_PI);
+void ForceField::distnEscape(const Vec2& centre, const ObstacleSet& obs, std::size_t nearest,
+                             ForceFieldOutput& out) {
+  const ForceFieldParams& p = params_;
+  const Vec2 n = (out.obstacle - centre) / std::max(out.dist, 1e-9);
+  const Vec2 left(-n.y(), n.x());
+  const double cone = std::cos(p.escape_cone);
+  const std::size_t own = obs.segment.size() > nearest ? obs.segment[nearest] : 0;
+  double dl = kInf, dr = kInf;
+  const double D2 = p.D * p.D * (1.0 + 1e-12);
+  for (std::size_t i = 0; i < obs.points.size(); ++i) {
+    if (i < obs.segment.size() && obs.segment[i] == own) continue;
+    const Vec2 v = obs.points[i] - centre;
+    if (v.squaredNorm() > D2) continue;  // surely r > D (see above): skipped unrooted
+    const double r = v.norm();
+    if (r > p.D || r < 1e-9) continue;
+    const double lat = v.dot(left) / r;
+    if (lat >= cone) dl = std::min(dl, r);
+    if (-lat >= cone) dr = std::min(dr, r);
   }
+  // Turning away from the principal obstacle (side_) leads into the other one: deepen the turn
+  // by π/2 in the same direction, so the modified point heads back out of the pocket.
+  const int s = side_ == 0 ? 1 : side_;
+  const double toward = s > 0 ? dl : dr;
+  if (toward <= p.D) {
+    out.escape = s;
+    out.distn = toward;
+    side_ = s;
+    pocket_ = true;
+  }
+  out.alpha = std::clamp(out.alpha + out.escape * M_PI / 2.0, -M_PI, M_PI);
+}
 
+Vec2 ForceField::eq18DesiredStep(const ReferencePair& ref, const Vec2& look, const Vec2& pr,
+                                 const Vec2& head, double u_max, double period, bool giving,
+                                 ForceFieldOutput& out) {
+  const ForceFieldParams& p = params_;
   Vec2 b = ref.next - ref.now;
-  if (paced) {
-    // σ_k (18): 1 at |F_k| = 0, down to σ as |F_k| reaches sigma_force (a turn of π/2: the point
-    // no longer advances toward the reference).
-    out.sigma = 1.0 - (1.0 - p.sigma) * std::min(1.0, out.force / p.sigma_force);
-    // Built on the desired point: the step from xdα(k) to x_d(k+1) (the reference's own step
-    // when xdα is on it), at up to catch_up·u_max while the point lags (Remark 8) — faster than
-    // the reference only while the point is within `leash` of the robot. Giving way, x_d is
-    // offset sideways by the lateral place chosen.
-    const double len_ref = b.norm();
-    Vec2 g = ref.next - xd_alpha_;
-    double len_max = p.catch_up * u_max * period;
-    if ((xd_alpha_ - pr).norm() > p.leash) len_max = len_ref;
-    len_max = std::max(len_max, len_ref);
-    if (giving) {
-      // A lane change to the place given way to, at most lane_angle off the way (the body, not
-      // only the controlled point, must be out of the mover's lane: a point moved straight aside
-      // left the robot standing across the corridor, its rear in the lane); without the room
-      // for it, slowly (yield_speed).
-      const Vec2 dir = len_ref > 1e-9 ? Vec2(b / len_ref) : head;
-      const Vec2 lft(-dir.y(), dir.x());
-      const double lat_to = (ref.next + gw_offset_ * lft - xd_alpha_).dot(lft);
-      // Until aside, as fast along as the lane change needs (up to len_max); then at the
-      // reference's pace — or, without the room, at yield_speed.
-      const double tl = std::tan(p.lane_angle);
-      double along = g.dot(dir);
-      if (std::abs(lat_to) > 0.02)
-        along = std::max(along, std::abs(lat_to) / tl);
-      else if (gw_yield_)
-        along = std::min(along, p.yield_speed * period);
-      along = std::clamp(along, 0.0, len_max);
-      const double lat_max = tl * std::max(along, p.min_speed * period);
-      b = along * dir + std::clamp(lat_to, -lat_max, lat_max) * lft;
-      out.give_way = gw_offset_;
-      out.yield = gw_yield_;
-    } else {
-      const double gn = g.norm();
-      b = gn > len_max ? Vec2(g * (len_max / gn)) : g;
-    }
-  } else {
+  if (p.variant != FieldVariant::kPaced) {
     // (18): the modified desired point, σ for the whole avoidance, on the reference's step.
     out.sigma = p.sigma;
     const double floor = p.min_speed * period;
@@ -552,7 +559,49 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
       const double len = std::max(floor, last_step_);
       b = to.norm() > len ? Vec2(to / to.norm() * len) : to;
     }
+    return b;
   }
+  // σ_k (18): 1 at |F_k| = 0, down to σ as |F_k| reaches sigma_force (a turn of π/2: the point
+  // no longer advances toward the reference).
+  out.sigma = 1.0 - (1.0 - p.sigma) * std::min(1.0, out.force / p.sigma_force);
+  // Built on the desired point: the step from xdα(k) to x_d(k+1) (the reference's own step
+  // when xdα is on it), at up to catch_up·u_max while the point lags (Remark 8) — faster than
+  // the reference only while the point is within `leash` of the robot. Giving way, x_d is
+  // offset sideways by the lateral place chosen.
+  const double len_ref = b.norm();
+  Vec2 g = ref.next - xd_alpha_;
+  double len_max = p.catch_up * u_max * period;
+  if ((xd_alpha_ - pr).norm() > p.leash) len_max = len_ref;
+  len_max = std::max(len_max, len_ref);
+  if (!giving) {
+    const double gn = g.norm();
+    return gn > len_max ? Vec2(g * (len_max / gn)) : g;
+  }
+  // A lane change to the place given way to, at most lane_angle off the way (the body, not
+  // only the controlled point, must be out of the mover's lane: a point moved straight aside
+  // left the robot standing across the corridor, its rear in the lane); without the room
+  // for it, slowly (yield_speed).
+  const Vec2 dir = len_ref > 1e-9 ? Vec2(b / len_ref) : head;
+  const Vec2 lft(-dir.y(), dir.x());
+  const double lat_to = (ref.next + gw_offset_ * lft - xd_alpha_).dot(lft);
+  // Until aside, as fast along as the lane change needs (up to len_max); then at the
+  // reference's pace — or, without the room, at yield_speed.
+  const double tl = std::tan(p.lane_angle);
+  double along = g.dot(dir);
+  if (std::abs(lat_to) > 0.02)
+    along = std::max(along, std::abs(lat_to) / tl);
+  else if (gw_yield_)
+    along = std::min(along, p.yield_speed * period);
+  along = std::clamp(along, 0.0, len_max);
+  const double lat_max = tl * std::max(along, p.min_speed * period);
+  b = along * dir + std::clamp(lat_to, -lat_max, lat_max) * lft;
+  out.give_way = gw_offset_;
+  out.yield = gw_yield_;
+  return b;
+}
+
+void ForceField::eq18Advance(const Vec2& pr, const Vec2& b, bool field_on, ForceFieldOutput& out) {
+  const bool paced = params_.variant == FieldVariant::kPaced;
   Vec2 v = out.sigma * rotate(b, out.alpha);
   // Paced: never a step toward the nearest return while the field acts — α turns the way to x_d,
   // not the way from the obstacle, and once the robot has turned round in clutter a rotation by
@@ -573,7 +622,6 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
   const Vec2 next = xd_alpha_ + v;
   out.reference = ReferencePair{xd_alpha_, next};
   xd_alpha_ = next;
-  return out;
 }
 
 void ScanObstacles::addPose(double stamp, const Pose2& base, double u, double omega) {

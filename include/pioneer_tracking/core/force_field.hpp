@@ -232,9 +232,50 @@ class ForceField {
   double gw_until_ = -kInf;   ///< … until this time (held after the last threat) [s]
   bool gw_yield_ = false;     ///< … without room: waiting
   int gw_track_ = -1;         ///< … to this mover's track
+  /// The nearest predicted meeting with a mover coming at the robot (giveWay).
+  struct GiveWayMeeting {
+    bool threat = false;           ///< a mover to give way to
+    double best_t = kInf;          ///< [s] until the closest approach
+    double mover_lat = 0.0;        ///< [m] its lateral place from the reference's path
+    double need = 0.0;             ///< [m] the lateral distance to keep from it
+    Vec2 mover_at = Vec2::Zero();  ///< [m] where it is now
+    double mover_reach = 0.0;      ///< [m] its returns: within this of mover_at
+  };
   /// The give-way decision of one step (paced): updates gw_*; true while giving way.
   bool giveWay(double t, const State& x, const ReferencePair& ref, const ObstacleSet& obs,
                double period, const Vec2& vr);
+  /// giveWay: the nearest meeting along the robot's way `dir` (sets gw_track_ to its mover).
+  GiveWayMeeting nearestMeeting(const Vec2& pr, const ReferencePair& ref, const ObstacleSet& obs,
+                                const Vec2& dir, const Vec2& vr);
+  /// giveWay: the side and lateral offset for meeting `m` from the room the static returns
+  /// leave; false when there is no room and yielding is off (giving way is then cancelled).
+  bool takeGiveWaySide(double t, const State& x, const ReferencePair& ref, const ObstacleSet& obs,
+                       const Vec2& dir, double vref, const GiveWayMeeting& m);
+
+  // The phases of step(), one per equation of the paper's Section 4.
+  /// dist_k, with dpred of eq. (21) for a moving obstacle: the nearest return (into out: dist,
+  /// dist_now, obstacle, beta, moving…), and the zone tests (`start`: in the way within D;
+  /// `hold`: still in the way). Returns the nearest return's index.
+  std::size_t eq21Nearest(const State& x, const Vec2& look, const ObstacleSet& obs, const Vec2& vr,
+                          bool& start, bool& hold, ForceFieldOutput& out) const;
+  /// The mode changes: `enter` starts an avoidance, without `keep` it ends (after min_hold); back
+  /// on the trajectory it is over.
+  void updateMode(double t, const Vec2& pr, const ReferencePair& ref, bool enter, bool keep,
+                  ForceFieldOutput& out);
+  /// η of eq. (17) at the robot's speed u.
+  double eq17Eta(double u, double u_max) const;
+  /// |F| of eq. (16), bounded by alpha_max, with the guard band at d.
+  double eq16Force(double u, double u_max, double dist, double dist_now) const;
+  /// α of eq. (19): the side to turn to (away, or behind a crossing mover), times |F|.
+  void eq19Alpha(double psi, bool giving, ForceFieldOutput& out);
+  /// distn_k: another obstacle normal to the principal one adds ±π/2 to α (the pocket escape).
+  void distnEscape(const Vec2& centre, const ObstacleSet& obs, std::size_t nearest,
+                   ForceFieldOutput& out);
+  /// The desired step of eq. (18) before its rotation, and σ_k (into out.sigma).
+  Vec2 eq18DesiredStep(const ReferencePair& ref, const Vec2& look, const Vec2& pr, const Vec2& head,
+                       double u_max, double period, bool giving, ForceFieldOutput& out);
+  /// eq. (18): xdα(k+1) = xdα(k) + σ_k R(α_k) b, into out.reference.
+  void eq18Advance(const Vec2& pr, const Vec2& b, bool field_on, ForceFieldOutput& out);
 };
 
 /// Keeps the newest scan until the robot's pose at its stamp is known, then turns it into
