@@ -77,7 +77,26 @@ void ObstacleTracker::update(ObstacleSet& set) {
       break;
     }
   }
+  selectCandidates(set);
+  associate(set);
+  for (std::size_t c : cand_) {
+    ObstacleTrack& tr = tracks_[static_cast<std::size_t>(track_of_[c])];
+    updateTrack(tr, set, c);
+    ObstacleCluster& out = set.clusters[c];
+    out.track = tr.id;
+    out.moving = tr.moving;
+    out.velocity = tr.moving ? tr.velocity : Vec2::Zero();
+  }
+  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
+                               [&](const ObstacleTrack& tr) {
+                                 return now - tr.last_seen > params_.lost_time + 1e-9;
+                               }),
+                tracks_.end());
+}
+
+void ObstacleTracker::selectCandidates(const ObstacleSet& set) {
   // The fresh compact clusters (remembered returns are not measurements).
+  const double now = set.stamp;
   std::vector<std::size_t>& cand = cand_;
   cand.clear();
   for (std::size_t c = 0; c < set.clusters.size(); ++c) {
@@ -87,7 +106,12 @@ void ObstacleTracker::update(ObstacleSet& set) {
     if (cl.begin < set.seen.size() && std::abs(set.seen[cl.begin] - now) > 1e-9) continue;
     cand.push_back(c);
   }
+}
+
+void ObstacleTracker::associate(const ObstacleSet& set) {
   // Greedy nearest-neighbour association within the gates.
+  const double now = set.stamp;
+  const std::vector<std::size_t>& cand = cand_;
   auto& pairs = pairs_;  // (distance, track, cluster)
   pairs.clear();
   for (std::size_t t = 0; t < tracks_.size(); ++t) {
@@ -120,71 +144,67 @@ void ObstacleTracker::update(ObstacleSet& set) {
     tracks_.push_back(tr);
     track_used.push_back(false);  // updated below like the others
   }
-  for (std::size_t c : cand) {
-    ObstacleTrack& tr = tracks_[static_cast<std::size_t>(track_of[c])];
-    const Vec2& centre = set.clusters[c].centre;
+}
+
+void ObstacleTracker::updateTrack(ObstacleTrack& tr, const ObstacleSet& set, std::size_t c) {
+  const double now = set.stamp;
+  const Vec2& centre = set.clusters[c].centre;
+  tr.history.emplace_back(now, centre);
+  while (tr.history.size() > 2 && tr.history.front().first < now - params_.window - 1e-9)
+    tr.history.pop_front();
+  // A cluster whose size jumps (a piece of a wall sliding into view, a box showing another
+  // face) moves its centre without moving: its velocity is not trusted until the size settles.
+  const double radius = set.clusters[c].radius;
+  if (tr.hits > 0 && std::abs(radius - tr.radius) > params_.size_jump) {
+    tr.history.clear();
     tr.history.emplace_back(now, centre);
-    while (tr.history.size() > 2 && tr.history.front().first < now - params_.window - 1e-9)
-      tr.history.pop_front();
-    // A cluster whose size jumps (a piece of a wall sliding into view, a box showing another
-    // face) moves its centre without moving: its velocity is not trusted until the size settles.
-    const double radius = set.clusters[c].radius;
-    if (tr.hits > 0 && std::abs(radius - tr.radius) > params_.size_jump) {
-      tr.history.clear();
-      tr.history.emplace_back(now, centre);
-      tr.shapes.clear();
-      tr.hits = 0;
-      tr.moving = false;
-    }
-    tr.radius = radius;
-    ++tr.hits;
-    tr.last_seen = now;
-    tr.position = centre;
-    tr.velocity = slope(tr.history);
-    if (tr.speed() > params_.max_speed) {  // an association jump, not a motion: start over
-      tr.history.clear();
-      tr.history.emplace_back(now, centre);
-      tr.velocity = Vec2::Zero();
-      tr.hits = 1;
-      tr.moving = false;
-    }
-    // The surface test: the first quartile of the distances from each return now to the nearest
-    // return of the oldest shape in the window.
-    const ObstacleCluster& cl = set.clusters[c];
-    std::vector<Vec2> pts(set.points.begin() + static_cast<long>(cl.begin),
-                          set.points.begin() + static_cast<long>(cl.end));
-    tr.displaced = 0.0;
-    if (!tr.shapes.empty()) {
-      const std::vector<Vec2>& old = tr.shapes.front().second;
-      std::vector<double>& near = near_;
-      near.clear();
-      for (const Vec2& q : pts) {
-        double m = kInf;
-        for (const Vec2& o : old) m = std::min(m, (q - o).squaredNorm());
-        near.push_back(std::sqrt(m));
-      }
-      std::nth_element(near.begin(), near.begin() + static_cast<long>(near.size() / 4), near.end());
-      tr.displaced = near[near.size() / 4];
-    }
-    tr.shapes.emplace_back(now, std::move(pts));
-    while (tr.shapes.size() > 2 && tr.shapes.front().first < now - params_.window - 1e-9)
-      tr.shapes.pop_front();
-    if (tr.hits >= params_.confirm) {
-      if (tr.speed() > params_.moving_speed && tr.displaced > params_.static_match)
-        tr.moving = true;
-      if (tr.speed() < 0.5 * params_.moving_speed || tr.displaced < 0.5 * params_.static_match)
-        tr.moving = false;
-    }
-    ObstacleCluster& out = set.clusters[c];
-    out.track = tr.id;
-    out.moving = tr.moving;
-    out.velocity = tr.moving ? tr.velocity : Vec2::Zero();
+    tr.shapes.clear();
+    tr.hits = 0;
+    tr.moving = false;
   }
-  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
-                               [&](const ObstacleTrack& tr) {
-                                 return now - tr.last_seen > params_.lost_time + 1e-9;
-                               }),
-                tracks_.end());
+  tr.radius = radius;
+  ++tr.hits;
+  tr.last_seen = now;
+  tr.position = centre;
+  tr.velocity = slope(tr.history);
+  if (tr.speed() > params_.max_speed) {  // an association jump, not a motion: start over
+    tr.history.clear();
+    tr.history.emplace_back(now, centre);
+    tr.velocity = Vec2::Zero();
+    tr.hits = 1;
+    tr.moving = false;
+  }
+  updateDisplacement(tr, set, c);
+  if (tr.hits >= params_.confirm) {
+    if (tr.speed() > params_.moving_speed && tr.displaced > params_.static_match) tr.moving = true;
+    if (tr.speed() < 0.5 * params_.moving_speed || tr.displaced < 0.5 * params_.static_match)
+      tr.moving = false;
+  }
+}
+
+void ObstacleTracker::updateDisplacement(ObstacleTrack& tr, const ObstacleSet& set, std::size_t c) {
+  // The surface test: the first quartile of the distances from each return now to the nearest
+  // return of the oldest shape in the window.
+  const double now = set.stamp;
+  const ObstacleCluster& cl = set.clusters[c];
+  std::vector<Vec2> pts(set.points.begin() + static_cast<long>(cl.begin),
+                        set.points.begin() + static_cast<long>(cl.end));
+  tr.displaced = 0.0;
+  if (!tr.shapes.empty()) {
+    const std::vector<Vec2>& old = tr.shapes.front().second;
+    std::vector<double>& near = near_;
+    near.clear();
+    for (const Vec2& q : pts) {
+      double m = kInf;
+      for (const Vec2& o : old) m = std::min(m, (q - o).squaredNorm());
+      near.push_back(std::sqrt(m));
+    }
+    std::nth_element(near.begin(), near.begin() + static_cast<long>(near.size() / 4), near.end());
+    tr.displaced = near[near.size() / 4];
+  }
+  tr.shapes.emplace_back(now, std::move(pts));
+  while (tr.shapes.size() > 2 && tr.shapes.front().first < now - params_.window - 1e-9)
+    tr.shapes.pop_front();
 }
 
 }  // namespace pioneer_tracking

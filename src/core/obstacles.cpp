@@ -126,6 +126,68 @@ struct BearingWindow {
   }
 };
 
+// The bearing of kept return k (atan2 of its point in the laser frame).
+double bearingOf(const std::vector<Vec2>& points_laser, const ObstacleWork& work, std::size_t k) {
+  const Vec2& pl = points_laser[work.source[k]];
+  return std::atan2(pl.y(), pl.x());
+}
+
+// Whether a cluster ends between kept returns k − 1 and k (k < n); `begin` is the cluster's first.
+bool isCut(const ObstacleSet& out, const std::vector<Vec2>& points_laser, const ObstacleWork& work,
+           std::size_t begin, std::size_t k, double inc, const ObstacleParams& p) {
+  const std::vector<double>& range = work.range;
+  const double gap = std::max(p.cluster_gap, p.gap_beams * inc * std::max(range[k], range[k - 1]));
+  const double step = (out.points[k] - out.points[k - 1]).norm();
+  bool cut = step > gap;
+  // A wall seen at grazing incidence: its returns are further apart than the gap, but each
+  // comes from the next beam and continues the straight run of the two before it (within
+  // split_distance): not a cut, up to wall_length apart. (A doorway leaves beams without a
+  // return, or with a far one, between its sides: still a cut.)
+  if (cut && k >= begin + 2 && step <= p.wall_length &&
+      std::abs(bearingOf(points_laser, work, k) - bearingOf(points_laser, work, k - 1)) <=
+          1.5 * inc + 1e-9) {
+    const Vec2& a = out.points[k - 2];
+    const Vec2& b = out.points[k - 1];
+    const Vec2 d = b - a;
+    const double len = d.norm();
+    if (len > 1e-6) {
+      const Vec2& q = out.points[k];
+      const double off = std::abs(d.x() * (q.y() - a.y()) - d.y() * (q.x() - a.x())) / len;
+      const bool ahead = (q - b).dot(d) > 0.0;
+      if (ahead && off <= p.split_distance) cut = false;
+    }
+  }
+  return cut;
+}
+
+// The cluster of kept returns [begin, k): its segments, centre, radius, wall and truncated flags
+// (truncated: a return at the field of view's edge, bearings outside (lo, hi)), appended to out.
+void closeCluster(ObstacleSet& out, const std::vector<Vec2>& points_laser, ObstacleWork& work,
+                  std::size_t begin, std::size_t k, double lo, double hi,
+                  const BearingWindow& inside, const ObstacleParams& p) {
+  ObstacleCluster c;
+  c.begin = begin;
+  c.end = k;
+  c.seg_begin = out.segments.size();
+  fitSegments(out, begin, k - 1, p.split_distance, work);
+  c.seg_end = out.segments.size();
+  Vec2 sum = Vec2::Zero();
+  for (std::size_t i = begin; i < k; ++i) sum += out.points[i];
+  c.centre = sum / static_cast<double>(k - begin);
+  for (std::size_t i = begin; i < k; ++i) {
+    c.radius = std::max(c.radius, (out.points[i] - c.centre).norm());
+    out.cluster[i] = out.clusters.size();
+  }
+  for (std::size_t s = c.seg_begin; s < c.seg_end; ++s)
+    c.wall = c.wall || out.segments[s].length() >= p.wall_length;
+  for (std::size_t i = begin; i < k && !c.truncated; ++i) {
+    if (inside.surelyInside(points_laser[work.source[i]])) continue;
+    const double b = bearingOf(points_laser, work, i);
+    c.truncated = b <= lo || b >= hi;
+  }
+  out.clusters.push_back(c);
+}
+
 }  // namespace
 
 void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increment,
@@ -152,10 +214,6 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
     range.push_back(r);
     source.push_back(i);
   }
-  auto bearing = [&](std::size_t k) {
-    const Vec2& pl = points_laser[source[k]];
-    return std::atan2(pl.y(), pl.x());
-  };
   const double edge = 2.0 * inc + 1e-9;
   const double lo = fov_min + edge, hi = fov_max - edge;
   const BearingWindow inside(lo, hi);
@@ -165,52 +223,8 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
   out.seen.assign(n, out.stamp);
   std::size_t begin = 0;
   for (std::size_t k = 1; k <= n; ++k) {
-    bool cut = k == n;
-    if (!cut) {
-      const double gap =
-          std::max(p.cluster_gap, p.gap_beams * inc * std::max(range[k], range[k - 1]));
-      const double step = (out.points[k] - out.points[k - 1]).norm();
-      cut = step > gap;
-      // A wall seen at grazing incidence: its returns are further apart than the gap, but each
-      // comes from the next beam and continues the straight run of the two before it (within
-      // split_distance): not a cut, up to wall_length apart. (A doorway leaves beams without a
-      // return, or with a far one, between its sides: still a cut.)
-      if (cut && k >= begin + 2 && step <= p.wall_length &&
-          std::abs(bearing(k) - bearing(k - 1)) <= 1.5 * inc + 1e-9) {
-        const Vec2& a = out.points[k - 2];
-        const Vec2& b = out.points[k - 1];
-        const Vec2 d = b - a;
-        const double len = d.norm();
-        if (len > 1e-6) {
-          const Vec2& q = out.points[k];
-          const double off = std::abs(d.x() * (q.y() - a.y()) - d.y() * (q.x() - a.x())) / len;
-          const bool ahead = (q - b).dot(d) > 0.0;
-          if (ahead && off <= p.split_distance) cut = false;
-        }
-      }
-    }
-    if (!cut) continue;
-    ObstacleCluster c;
-    c.begin = begin;
-    c.end = k;
-    c.seg_begin = out.segments.size();
-    fitSegments(out, begin, k - 1, p.split_distance, work);
-    c.seg_end = out.segments.size();
-    Vec2 sum = Vec2::Zero();
-    for (std::size_t i = begin; i < k; ++i) sum += out.points[i];
-    c.centre = sum / static_cast<double>(k - begin);
-    for (std::size_t i = begin; i < k; ++i) {
-      c.radius = std::max(c.radius, (out.points[i] - c.centre).norm());
-      out.cluster[i] = out.clusters.size();
-    }
-    for (std::size_t s = c.seg_begin; s < c.seg_end; ++s)
-      c.wall = c.wall || out.segments[s].length() >= p.wall_length;
-    for (std::size_t i = begin; i < k && !c.truncated; ++i) {
-      if (inside.surelyInside(points_laser[source[i]])) continue;
-      const double b = bearing(i);
-      c.truncated = b <= lo || b >= hi;
-    }
-    out.clusters.push_back(c);
+    if (k != n && !isCut(out, points_laser, work, begin, k, inc, p)) continue;
+    closeCluster(out, points_laser, work, begin, k, lo, hi, inside, p);
     begin = k;
   }
 }

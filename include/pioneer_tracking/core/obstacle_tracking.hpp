@@ -76,6 +76,18 @@ class ObstacleTracker {
   void reset();
 
  private:
+  // The phases of update().
+  /// The fresh compact clusters worth tracking, into cand_.
+  void selectCandidates(const ObstacleSet& set);
+  /// Greedy nearest-neighbour association of cand_ to the tracks within the gates, into
+  /// track_of_; an unmatched candidate starts a new track.
+  void associate(const ObstacleSet& set);
+  /// Cluster `c` of `set` seen again by track `tr`: history, velocity (eq. 20 smoothed), the
+  /// surface test and the moving flag.
+  void updateTrack(ObstacleTrack& tr, const ObstacleSet& set, std::size_t c);
+  /// The surface test: tr.displaced from the returns of the oldest shape in the window.
+  void updateDisplacement(ObstacleTrack& tr, const ObstacleSet& set, std::size_t c);
+
   TrackingParams params_;
   std::vector<ObstacleTrack> tracks_;
   int next_id_ = 1;
