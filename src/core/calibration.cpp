@@ -134,21 +134,11 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
 
 }  // namespace
 
-CalibrationResult calibrate(const std::vector<CalibrationSample>& log, const Theta& prior,
-                            double period, const CalibrationParams& params, int fixed_latency,
-                            const IdentificationParams& identification) {
-  ParamErrors errors = params.validate();
-  if (!(period > 0.0) || !std::isfinite(period))
-    errors.push_back({"period", formatValue(period), "(0, +inf)", ""});
-  if (fixed_latency > 1000)
-    errors.push_back({"latency", formatValue(fixed_latency), "[0, 1000]", ""});
-  throwIfInvalid(errors);
-  IdentificationParams ip = identification;
-  ip.forgetting = 1.0;  // the whole log counts alike
-  CalibrationResult r;
-  const int lo = fixed_latency >= 0 ? fixed_latency : 0;
-  const int hi = fixed_latency >= 0 ? fixed_latency : params.latency_max;
-  for (int L = lo; L <= hi; ++L) r.candidates.push_back(identifyAt(log, prior, period, L, ip));
+namespace {
+
+// The candidate of least cost becomes the latency; clear when the runner-up explains the data
+// clearly worse (or when there was only one candidate).
+void chooseLatency(CalibrationResult& r, const CalibrationParams& params) {
   std::size_t best = 0;
   for (std::size_t i = 1; i < r.candidates.size(); ++i)
     if (r.candidates[i].cost < r.candidates[best].cost) best = i;
@@ -170,27 +160,20 @@ CalibrationResult calibrate(const std::vector<CalibrationSample>& log, const The
     r.latency_ratio = second > 0.0 ? b.cost / second : 1.0;
     r.latency_clear = std::isfinite(b.cost) && r.latency_ratio < params.latency_margin;
   }
+}
+
+// A robot whose velocities follow the commands within one period (its firmware ramps the
+// set-point, no lag: a ≤ a_fast) is described by the fastest row eq. (1) holds at this period —
+// θ1, θ2 = kFastLead × To, i.e. a = e^(−θ4/0.4) ≈ 0.08 — with the steady-state gains
+// θ4 = (1 − a)/b, θ6 and the couplings as fitted: the law then asks for the velocity itself
+// (eq. 7 adds almost no lead) and keeps the robot's gains. True when r.estimate got such a fit.
+bool fitFastRobot(CalibrationResult& r, const Theta& prior, double period,
+                  const IdentificationParams& ip) {
   const ThetaEstimate& e = r.estimate;
-  if (e.samples < ip.min_samples) {
-    r.reasons.push_back("excitation too small: " + std::to_string(e.samples) +
-                        " moving samples, at least " + std::to_string(ip.min_samples) +
-                        " needed (drive longer)");
-    return r;  // nothing else to say about so little
-  }
-  if (!e.excited)
-    r.reasons.push_back(
-        fmt("excitation too small: the data do not pin theta down (covariance "
-            "traces %.3g, %.3g; below %.3g needed: more speed steps and turns)",
-            e.trace_u, e.trace_omega, ip.excitation_trace));
-  // A robot whose velocities follow the commands within one period (its firmware ramps the
-  // set-point, no lag: a ≤ a_fast) is described by the fastest row eq. (1) holds at this period —
-  // θ1, θ2 = kFastLead × To, i.e. a = e^(−θ4/0.4) ≈ 0.08 — with the steady-state gains
-  // θ4 = (1 − a)/b, θ6 and the couplings as fitted: the law then asks for the velocity itself
-  // (eq. 7 adds almost no lead) and keeps the robot's gains.
   const double a_fast = 0.1;
   const bool fast_u = e.row_u(0) <= a_fast && e.row_u(1) > 0.0;
   const bool fast_w = e.row_omega(0) <= a_fast && e.row_omega(1) > 0.0;
-  bool fast_fit = false;
+  if (!(fast_u || fast_w)) return false;
   // One row to (lead, damping, coupling): the fastest row when a ≤ a_fast, else the first-order
   // lag it describes; false when it describes neither.
   auto toTheta = [&](const Eigen::Vector3d& row, double& lead, double& damping, double& coupling) {
@@ -201,26 +184,29 @@ CalibrationResult calibrate(const std::vector<CalibrationSample>& log, const The
     coupling = row(2) / row(1);
     return std::isfinite(lead) && lead > 0.0 && std::isfinite(damping);
   };
-  if (fast_u || fast_w) {
-    Theta t = prior;
-    double c5 = 0.0;
-    const bool ok = toTheta(e.row_u, t.theta1, t.theta4, t.theta3) &&
-                    toTheta(e.row_omega, t.theta2, t.theta6, c5);
-    t.theta5 = -c5;
-    auto within = [&](double v, double p) {
-      return v >= ip.bound_low * p && v <= ip.bound_high * p;
-    };
-    if (ok && within(t.theta4, prior.theta4) && within(t.theta6, prior.theta6) &&
-        std::abs(t.theta3) <= ip.coupling_max && std::abs(t.theta5) <= ip.coupling_max) {
-      r.estimate.theta = r.estimate.fitted = t;
-      r.fast = fast_fit = true;
-    } else {
-      r.reasons.push_back(fmt("the velocities follow the commands within one period, but the "
-                              "fit gives theta4 %.4g, theta6 %.4g, theta3 %.3g",
-                              t.theta4, t.theta6, t.theta3) +
-                          fmt(", theta5 %.3g: outside the plausible range", t.theta5));
-    }
+  Theta t = prior;
+  double c5 = 0.0;
+  const bool ok = toTheta(e.row_u, t.theta1, t.theta4, t.theta3) &&
+                  toTheta(e.row_omega, t.theta2, t.theta6, c5);
+  t.theta5 = -c5;
+  auto within = [&](double v, double p) { return v >= ip.bound_low * p && v <= ip.bound_high * p; };
+  if (ok && within(t.theta4, prior.theta4) && within(t.theta6, prior.theta6) &&
+      std::abs(t.theta3) <= ip.coupling_max && std::abs(t.theta5) <= ip.coupling_max) {
+    r.estimate.theta = r.estimate.fitted = t;
+    r.fast = true;
+    return true;
   }
+  r.reasons.push_back(fmt("the velocities follow the commands within one period, but the "
+                          "fit gives theta4 %.4g, theta6 %.4g, theta3 %.3g",
+                          t.theta4, t.theta6, t.theta3) +
+                      fmt(", theta5 %.3g: outside the plausible range", t.theta5));
+  return false;
+}
+
+// The reasons not to trust a fit (physical, bounded, certain, explaining, a clear latency).
+void explainRefusals(CalibrationResult& r, bool fast_fit, const CalibrationParams& params,
+                     const IdentificationParams& ip) {
+  const ThetaEstimate& e = r.estimate;
   if (fast_fit) {
     // (θ1, θ2 are set, not estimated: no standard error to check)
   } else if (!e.physical) {
@@ -258,7 +244,41 @@ CalibrationResult calibrate(const std::vector<CalibrationSample>& log, const The
                             "well as ",
                             r.latency, r.latency_ratio) +
                         fmt("%.0f (clear below %.2f)", r.runner_up, params.latency_margin));
-  r.trusted = r.reasons.empty() && (e.trusted || (fast_fit && e.excited));
+}
+
+}  // namespace
+
+CalibrationResult calibrate(const std::vector<CalibrationSample>& log, const Theta& prior,
+                            double period, const CalibrationParams& params, int fixed_latency,
+                            const IdentificationParams& identification) {
+  ParamErrors errors = params.validate();
+  if (!(period > 0.0) || !std::isfinite(period))
+    errors.push_back({"period", formatValue(period), "(0, +inf)", ""});
+  if (fixed_latency > 1000)
+    errors.push_back({"latency", formatValue(fixed_latency), "[0, 1000]", ""});
+  throwIfInvalid(errors);
+  IdentificationParams ip = identification;
+  ip.forgetting = 1.0;  // the whole log counts alike
+  CalibrationResult r;
+  const int lo = fixed_latency >= 0 ? fixed_latency : 0;
+  const int hi = fixed_latency >= 0 ? fixed_latency : params.latency_max;
+  for (int L = lo; L <= hi; ++L) r.candidates.push_back(identifyAt(log, prior, period, L, ip));
+  chooseLatency(r, params);
+  const ThetaEstimate& e = r.estimate;
+  if (e.samples < ip.min_samples) {
+    r.reasons.push_back("excitation too small: " + std::to_string(e.samples) +
+                        " moving samples, at least " + std::to_string(ip.min_samples) +
+                        " needed (drive longer)");
+    return r;  // nothing else to say about so little
+  }
+  if (!e.excited)
+    r.reasons.push_back(
+        fmt("excitation too small: the data do not pin theta down (covariance "
+            "traces %.3g, %.3g; below %.3g needed: more speed steps and turns)",
+            e.trace_u, e.trace_omega, ip.excitation_trace));
+  const bool fast_fit = fitFastRobot(r, prior, period, ip);
+  explainRefusals(r, fast_fit, params, ip);
+  r.trusted = r.reasons.empty() && (r.estimate.trusted || (fast_fit && r.estimate.excited));
   if (r.reasons.empty() && !r.trusted) r.reasons.push_back("the identification is not trusted");
   return r;
 }

@@ -342,14 +342,29 @@ void LinearAlgebraController::updateLatency(const State& measured) {
     observe_w_.assign(n_count, ws);
     latency_miss_.assign(n_count, 0.0);
   }
+  advanceObservers(measured, lo, hi);
+  decideLatency(lo, hi);
+}
+
+Command LinearAlgebraController::sentAgo(int j) const {
   // sent_.back() was sent one sample ago; the command sent n samples before that acted over the
   // last period if the latency is n samples.
-  auto sentAgo = [&](int j) {
-    const int i = static_cast<int>(sent_.size()) - j;
-    return i >= 0 ? sent_[static_cast<std::size_t>(i)] : Command{};
-  };
+  const int i = static_cast<int>(sent_.size()) - j;
+  return i >= 0 ? sent_[static_cast<std::size_t>(i)] : Command{};
+}
+
+int LinearAlgebraController::bestScale(const std::array<RowObserver, kScales>& row, int lo,
+                                       int hi) {
+  int b = lo;
+  for (int i = lo; i <= hi; ++i)
+    if (row[static_cast<std::size_t>(i)].miss < row[static_cast<std::size_t>(b)].miss) b = i;
+  return b;
+}
+
+void LinearAlgebraController::advanceObservers(const State& measured, int lo, int hi) {
+  const double To = params_.period;
+  const std::size_t n_count = observe_u_.size();
   const Theta& th = prior_;
-  const double a = params_.model.a;
   // The exact one-period solution of each velocity row with the coupling terms frozen at the
   // previous sample (the identifier's form), per scale: v(k) = A v(k−1) + b (c + coupling).
   auto advance = [&](RowObserver& o, double A, double b, double input, double meas) {
@@ -372,18 +387,18 @@ void LinearAlgebraController::updateLatency(const State& measured) {
       advance(observe_w_[n][static_cast<std::size_t>(i)], Aw, bw, c.omega, measured.omega);
     }
   }
+}
+
+void LinearAlgebraController::decideLatency(int lo, int hi) {
+  const double To = params_.period;
+  const double a = params_.model.a;
+  const std::size_t n_count = observe_u_.size();
   // Each latency's score: its best scale per row, the ω row in m/s at the controlled point's
   // lever arm so that both weigh alike.
-  auto bestScale = [&](const std::array<RowObserver, kScales>& row) {
-    int b = lo;
-    for (int i = lo; i <= hi; ++i)
-      if (row[static_cast<std::size_t>(i)].miss < row[static_cast<std::size_t>(b)].miss) b = i;
-    return b;
-  };
   for (std::size_t n = 0; n < n_count; ++n) {
     latency_miss_[n] =
-        observe_u_[n][static_cast<std::size_t>(bestScale(observe_u_[n]))].miss +
-        a * a * observe_w_[n][static_cast<std::size_t>(bestScale(observe_w_[n]))].miss;
+        observe_u_[n][static_cast<std::size_t>(bestScale(observe_u_[n], lo, hi))].miss +
+        a * a * observe_w_[n][static_cast<std::size_t>(bestScale(observe_w_[n], lo, hi))].miss;
   }
   const Command c1 = sentAgo(1), c2 = sentAgo(2);
   const double dc = c1.u - c2.u, dcw = a * (c1.omega - c2.omega);
@@ -406,7 +421,7 @@ void LinearAlgebraController::updateLatency(const State& measured) {
   // trajectories a 2 s hold took the p95 max from 19 to 46 mm).
   const std::size_t n = std::min(n_count - 1, static_cast<std::size_t>(std::lround(latency_ / To)));
   auto rescale = [&](const std::array<RowObserver, kScales>& row, int& in_use) {
-    const int b = bestScale(row);
+    const int b = bestScale(row, lo, hi);
     if (row[static_cast<std::size_t>(b)].miss <
         kScaleMargin * row[static_cast<std::size_t>(in_use)].miss)
       in_use = b;

@@ -530,6 +530,12 @@ ControllerOutput NmpcController::step(const State& x, const ReferencePair& ref) 
 }
 
 ControllerOutput NmpcController::solve(const State& xp, const std::vector<Vec2>& refs) {
+  setUpProblem(xp, refs);
+  const bool solved = runSolver();
+  return outputOf(xp, refs, solved);
+}
+
+void NmpcController::setUpProblem(const State& xp, const std::vector<Vec2>& refs) {
   const ControllerParams& p = params_;
   const int N = p.nmpc_horizon;
   const double u_lo = uMin();
@@ -560,7 +566,11 @@ ControllerOutput NmpcController::solve(const State& xp, const std::vector<Vec2>&
   }
   nlp.invalidate();
   nlp.solution.clear();
+}
 
+bool NmpcController::runSolver() {
+  const int N = params_.nmpc_horizon;
+  ShootingNlp& nlp = *solver_->nlp;
   info_ = NmpcSolveInfo{};
   const double cpu0 = threadCpuTime();
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
@@ -579,12 +589,18 @@ ControllerOutput NmpcController::solve(const State& xp, const std::vector<Vec2>&
   info_.cpu_time = threadCpuTime() - cpu0;
   info_.status = static_cast<int>(status);
   info_.objective = nlp.objective;
-  const bool solved =
-      (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) &&
-      nlp.solution.size() == static_cast<std::size_t>(2 * N) &&
-      std::all_of(nlp.solution.begin(), nlp.solution.end(),
-                  [](double v) { return std::isfinite(v); });
+  return (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) &&
+         nlp.solution.size() == static_cast<std::size_t>(2 * N) &&
+         std::all_of(nlp.solution.begin(), nlp.solution.end(),
+                     [](double v) { return std::isfinite(v); });
+}
 
+ControllerOutput NmpcController::outputOf(const State& xp, const std::vector<Vec2>& refs,
+                                          bool solved) {
+  const ControllerParams& p = params_;
+  const int N = p.nmpc_horizon;
+  const double u_lo = uMin();
+  const ShootingNlp& nlp = *solver_->nlp;
   ControllerOutput out;
   out.desired = refs.front();
   if (solved) {

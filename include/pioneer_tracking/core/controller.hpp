@@ -388,6 +388,14 @@ class LinearAlgebraController : public TrackingController {
   /// One step of the latency estimator (estimate_latency): each candidate predicts (u, ω) at k
   /// from the previous measurement and the command it says acted; the clear winner is adopted.
   void updateLatency(const State& measured);
+  /// updateLatency: every candidate's observers (latency n, scale lo..hi) one period on.
+  void advanceObservers(const State& measured, int lo, int hi);
+  /// updateLatency: each latency's score, the clear winner adopted, the response's scales.
+  void decideLatency(int lo, int hi);
+  /// The command sent j samples ago (j ≥ 1; zero before the first).
+  Command sentAgo(int j) const;
+  /// The scale in lo..hi with the least miss in `row`.
+  static int bestScale(const std::array<RowObserver, kScales>& row, int lo, int hi);
   /// Forgets the latency's and the response's estimates (a restart, a new prior).
   void forgetResponse();
   /// θ as configured with θ1, θ2 scaled by the response's estimate.

@@ -112,6 +112,12 @@ class NmpcController : public TrackingController {
  private:
   /// The solve from the state `xp` (already predicted over the latency) against r_1 … r_N.
   ControllerOutput solve(const State& xp, const std::vector<Vec2>& refs);
+  /// solve: the problem from xp and refs, the previous plan shifted as the first guess.
+  void setUpProblem(const State& xp, const std::vector<Vec2>& refs);
+  /// solve: Ipopt on the problem (info_ filled); true when it gave a finite solution.
+  bool runSolver();
+  /// solve: the command of the plan (or the safe fallback), limited, and what it predicts.
+  ControllerOutput outputOf(const State& xp, const std::vector<Vec2>& refs, bool solved);
   ControllerOutput remember(ControllerOutput out);
   ControllerParams params_;
   std::deque<Command> sent_;   ///< the last commands sent, newest last (the predictor's input)
