@@ -9,6 +9,51 @@
 
 namespace pioneer_tracking {
 
+namespace {
+
+// One control step through the tracker core, as the ROS node gets it: the scan first, then the
+// odometry of the same instant. Fills the sample's output and avoidance; the cycle's wall time
+// appended to `wall`.
+void trackerSample(TrackerCore& tracker, ScanInput& scan_in, const std::vector<double>& ranges,
+                   const ClosedLoopConfig& config, double a, ClosedLoopSample& smp,
+                   std::vector<double>& wall) {
+  scan_in.stamp = smp.t;
+  scan_in.ranges.assign(ranges.begin(), ranges.end());
+  tracker.onScan(scan_in, config.geometry.laser_mount);
+  const Vec2 axle = axleFromControlledPoint(smp.measured, a);
+  OdometryInput od;
+  od.stamp = smp.t;
+  od.x = axle.x();
+  od.y = axle.y();
+  od.qz = std::sin(0.5 * smp.measured.psi);
+  od.qw = std::cos(0.5 * smp.measured.psi);
+  od.u = smp.measured.u;
+  od.omega = smp.measured.omega;
+  const auto t0 = std::chrono::steady_clock::now();
+  const TrackerStep ts = tracker.onOdometry(od);
+  wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  smp.output = ts.output;
+  smp.output.command = ts.command;
+  smp.avoidance = ts.avoidance;
+  smp.obstacle_ahead = ts.obstacle_ahead;
+}
+
+// The tracker core when avoiding (see the header; it owns a copy of the controller), else null.
+std::unique_ptr<TrackerCore> makeTracker(const Trajectory& trajectory,
+                                         const TrackingController& controller,
+                                         const ClosedLoopConfig& config) {
+  const bool avoid = config.laser && config.avoidance.enabled;
+  if (!avoid) return nullptr;
+  TrackerParams tp = config.tracker;
+  tp.start_on_odometry = true;
+  tp.anchor_at_robot = false;
+  return std::make_unique<TrackerCore>(controller.params(), tp,
+                                       TrajectoryPtr(&trajectory, [](const Trajectory*) {}),
+                                       config.geometry, config.avoidance);
+}
+
+}  // namespace
+
 ClosedLoopResult runClosedLoop(const Trajectory& trajectory, TrackingController& controller,
                                const ClosedLoopConfig& config) {
   TrackingMetrics metrics(config.metrics);
@@ -28,17 +73,7 @@ ClosedLoopResult runClosedLoop(const Trajectory& trajectory, TrackingController&
   result.log.reserve(static_cast<size_t>(n + 1));
   result.cycle_wall_time.reserve(static_cast<size_t>(n + 1));
   controller.reset();
-  // The tracker core when avoiding (see the header); it owns a copy of the controller.
-  const bool avoid = config.laser && config.avoidance.enabled;
-  std::unique_ptr<TrackerCore> tracker;
-  TrackerParams tp = config.tracker;
-  tp.start_on_odometry = true;
-  tp.anchor_at_robot = false;
-  if (avoid) {
-    tracker = std::make_unique<TrackerCore>(controller.params(), tp,
-                                            TrajectoryPtr(&trajectory, [](const Trajectory*) {}),
-                                            config.geometry, config.avoidance);
-  }
+  std::unique_ptr<TrackerCore> tracker = makeTracker(trajectory, controller, config);
   // The scan's header fields as sensor_msgs/LaserScan carries them (float32), so that the runner
   // and the ROS tracker place the returns alike.
   ScanInput scan_in = scanHeader(config.laser_params);
@@ -56,28 +91,8 @@ ClosedLoopResult runClosedLoop(const Trajectory& trajectory, TrackingController&
     }
     smp.reference = trajectory.position(smp.t);
     if (tracker) {
-      // What the ROS node gets: the scan first, then the odometry of the same instant.
-      scan_in.stamp = smp.t;
-      scan_in.ranges.assign(ranges.begin(), ranges.end());
-      tracker->onScan(scan_in, config.geometry.laser_mount);
-      const double a = controller.params().model.a;
-      const Vec2 axle = axleFromControlledPoint(smp.measured, a);
-      OdometryInput od;
-      od.stamp = smp.t;
-      od.x = axle.x();
-      od.y = axle.y();
-      od.qz = std::sin(0.5 * smp.measured.psi);
-      od.qw = std::cos(0.5 * smp.measured.psi);
-      od.u = smp.measured.u;
-      od.omega = smp.measured.omega;
-      const auto t0 = std::chrono::steady_clock::now();
-      const TrackerStep ts = tracker->onOdometry(od);
-      result.cycle_wall_time.push_back(
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      smp.output = ts.output;
-      smp.output.command = ts.command;
-      smp.avoidance = ts.avoidance;
-      smp.obstacle_ahead = ts.obstacle_ahead;
+      trackerSample(*tracker, scan_in, ranges, config, controller.params().model.a, smp,
+                    result.cycle_wall_time);
     } else {
       const auto t0 = std::chrono::steady_clock::now();
       smp.output = controller.step(smp.measured, trajectory, smp.t);

@@ -131,62 +131,74 @@ void SimRobot::step(double t, double dt, const std::vector<Shape>& shapes,
                      : model_.rk4Step(state_, setpoint_, h, 1);
     const Pose2 pose_after = truePose();
     if (anything) fp = footprintNow();
-
-    bool blocked = false;
-    for (size_t j = 0; j < shapes.size(); ++j) {
-      if (!overlaps(fp, shapes[j])) continue;
-      // Where and how fast the robot meets it: the obstacle's point closest to the axle centre,
-      // and the velocity of the robot's body there (before the stop), toward that point.
-      const Vec2 axle = pose_before.position();
-      const Vec2 c = closestPoint(shapes[j], axle);
-      Vec2 nrm = c - axle;
-      const double dist = nrm.norm();
-      nrm = dist > 1e-9 ? Vec2(nrm / dist) : Vec2(std::cos(before.psi), std::sin(before.psi));
-      const Vec2 r = c - axle;
-      const Vec2 v_body = before.u * Vec2(std::cos(before.psi), std::sin(before.psi)) +
-                          before.omega * Vec2(-r.y(), r.x());
-      const double closing = v_body.dot(nrm);
-      // An obstacle that moved onto a robot standing or driving away does not block it, but the
-      // contact is still recorded (not the robot's fault).
-      const bool came_onto_us = overlaps(fp_before, shapes[j]);
-      const bool blocking = !(came_onto_us && closing <= params_.fault_speed);
-      contact_this_step = true;
-      if (!in_contact_) {
-        Collision col;
-        col.time = t + (i + 1) * h;
-        col.position = c;
-        col.robot = name_;
-        col.obstacle = j < names.size() ? names[j] : "obstacle";
-        col.closing_speed = closing;
-        col.robot_at_fault = closing > params_.fault_speed;
-        collisions.push_back(col);
-        in_contact_ = true;
-      }
-      blocked = blocked || blocking;
-    }
-    if (blocked) {
+    if (contacts(t + (i + 1) * h, before, pose_before, fp_before, fp, shapes, names, collisions,
+                 contact_this_step)) {
       // The bumper: back to the last free pose, stopped.
       state_ = before;
       state_.u = state_.omega = 0.0;
       setpoint_ = Command{};
       break;
     }
-    // Odometry integrates the true increment with its errors.
-    const Vec2 dp = pose_after.position() - pose_before.position();
-    const double heading = std::cos(before.psi) * dp.x() + std::sin(before.psi) * dp.y();
-    const double ds = std::copysign(dp.norm(), heading) * (1.0 + params_.odom_scale_error);
-    const double dyaw =
-        (pose_after.yaw - pose_before.yaw) + params_.odom_heading_drift * std::abs(ds);
-    const double mid = odom_.yaw + 0.5 * dyaw;
-    odom_.x += ds * std::cos(mid);
-    odom_.y += ds * std::sin(mid);
-    odom_.yaw += dyaw;
+    advanceOdometry(before, pose_before, pose_after);
     if (anything) {
       fp_next = std::move(fp);
       have_fp = true;
     }
   }
   if (!contact_this_step) in_contact_ = false;
+}
+
+bool SimRobot::contacts(double t_contact, const State& before, const Pose2& pose_before,
+                        const Shape& fp_before, const Shape& fp, const std::vector<Shape>& shapes,
+                        const std::vector<std::string>& names, std::vector<Collision>& collisions,
+                        bool& contact) {
+  bool blocked = false;
+  for (size_t j = 0; j < shapes.size(); ++j) {
+    if (!overlaps(fp, shapes[j])) continue;
+    // Where and how fast the robot meets it: the obstacle's point closest to the axle centre,
+    // and the velocity of the robot's body there (before the stop), toward that point.
+    const Vec2 axle = pose_before.position();
+    const Vec2 c = closestPoint(shapes[j], axle);
+    Vec2 nrm = c - axle;
+    const double dist = nrm.norm();
+    nrm = dist > 1e-9 ? Vec2(nrm / dist) : Vec2(std::cos(before.psi), std::sin(before.psi));
+    const Vec2 r = c - axle;
+    const Vec2 v_body = before.u * Vec2(std::cos(before.psi), std::sin(before.psi)) +
+                        before.omega * Vec2(-r.y(), r.x());
+    const double closing = v_body.dot(nrm);
+    // An obstacle that moved onto a robot standing or driving away does not block it, but the
+    // contact is still recorded (not the robot's fault).
+    const bool came_onto_us = overlaps(fp_before, shapes[j]);
+    const bool blocking = !(came_onto_us && closing <= params_.fault_speed);
+    contact = true;
+    if (!in_contact_) {
+      Collision col;
+      col.time = t_contact;
+      col.position = c;
+      col.robot = name_;
+      col.obstacle = j < names.size() ? names[j] : "obstacle";
+      col.closing_speed = closing;
+      col.robot_at_fault = closing > params_.fault_speed;
+      collisions.push_back(col);
+      in_contact_ = true;
+    }
+    blocked = blocked || blocking;
+  }
+  return blocked;
+}
+
+void SimRobot::advanceOdometry(const State& before, const Pose2& pose_before,
+                               const Pose2& pose_after) {
+  // Odometry integrates the true increment with its errors.
+  const Vec2 dp = pose_after.position() - pose_before.position();
+  const double heading = std::cos(before.psi) * dp.x() + std::sin(before.psi) * dp.y();
+  const double ds = std::copysign(dp.norm(), heading) * (1.0 + params_.odom_scale_error);
+  const double dyaw =
+      (pose_after.yaw - pose_before.yaw) + params_.odom_heading_drift * std::abs(ds);
+  const double mid = odom_.yaw + 0.5 * dyaw;
+  odom_.x += ds * std::cos(mid);
+  odom_.y += ds * std::sin(mid);
+  odom_.yaw += dyaw;
 }
 
 }  // namespace pioneer_tracking

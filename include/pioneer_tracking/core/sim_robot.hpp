@@ -116,6 +116,15 @@ class SimRobot {
   bool inContact() const { return in_contact_; }
 
  private:
+  /// step: the contacts of footprint `fp` (after a sub-step; `fp_before` before it) with
+  /// `shapes`, recorded at `t_contact` when new; sets `contact` on any. True when one blocks.
+  bool contacts(double t_contact, const State& before, const Pose2& pose_before,
+                const Shape& fp_before, const Shape& fp, const std::vector<Shape>& shapes,
+                const std::vector<std::string>& names, std::vector<Collision>& collisions,
+                bool& contact);
+  /// step: odometry integrates the true increment of one sub-step with its errors.
+  void advanceOdometry(const State& before, const Pose2& pose_before, const Pose2& pose_after);
+
   std::string name_;
   DynamicModel model_;
   std::optional<DriverLoop> driver_;
