@@ -44,7 +44,7 @@ generate_dynamic_reconfigure_options(cfg/Controller.cfg cfg/Safety.cfg cfg/Avoid
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_io
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_sim ${PROJECT_NAME}_io
   CATKIN_DEPENDS diagnostic_updater dynamic_reconfigure geometry_msgs message_runtime nav_msgs nodelet pluginlib rosbag roscpp
                  rosgraph_msgs sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS EIGEN3 YAML_CPP urdfdom
@@ -63,33 +63,45 @@ endfunction()
 add_library(${PROJECT_NAME}_core
   src/core/baselines.cpp
   src/core/calibration.cpp
-  src/core/closed_loop.cpp
   src/core/controller.cpp
   src/core/dynamic_model.cpp
   src/core/force_field.cpp
   src/core/geometry.cpp
   src/core/identification.cpp
-  src/core/laser.cpp
   src/core/local_planners.cpp
-  src/core/metrics.cpp
   src/core/nmpc.cpp
   src/core/obstacle_tracking.cpp
   src/core/obstacles.cpp
   src/core/parameters.cpp
-  src/core/profile.cpp
-  src/core/scenario.cpp
-  src/core/sim_robot.cpp
-  src/core/simulator.cpp
   src/core/tracker.cpp
   src/core/trajectory.cpp
   src/core/types.cpp
   src/core/validators.cpp
-  src/core/world.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(${PROJECT_NAME}_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)
 strict_warnings(${PROJECT_NAME}_core)
+
+# The simulator (src/sim, include/pioneer_tracking/sim): the robot, the world, the laser, the
+# closed loop and the scenario. ROS-free too (the same check), on top of the core; the core never
+# includes it. compat/include holds the simulator headers' old paths (core/...) for the includers
+# not yet moved; it is on the build's include path only, never installed.
+add_library(${PROJECT_NAME}_sim
+  src/sim/closed_loop.cpp
+  src/sim/laser.cpp
+  src/sim/metrics.cpp
+  src/sim/profile.cpp
+  src/sim/scenario.cpp
+  src/sim/sim_robot.cpp
+  src/sim/simulator.cpp
+  src/sim/world.cpp
+)
+target_include_directories(${PROJECT_NAME}_sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/compat/include>)
+target_link_libraries(${PROJECT_NAME}_sim PUBLIC ${PROJECT_NAME}_core)
+strict_warnings(${PROJECT_NAME}_sim)
 
 # The scenario format (yaml-cpp) and the run outputs: ROS-free too, but not the core (which is
 # Eigen + std only).
@@ -100,7 +112,7 @@ add_library(${PROJECT_NAME}_io
   src/io/scenario_loader.cpp
 )
 target_include_directories(${PROJECT_NAME}_io SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_io PUBLIC ${PROJECT_NAME}_core yaml-cpp ${urdfdom_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_io PUBLIC ${PROJECT_NAME}_sim yaml-cpp ${urdfdom_LIBRARIES})
 strict_warnings(${PROJECT_NAME}_io)
 
 # The headless runner: a scenario file in, log.csv and summary.json out.
@@ -158,10 +170,10 @@ strict_warnings(${PROJECT_NAME}_nodelets)
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(${PROJECT_NAME}_bench bench/bench_core.cpp bench/bench_cycle.cpp)
-  target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core benchmark::benchmark)
+  target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_sim benchmark::benchmark)
   strict_warnings(${PROJECT_NAME}_bench)
   add_executable(${PROJECT_NAME}_bench_world bench/bench_world.cpp)
-  target_link_libraries(${PROJECT_NAME}_bench_world ${PROJECT_NAME}_core benchmark::benchmark)
+  target_link_libraries(${PROJECT_NAME}_bench_world ${PROJECT_NAME}_sim benchmark::benchmark)
   strict_warnings(${PROJECT_NAME}_bench_world)
   install(TARGETS ${PROJECT_NAME}_bench ${PROJECT_NAME}_bench_world
     RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -170,7 +182,7 @@ endif()
 ###########################################################################
 # Install: the core library and headers are exported so that another package can link the
 # controller (find_package(catkin REQUIRED COMPONENTS pioneer_tracking)).
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_io ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_io ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_ros ${PROJECT_NAME}_sim
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -195,7 +207,7 @@ if(CATKIN_ENABLE_TESTING)
                world sim_robot tracker force_field obstacle_tracking identification calibration baselines
                local_planners nmpc)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
-    target_link_libraries(test_${name} ${PROJECT_NAME}_core GTest::gtest_main)
+    target_link_libraries(test_${name} ${PROJECT_NAME}_sim GTest::gtest_main)
     strict_warnings(test_${name})
   endforeach()
 

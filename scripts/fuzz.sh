@@ -26,10 +26,11 @@ mkdir -p "$out/obj" "$out/artifacts" "$out/corpus"
 
 # Build: one object per source, rebuilt when it or any project header is newer.
 flags=(-std=c++17 -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
-  -fno-sanitize-recover=all -Wall -Wextra -Werror -I"$root/include" -isystem /usr/include/eigen3)
+  -fno-sanitize-recover=all -Wall -Wextra -Werror -I"$root/include" -I"$root/compat/include"
+  -isystem /usr/include/eigen3)
 newest_header=$(find "$root/include" -name '*.hpp' -newer "$out/.built" 2>/dev/null | head -1 || true)
 [ -f "$out/.built" ] || newest_header=all
-sources=("$root"/src/core/*.cpp "$root/src/ros/conversions.cpp" "$root/test/fuzz/fuzz_tracker_cycle.cpp")
+sources=("$root"/src/core/*.cpp "$root"/src/sim/*.cpp "$root/src/ros/conversions.cpp" "$root/test/fuzz/fuzz_tracker_cycle.cpp")
 objs=()
 for src in "${sources[@]}"; do
   objs+=("$out/obj/$(basename "$(dirname "$src")")_$(basename "$src" .cpp).o")

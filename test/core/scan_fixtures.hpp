@@ -6,9 +6,9 @@
 
 #include <vector>
 
-#include "pioneer_tracking/core/laser.hpp"
 #include "pioneer_tracking/core/obstacles.hpp"
 #include "pioneer_tracking/core/validators.hpp"
+#include "pioneer_tracking/sim/laser.hpp"
 
 namespace pioneer_tracking {
 namespace test {

@@ -9,7 +9,7 @@
 
 #include "pioneer_tracking/core/angles.hpp"
 #include "pioneer_tracking/core/baselines.hpp"
-#include "pioneer_tracking/core/closed_loop.hpp"
+#include "pioneer_tracking/sim/closed_loop.hpp"
 
 using namespace pioneer_tracking;
 

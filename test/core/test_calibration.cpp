@@ -11,7 +11,7 @@
 
 #include "pioneer_tracking/core/calibration.hpp"
 #include "pioneer_tracking/core/dynamic_model.hpp"
-#include "pioneer_tracking/core/profile.hpp"
+#include "pioneer_tracking/sim/profile.hpp"
 
 using namespace pioneer_tracking;
 

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "pioneer_tracking/core/calibration.hpp"
-#include "pioneer_tracking/core/closed_loop.hpp"
+#include "pioneer_tracking/sim/closed_loop.hpp"
 
 using namespace pioneer_tracking;
 

@@ -10,9 +10,9 @@
 #include <string>
 
 #include "pioneer_tracking/core/angles.hpp"
-#include "pioneer_tracking/core/closed_loop.hpp"
 #include "pioneer_tracking/core/controller.hpp"
 #include "pioneer_tracking/core/dynamic_model.hpp"
+#include "pioneer_tracking/sim/closed_loop.hpp"
 
 using namespace pioneer_tracking;
 

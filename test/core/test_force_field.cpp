@@ -7,10 +7,10 @@
 #include <limits>
 #include <utility>
 
-#include "pioneer_tracking/core/closed_loop.hpp"
 #include "pioneer_tracking/core/force_field.hpp"
-#include "pioneer_tracking/core/laser.hpp"
 #include "pioneer_tracking/core/validators.hpp"
+#include "pioneer_tracking/sim/closed_loop.hpp"
+#include "pioneer_tracking/sim/laser.hpp"
 #include "scan_fixtures.hpp"
 
 using namespace pioneer_tracking;

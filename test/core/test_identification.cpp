@@ -7,8 +7,8 @@
 
 #include "pioneer_tracking/core/controller.hpp"
 #include "pioneer_tracking/core/identification.hpp"
-#include "pioneer_tracking/core/profile.hpp"
 #include "pioneer_tracking/core/trajectory.hpp"
+#include "pioneer_tracking/sim/profile.hpp"
 
 using namespace pioneer_tracking;
 

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "pioneer_tracking/core/laser.hpp"
+#include "pioneer_tracking/sim/laser.hpp"
 
 using namespace pioneer_tracking;
 

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <random>
 
-#include "pioneer_tracking/core/closed_loop.hpp"
 #include "pioneer_tracking/core/local_planners.hpp"
+#include "pioneer_tracking/sim/closed_loop.hpp"
 #include "scan_fixtures.hpp"
 
 using namespace pioneer_tracking;

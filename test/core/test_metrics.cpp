@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "pioneer_tracking/core/metrics.hpp"
+#include "pioneer_tracking/sim/metrics.hpp"
 
 using namespace pioneer_tracking;
 

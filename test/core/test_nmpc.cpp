@@ -7,9 +7,9 @@
 #include <cmath>
 
 #include "pioneer_tracking/core/baselines.hpp"
-#include "pioneer_tracking/core/closed_loop.hpp"
 #include "pioneer_tracking/core/nmpc.hpp"
 #include "pioneer_tracking/core/tracker.hpp"
+#include "pioneer_tracking/sim/closed_loop.hpp"
 
 using namespace pioneer_tracking;
 

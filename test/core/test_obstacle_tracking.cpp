@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "pioneer_tracking/core/force_field.hpp"
-#include "pioneer_tracking/core/laser.hpp"
-#include "pioneer_tracking/core/profile.hpp"
 #include "pioneer_tracking/core/validators.hpp"
+#include "pioneer_tracking/sim/laser.hpp"
+#include "pioneer_tracking/sim/profile.hpp"
 #include "scan_fixtures.hpp"
 
 using namespace pioneer_tracking;

@@ -7,8 +7,8 @@
 
 #include "pioneer_tracking/core/controller.hpp"
 #include "pioneer_tracking/core/dynamic_model.hpp"
-#include "pioneer_tracking/core/metrics.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
+#include "pioneer_tracking/sim/metrics.hpp"
 
 using namespace pioneer_tracking;
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "pioneer_tracking/core/simulator.hpp"
+#include "pioneer_tracking/sim/simulator.hpp"
 
 using namespace pioneer_tracking;
 

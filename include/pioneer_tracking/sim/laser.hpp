@@ -9,8 +9,8 @@
 
 #include "pioneer_tracking/core/geometry.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
-#include "pioneer_tracking/core/profile.hpp"
 #include "pioneer_tracking/core/validators.hpp"
+#include "pioneer_tracking/sim/profile.hpp"
 
 namespace pioneer_tracking {
 

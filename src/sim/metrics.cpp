@@ -1,4 +1,4 @@
-#include "pioneer_tracking/core/metrics.hpp"
+#include "pioneer_tracking/sim/metrics.hpp"
 
 #include <cmath>
 

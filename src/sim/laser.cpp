@@ -1,4 +1,4 @@
-#include "pioneer_tracking/core/laser.hpp"
+#include "pioneer_tracking/sim/laser.hpp"
 
 #include <algorithm>
 #include <cmath>

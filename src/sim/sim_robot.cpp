@@ -1,4 +1,4 @@
-#include "pioneer_tracking/core/sim_robot.hpp"
+#include "pioneer_tracking/sim/sim_robot.hpp"
 
 #include <algorithm>
 #include <cmath>

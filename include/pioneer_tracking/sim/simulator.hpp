@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "pioneer_tracking/core/laser.hpp"
-#include "pioneer_tracking/core/profile.hpp"
-#include "pioneer_tracking/core/sim_robot.hpp"
-#include "pioneer_tracking/core/world.hpp"
+#include "pioneer_tracking/sim/laser.hpp"
+#include "pioneer_tracking/sim/profile.hpp"
+#include "pioneer_tracking/sim/sim_robot.hpp"
+#include "pioneer_tracking/sim/world.hpp"
 
 namespace pioneer_tracking {
 

@@ -27,7 +27,7 @@
 #include "pioneer_tracking/core/geometry.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
 #include "pioneer_tracking/core/robot_geometry.hpp"
-#include "pioneer_tracking/core/world.hpp"
+#include "pioneer_tracking/sim/world.hpp"
 
 namespace pioneer_tracking {
 

@@ -1,4 +1,4 @@
-#include "pioneer_tracking/core/world.hpp"
+#include "pioneer_tracking/sim/world.hpp"
 
 #include <cmath>
 #include <sstream>

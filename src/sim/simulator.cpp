@@ -1,4 +1,4 @@
-#include "pioneer_tracking/core/simulator.hpp"
+#include "pioneer_tracking/sim/simulator.hpp"
 
 #include <cmath>
 

@@ -7,16 +7,16 @@
 #include <cstdint>
 #include <string>
 
-#include "pioneer_tracking/core/closed_loop.hpp"
 #include "pioneer_tracking/core/controller.hpp"
 #include "pioneer_tracking/core/dynamic_model.hpp"
 #include "pioneer_tracking/core/force_field.hpp"
-#include "pioneer_tracking/core/laser.hpp"
-#include "pioneer_tracking/core/metrics.hpp"
-#include "pioneer_tracking/core/profile.hpp"
-#include "pioneer_tracking/core/sim_robot.hpp"
 #include "pioneer_tracking/core/trajectory.hpp"
-#include "pioneer_tracking/core/world.hpp"
+#include "pioneer_tracking/sim/closed_loop.hpp"
+#include "pioneer_tracking/sim/laser.hpp"
+#include "pioneer_tracking/sim/metrics.hpp"
+#include "pioneer_tracking/sim/profile.hpp"
+#include "pioneer_tracking/sim/sim_robot.hpp"
+#include "pioneer_tracking/sim/world.hpp"
 
 namespace pioneer_tracking {
 

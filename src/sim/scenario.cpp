@@ -1,4 +1,4 @@
-#include "pioneer_tracking/core/scenario.hpp"
+#include "pioneer_tracking/sim/scenario.hpp"
 
 namespace pioneer_tracking {
 

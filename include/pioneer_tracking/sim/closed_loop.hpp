@@ -19,13 +19,13 @@
 
 #include "pioneer_tracking/core/controller.hpp"
 #include "pioneer_tracking/core/dynamic_model.hpp"
-#include "pioneer_tracking/core/laser.hpp"
-#include "pioneer_tracking/core/metrics.hpp"
-#include "pioneer_tracking/core/profile.hpp"
-#include "pioneer_tracking/core/sim_robot.hpp"
 #include "pioneer_tracking/core/tracker.hpp"
 #include "pioneer_tracking/core/trajectory.hpp"
-#include "pioneer_tracking/core/world.hpp"
+#include "pioneer_tracking/sim/laser.hpp"
+#include "pioneer_tracking/sim/metrics.hpp"
+#include "pioneer_tracking/sim/profile.hpp"
+#include "pioneer_tracking/sim/sim_robot.hpp"
+#include "pioneer_tracking/sim/world.hpp"
 
 namespace pioneer_tracking {
 

@@ -1,11 +1,11 @@
-#include "pioneer_tracking/core/closed_loop.hpp"
+#include "pioneer_tracking/sim/closed_loop.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
 
-#include "pioneer_tracking/core/simulator.hpp"
+#include "pioneer_tracking/sim/simulator.hpp"
 
 namespace pioneer_tracking {
 

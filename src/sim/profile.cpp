@@ -1,4 +1,4 @@
-#include "pioneer_tracking/core/profile.hpp"
+#include "pioneer_tracking/sim/profile.hpp"
 
 #include <cmath>
 
