@@ -73,6 +73,7 @@ add_library(${PROJECT_NAME}_core
   src/core/obstacle_tracking.cpp
   src/core/obstacles.cpp
   src/core/parameters.cpp
+  src/core/scan_obstacles.cpp
   src/core/tracker.cpp
   src/core/trajectory.cpp
   src/core/types.cpp

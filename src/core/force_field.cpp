@@ -180,14 +180,6 @@ double cosPhi(const Vec2& pr, const Vec2& pd, const Vec2& po) {
   return a.dot(b) / (na * nb);
 }
 
-// Distance from q to the segment [a, b].
-double distanceToSegment(const Vec2& q, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double l2 = ab.squaredNorm();
-  const double s = l2 > 0.0 ? std::clamp((q - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-  return (q - (a + s * ab)).norm();
-}
-
 Vec2 rotate(const Vec2& v, double ang) {
   const double c = std::cos(ang), s = std::sin(ang);
   return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
@@ -382,7 +374,7 @@ std::size_t ForceField::eq21Nearest(const State& x, const Vec2& look, const Obst
   const bool use_cone = paced && p.force_cone < M_PI;
   std::size_t nearest = 0;
   auto inWay = [&](const Vec2& q, double cos_limit, double width) {
-    return cosPhi(centre, look, q) < cos_limit && distanceToSegment(q, centre, look) < width;
+    return cosPhi(centre, look, q) < cos_limit && pointSegmentDistance(centre, look, q) < width;
   };
   // A static return further than both the nearest so far and the zone changes nothing: skipped on
   // its squared distance (with a margin of 1e-12, far above the rounding, so that only returns
@@ -622,50 +614,6 @@ void ForceField::eq18Advance(const Vec2& pr, const Vec2& b, bool field_on, Force
   const Vec2 next = xd_alpha_ + v;
   out.reference = ReferencePair{xd_alpha_, next};
   xd_alpha_ = next;
-}
-
-void ScanObstacles::addPose(double stamp, const Pose2& base, double u, double omega) {
-  history_.add(stamp, base, u, omega);
-}
-
-void ScanObstacles::addScan(double stamp, const std::vector<Vec2>& points_laser, double angle_min,
-                            double angle_max, double angle_increment, const Pose2& laser_in_base) {
-  pending_ = true;
-  fov_min_ = std::min(angle_min, angle_max);
-  fov_max_ = std::max(angle_min, angle_max);
-  pending_stamp_ = stamp;
-  pending_increment_ = angle_increment;
-  pending_mount_ = laser_in_base;
-  pending_points_ = points_laser;
-}
-
-bool ScanObstacles::update() {
-  if (!pending_) return false;
-  Pose2 base;
-  if (!history_.at(pending_stamp_, base)) {
-    // Older than the history: it will never be placed. Newer: wait for the next pose.
-    if (history_.empty() || pending_stamp_ < history_.newest()) pending_ = false;
-    return false;
-  }
-  std::swap(previous_, current_);
-  extractObstacles(pending_points_, pending_increment_, base.compose(pending_mount_), params_,
-                   current_, fov_min_, fov_max_, &work_);
-  current_.stamp = pending_stamp_;
-  current_.seen.assign(current_.points.size(), pending_stamp_);
-  tracker_.update(current_);
-  if (have_current_) rememberObstacles(previous_, fov_min_, fov_max_, params_, current_, &work_);
-  pending_ = false;
-  have_current_ = true;
-  return true;
-}
-
-void ScanObstacles::reset() {
-  history_.clear();
-  pending_ = false;
-  have_current_ = false;
-  current_.clear();
-  previous_.clear();
-  tracker_.reset();
 }
 
 }  // namespace pioneer_tracking

@@ -61,10 +61,6 @@ Vec2 closestOnSegment(const Vec2& a, const Vec2& b, const Vec2& q) {
   return a + s * e;
 }
 
-double pointSegmentDistance(const Vec2& a, const Vec2& b, const Vec2& q) {
-  return (q - closestOnSegment(a, b, q)).norm();
-}
-
 // Exact distance between segments [a, b] and [c, d]: 0 when they cross, otherwise the smallest
 // of the four end-point-to-segment distances (the minimum of two disjoint segments is always
 // attained at an end point of one of them).
@@ -161,6 +157,10 @@ double rawClearance(const Shape& a, const Shape& b) {
 }
 
 }  // namespace
+
+double pointSegmentDistance(const Vec2& a, const Vec2& b, const Vec2& q) {
+  return (q - closestOnSegment(a, b, q)).norm();
+}
 
 PoseTransform::PoseTransform(const Pose2& p)
     : x(p.x), y(p.y), c(std::cos(p.yaw)), s(std::sin(p.yaw)) {}

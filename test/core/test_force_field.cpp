@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "pioneer_tracking/core/force_field.hpp"
+#include "pioneer_tracking/core/scan_obstacles.hpp"
 #include "pioneer_tracking/core/validators.hpp"
 #include "pioneer_tracking/sim/closed_loop.hpp"
 #include "pioneer_tracking/sim/laser.hpp"

@@ -76,4 +76,7 @@ double distanceToPoint(const Shape& s, const Vec2& p);
 /// The point of shape `s` closest to point p (p itself when p is inside).
 Vec2 closestPoint(const Shape& s, const Vec2& p);
 
+/// Distance from point q to the segment [a, b] [m] (to a when a = b).
+double pointSegmentDistance(const Vec2& a, const Vec2& b, const Vec2& q);
+
 }  // namespace pioneer_tracking

@@ -23,6 +23,7 @@
 #include "pioneer_tracking/core/force_field.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
 #include "pioneer_tracking/core/robot_geometry.hpp"
+#include "pioneer_tracking/core/scan_obstacles.hpp"
 #include "pioneer_tracking/core/trajectory.hpp"
 #include "pioneer_tracking/core/validators.hpp"
 
