@@ -162,8 +162,8 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
     return s;
   }
   // The gap to the previous odometry: after an outage (or at a rate too low to steer by) the
-  // first fresh message does not drive; the next one, in time, does (faults.md: resume only
-  // after fresh, valid input — one message is not yet a stream).
+  // first fresh message does not drive; the next one, in time, does (resume only after
+  // fresh, valid input — one message is not yet a stream).
   const double odom_gap = have_odom_ ? in.stamp - last_odom_stamp_ : 0.0;
   have_odom_ = true;
   last_odom_stamp_ = in.stamp;

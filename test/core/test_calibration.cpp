@@ -17,7 +17,7 @@ using namespace pioneer_tracking;
 
 namespace {
 
-Theta fastPlant() {  // the driver-like plant's θ1 = θ2 = 0.1 s (issue: RosAria + AMRISim)
+Theta fastPlant() {  // the driver-like plant's θ1 = θ2 = 0.1 s (as on RosAria + AMRISim)
   Theta t = Theta::nominal();
   t.theta1 = 0.1;
   t.theta2 = 0.1;

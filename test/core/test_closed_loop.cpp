@@ -278,7 +278,7 @@ TEST(ClosedLoop, VelocityRampTracksTheIdealEightWithinTwoMillimetres) {
   RecordProperty("with_mm", std::to_string(steady[1] * 1e3));
 }
 
-// A load change (issue 12): identical to the unloaded run until the change, then the plant is the
+// A load change: identical to the unloaded run until the change, then the plant is the
 // loaded one — from the change on, the run continues exactly as a loaded plant would from that
 // state (checked against a second run that starts loaded from the state at the change).
 TEST(ClosedLoop, LoadChangeSwitchesThePlantAtItsTime) {

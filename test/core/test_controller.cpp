@@ -137,7 +137,7 @@ TEST(LinearAlgebraController, StraightLineErrorDecaysAtPredictedRoots) {
     const auto expect = roots(-1.0, c);
     EXPECT_NEAR(std::abs(fit.first - expect.first), 0.0, 1e-3) << "k_x " << kx;
     EXPECT_NEAR(std::abs(fit.second - expect.second), 0.0, 1e-3) << "k_x " << kx;
-    // The dominant decay rate: 0.887 for k_x = 0.9, 0.707 for k_x = 0.5 (algorithm.md).
+    // The dominant decay rate: 0.887 for k_x = 0.9, 0.707 for k_x = 0.5.
     const double rate = std::max(std::abs(expect.first), std::abs(expect.second));
     EXPECT_NEAR(rate, kx == 0.9 ? 0.8873 : std::sqrt(0.5), 1e-3);
     if (kx == 0.9) {  // real roots: the error ratio settles on the dominant root
@@ -264,7 +264,7 @@ TEST(LinearAlgebraController, ResetForgetsPsiEz) {
 }
 
 // On the eight with the loaded plant (controller keeps the nominal θ), dynamic compensation
-// tracks better than the kinematic-only baseline. algorithm.md: ≈ 26 mm vs ≈ 74 mm once the
+// tracks better than the kinematic-only baseline: ≈ 26 mm vs ≈ 74 mm once the
 // start-up is over; measured here over t ≥ 10 s, and over the whole run after reaching.
 TEST(LinearAlgebraController, DynamicBeatsKinematicOnLoadedEight) {
   const TrajectoryPtr eight = makeEight(EightSpec{});

@@ -1,4 +1,4 @@
-// The tracker's logic without ROS: input validation (faults.md) and TrackerCore's behaviour.
+// The tracker's logic without ROS: input validation and TrackerCore's behaviour.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -10,7 +10,7 @@
 //   (18)  xdα(k+1) = xdα(k) + σ R(α) (x_ref(k+1) − x_ref(k)),   0 < σ < 1 while avoiding
 //   distn escape (Fig. 10): another obstacle in the normal direction within D adds ±π/2 to α.
 //
-// How this project reads it (pinned in ../shared/design/algorithm.md; README, "Deviations"):
+// How this project reads it (docs/algorithm.md; the README's "Deviations"):
 //  * dist is measured from the robot's position as the paper's model defines it — the controlled
 //    point (x_k, y_k) of eq. (1), a = 0.2 m ahead of the axle, about the front of the footprint —
 //    to the nearest laser return of any obstacle. The paper's "obstacle radius" is zero for a laser
@@ -32,7 +32,7 @@
 //    the robot's controlled point when avoidance begins. When the reference is at rest (it ended,
 //    or it waits) the displacement is replaced by one toward the look-ahead point at the
 //    reference's last speed (at least min_speed), so a robot slowed by σ cannot stall inside D for
-//    ever once the reference has ended (algorithm.md, trap 2).
+//    ever once the reference has ended.
 //  * Start and end (Section 4.4, the cosine test): triangle P_r (robot centre), P_d (desired
 //    point), P_o (a return), P_r the controlled point; cos φ at P_o < 0 ⇔ P_o lies inside the
 //    circle on P_r P_d (Thales): the obstacle is in the way. P_d is the reference t_look seconds

@@ -1,4 +1,4 @@
-// Online identification of the dynamic model's θ (beyond the paper; issue 12). Rows 4 and 5 of
+// Online identification of the dynamic model's θ (beyond the paper). Rows 4 and 5 of
 // eq. (1) are linear in the parameters; over one sample period To, holding the command and the
 // small coupling terms (θ3 ω², θ5 u ω) constant, they discretise exactly to
 //

@@ -1,4 +1,4 @@
-// The avoidance baselines of the benchmark (issue 10), beside the paper's modified force field
+// The avoidance baselines of the benchmark, beside the paper's modified force field
 // (force_field.hpp): two classic reactive local planners that turn the same laser returns (the
 // ObstacleSet of ScanObstacles, odom frame) and the same time-parameterised reference into a
 // command (u, ω) directly. TrackerCore runs the one chosen by ForceFieldParams::method, so

@@ -1,15 +1,9 @@
 // The tracker's logic, ROS-free: the tracking controller of ControllerParams::method (the
 // linear-algebra law of controller.hpp or a baseline of baselines.hpp) wrapped in what
-// a controller on a real robot needs (faults.md) — validated inputs, start/stop, the trajectory
+// a controller on a real robot needs — validated inputs, start/stop, the trajectory
 // clock, staleness, a stop zone ahead from the laser, deceleration to zero on every fault, and an
 // output that is always finite and inside the limits. The ROS node (tracker_node and its nodelet)
 // only converts messages and calls these methods; nothing here throws after construction.
-//
-// Triggering: one control step per accepted odometry message (the robot's own ~10 Hz cycle): the
-// sample time is the message's stamp, and the trajectory time is stamp − start. A rejected message
-// still answers with one (safe) command, so a lockstep simulator is never left waiting. A timer
-// (onTimer) catches odometry that stopped arriving. Time jumping back by more than 1 s (a
-// simulator reset, a replayed bag) restarts everything that remembers time.
 #pragma once
 
 #include <cstdint>
@@ -92,7 +86,11 @@ class TrackerCore {
               TrajectoryPtr trajectory, const RobotGeometry& geometry = {},
               const ForceFieldParams& avoidance = {});
 
-  /// One odometry message (base_link in the trajectory's frame): always returns a command.
+  /// One odometry message (base_link in the trajectory's frame): always returns a command. One
+  /// control step per accepted message (the robot's own ~10 Hz cycle): the sample time is the
+  /// message's stamp, the trajectory time is stamp − start. A rejected message still answers with
+  /// one (safe) command, so a lockstep simulator is never left waiting. Time jumping back by more
+  /// than 1 s (a simulator reset, a replayed bag) restarts everything that remembers time.
   TrackerStep onOdometry(const OdometryInput& odom);
   /// One scan, with the laser's pose in base_link (a static transform from the URDF/tf).
   /// Returns kNone when accepted.
@@ -100,8 +98,8 @@ class TrackerCore {
   /// A scan the caller could not even place (no transform from its frame to the robot's):
   /// counted under `reason` (kUnknownFrame) like the scans onScan rejects.
   void rejectScan(Reject reason) { scan_rejects_.add(reason); }
-  /// The watchdog timer at time `now`: publishes a decelerating (then zero) command while
-  /// odometry is stale; nothing otherwise.
+  /// The watchdog timer at time `now` (it catches odometry that stopped arriving): publishes a
+  /// decelerating (then zero) command while odometry is stale; nothing otherwise.
   TrackerStep onTimer(double now);
   /// Starts (or restarts) the trajectory at the next valid odometry.
   void start();

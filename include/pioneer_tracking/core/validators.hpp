@@ -1,4 +1,4 @@
-// Validation of the tracker's inputs (faults.md): every input is untrusted; a bad message is
+// Validation of the tracker's inputs: every input is untrusted; a bad message is
 // rejected whole, with a reason that is counted and reported. ROS-free: the node converts the
 // message fields to these plain structs first.
 #pragma once
@@ -84,7 +84,7 @@ struct BeamTable {
   std::vector<double> cos, sin;
 };
 
-/// Checks a scan's header fields (REP 117 and faults.md) and turns its beams into points in the
+/// Checks a scan's header fields (REP 117) and turns its beams into points in the
 /// laser frame: NaN and values above range_max or negative (finite) are dropped, +Inf is free
 /// (dropped), −Inf, 0 and anything in [0, range_min] mean "something too close" (a point at
 /// range_min). A negative angle_increment is legal. `table` (optional) caches the beams' cos/sin.

@@ -1,4 +1,4 @@
-// A SICK LMS200 as the `sicklms` driver publishes it (interfaces.md): a planar scan of
+// A SICK LMS200 as the `sicklms` driver publishes it: a planar scan of
 // `beams` rays from angle_min to angle_max in the laser frame, ranges up to range_max, Gaussian
 // range noise, +inf where nothing is in range (REP 117), exact ray casting against the world's
 // shapes at the instant of the scan (moving obstacles included).

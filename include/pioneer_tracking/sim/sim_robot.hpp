@@ -1,21 +1,5 @@
 // One simulated Pioneer 3-DX: the dynamic model of eq. (1) as the plant, driven like the real
 // robot behind RosAria, with the laser mount and footprint of the URDF. Eigen + std only.
-//
-//  * Commands arrive as (uc, ωc) with the time they were received. RosAria's watchdog: when no
-//    command came for `watchdog_timeout` (0.6 s, sim time) the robot is commanded zero.
-//    Non-finite commands are ignored and counted (the watchdog then stops the robot).
-//  * Optional acceleration limits on the velocity set-point (RosAria's trans_accel/decel,
-//    rot_accel/decel). Off by default: the identified model (θ) already contains the robot's own
-//    response to a set-point step, so limiting again would count it twice.
-//  * The velocity loop: eq. (1) with the plant's θ by default; a driver-model robot
-//    (setDriverLoop(), the profile's `dynamics: driver`) has its velocities follow the set-point
-//    ramped at the driver's limits with no lag, θ unused (the firmware's loop seen on AMRISim).
-//  * Optional odometry drift (a scale error on distance and a heading drift per metre): the
-//    odometry pose integrates the true motion with those errors; the ground truth is kept apart.
-//  * Collisions of the footprint with any obstacle are detected at every integration sub-step:
-//    the robot is put back to its last free pose and stopped, as the bumper would; each contact is
-//    recorded once (time, place, what was hit, and whether the robot was driving into it faster
-//    than 0.05 m/s: "robot at fault").
 #pragma once
 
 #include <cstdint>
@@ -66,6 +50,22 @@ struct Collision {
   bool robot_at_fault = false;   ///< closing_speed > fault_speed
 };
 
+/// One simulated robot, driven like the real one behind RosAria:
+///  * Commands arrive as (uc, ωc) with the time they were received. RosAria's watchdog: when no
+///    command came for `watchdog_timeout` (0.6 s, sim time) the robot is commanded zero.
+///    Non-finite commands are ignored and counted (the watchdog then stops the robot).
+///  * Optional acceleration limits on the velocity set-point (RosAria's trans_accel/decel,
+///    rot_accel/decel). Off by default: the identified model (θ) already contains the robot's own
+///    response to a set-point step, so limiting again would count it twice.
+///  * The velocity loop: eq. (1) with the plant's θ by default; a driver-model robot
+///    (setDriverLoop(), the profile's `dynamics: driver`) has its velocities follow the set-point
+///    ramped at the driver's limits with no lag, θ unused (the firmware's loop seen on AMRISim).
+///  * Optional odometry drift (a scale error on distance and a heading drift per metre): the
+///    odometry pose integrates the true motion with those errors; the ground truth is kept apart.
+///  * Collisions of the footprint with any obstacle are detected at every integration sub-step:
+///    the robot is put back to its last free pose and stopped, as the bumper would; each contact is
+///    recorded once (time, place, what was hit, and whether the robot was driving into it faster
+///    than 0.05 m/s: "robot at fault").
 class SimRobot {
  public:
   /// `model` is the plant (θ and a); `initial` the base_link (axle centre) pose. Throws
