@@ -17,7 +17,7 @@
 #include <memory>
 #include <vector>
 
-#include "pioneer_tracking/core/simulator.hpp"
+#include "pioneer_tracking/sim/simulator.hpp"
 #include "pioneer_tracking/core/tracker.hpp"
 
 using namespace pioneer_tracking;

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "pioneer_tracking/core/laser.hpp"
-#include "pioneer_tracking/core/simulator.hpp"
+#include "pioneer_tracking/sim/laser.hpp"
+#include "pioneer_tracking/sim/simulator.hpp"
 
 using namespace pioneer_tracking;
 

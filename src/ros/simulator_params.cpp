@@ -3,7 +3,7 @@
 #include <cctype>
 #include <sstream>
 
-#include "pioneer_tracking/core/profile.hpp"
+#include "pioneer_tracking/sim/profile.hpp"
 #include "pioneer_tracking/ros/param_reader.hpp"
 #include "pioneer_tracking/ros/simulator_node.hpp"
 

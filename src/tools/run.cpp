@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "pioneer_tracking/core/closed_loop.hpp"
+#include "pioneer_tracking/sim/closed_loop.hpp"
 #include "pioneer_tracking/io/run_output.hpp"
 #include "pioneer_tracking/io/scenario_loader.hpp"
 

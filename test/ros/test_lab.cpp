@@ -36,7 +36,7 @@
 #include <vector>
 
 #include "pioneer_tracking/TrackerStatus.h"
-#include "pioneer_tracking/core/metrics.hpp"
+#include "pioneer_tracking/sim/metrics.hpp"
 #include "pioneer_tracking/io/scenario_loader.hpp"
 #include "spin_until.hpp"
 

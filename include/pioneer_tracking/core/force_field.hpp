@@ -10,7 +10,7 @@
 //   (18)  xdα(k+1) = xdα(k) + σ R(α) (x_ref(k+1) − x_ref(k)),   0 < σ < 1 while avoiding
 //   distn escape (Fig. 10): another obstacle in the normal direction within D adds ±π/2 to α.
 //
-// How this project reads it (pinned in ../shared/design/algorithm.md; README, "Deviations"):
+// How this project reads it (docs/algorithm.md; the README's "Deviations"):
 //  * dist is measured from the robot's position as the paper's model defines it — the controlled
 //    point (x_k, y_k) of eq. (1), a = 0.2 m ahead of the axle, about the front of the footprint —
 //    to the nearest laser return of any obstacle. The paper's "obstacle radius" is zero for a laser
@@ -32,7 +32,7 @@
 //    the robot's controlled point when avoidance begins. When the reference is at rest (it ended,
 //    or it waits) the displacement is replaced by one toward the look-ahead point at the
 //    reference's last speed (at least min_speed), so a robot slowed by σ cannot stall inside D for
-//    ever once the reference has ended (algorithm.md, trap 2).
+//    ever once the reference has ended.
 //  * Start and end (Section 4.4, the cosine test): triangle P_r (robot centre), P_d (desired
 //    point), P_o (a return), P_r the controlled point; cos φ at P_o < 0 ⇔ P_o lies inside the
 //    circle on P_r P_d (Thales): the obstacle is in the way. P_d is the reference t_look seconds
@@ -232,46 +232,50 @@ class ForceField {
   double gw_until_ = -kInf;   ///< … until this time (held after the last threat) [s]
   bool gw_yield_ = false;     ///< … without room: waiting
   int gw_track_ = -1;         ///< … to this mover's track
+  /// The nearest predicted meeting with a mover coming at the robot (giveWay).
+  struct GiveWayMeeting {
+    bool threat = false;           ///< a mover to give way to
+    double best_t = kInf;          ///< [s] until the closest approach
+    double mover_lat = 0.0;        ///< [m] its lateral place from the reference's path
+    double need = 0.0;             ///< [m] the lateral distance to keep from it
+    Vec2 mover_at = Vec2::Zero();  ///< [m] where it is now
+    double mover_reach = 0.0;      ///< [m] its returns: within this of mover_at
+  };
   /// The give-way decision of one step (paced): updates gw_*; true while giving way.
   bool giveWay(double t, const State& x, const ReferencePair& ref, const ObstacleSet& obs,
                double period, const Vec2& vr);
-};
+  /// giveWay: the nearest meeting along the robot's way `dir` (sets gw_track_ to its mover).
+  GiveWayMeeting nearestMeeting(const Vec2& pr, const ReferencePair& ref, const ObstacleSet& obs,
+                                const Vec2& dir, const Vec2& vr);
+  /// giveWay: the side and lateral offset for meeting `m` from the room the static returns
+  /// leave; false when there is no room and yielding is off (giving way is then cancelled).
+  bool takeGiveWaySide(double t, const State& x, const ReferencePair& ref, const ObstacleSet& obs,
+                       const Vec2& dir, double vref, const GiveWayMeeting& m);
 
-/// Keeps the newest scan until the robot's pose at its stamp is known, then turns it into
-/// obstacles (pairing scans and odometry by stamp, whichever arrives first).
-class ScanObstacles {
- public:
-  explicit ScanObstacles(const ObstacleParams& params = {}, const TrackingParams& tracking = {})
-      : params_(params), tracker_(tracking) {}
-  void setParams(const ObstacleParams& p, const TrackingParams& t) {
-    params_ = p;
-    tracker_.setParams(t);
-  }
-  const ObstacleTracker& tracker() const { return tracker_; }
-  /// A pose of base_link in odom with the twist at that stamp.
-  void addPose(double stamp, const Pose2& base, double u, double omega);
-  /// A validated scan (points in the laser frame, beam order) and the laser in base_link.
-  void addScan(double stamp, const std::vector<Vec2>& points_laser, double angle_min,
-               double angle_max, double angle_increment, const Pose2& laser_in_base);
-  /// Turns the pending scan into obstacles when the pose at its stamp is known, with the returns
-  /// remembered from before that are now outside the field of view (rememberObstacles); true
-  /// when current() changed. A scan older than the pose history is dropped.
-  bool update();
-  const ObstacleSet& current() const { return current_; }
-  bool haveObstacles() const { return have_current_; }
-  void reset();
-
- private:
-  ObstacleParams params_;
-  ObstacleTracker tracker_;
-  PoseHistory history_;
-  bool pending_ = false;
-  double pending_stamp_ = 0.0, pending_increment_ = 0.0, fov_min_ = 0.0, fov_max_ = 0.0;
-  Pose2 pending_mount_;
-  std::vector<Vec2> pending_points_;
-  ObstacleSet current_, previous_;
-  bool have_current_ = false;
-  ObstacleWork work_;  ///< extractObstacles' and rememberObstacles' buffers
+  // The phases of step(), one per equation of the paper's Section 4.
+  /// dist_k, with dpred of eq. (21) for a moving obstacle: the nearest return (into out: dist,
+  /// dist_now, obstacle, beta, moving…), and the zone tests (`start`: in the way within D;
+  /// `hold`: still in the way). Returns the nearest return's index.
+  std::size_t eq21Nearest(const State& x, const Vec2& look, const ObstacleSet& obs, const Vec2& vr,
+                          bool& start, bool& hold, ForceFieldOutput& out) const;
+  /// The mode changes: `enter` starts an avoidance, without `keep` it ends (after min_hold); back
+  /// on the trajectory it is over.
+  void updateMode(double t, const Vec2& pr, const ReferencePair& ref, bool enter, bool keep,
+                  ForceFieldOutput& out);
+  /// η of eq. (17) at the robot's speed u.
+  double eq17Eta(double u, double u_max) const;
+  /// |F| of eq. (16), bounded by alpha_max, with the guard band at d.
+  double eq16Force(double u, double u_max, double dist, double dist_now) const;
+  /// α of eq. (19): the side to turn to (away, or behind a crossing mover), times |F|.
+  void eq19Alpha(double psi, bool giving, ForceFieldOutput& out);
+  /// distn_k: another obstacle normal to the principal one adds ±π/2 to α (the pocket escape).
+  void distnEscape(const Vec2& centre, const ObstacleSet& obs, std::size_t nearest,
+                   ForceFieldOutput& out);
+  /// The desired step of eq. (18) before its rotation, and σ_k (into out.sigma).
+  Vec2 eq18DesiredStep(const ReferencePair& ref, const Vec2& look, const Vec2& pr, const Vec2& head,
+                       double u_max, double period, bool giving, ForceFieldOutput& out);
+  /// eq. (18): xdα(k+1) = xdα(k) + σ_k R(α_k) b, into out.reference.
+  void eq18Advance(const Vec2& pr, const Vec2& b, bool field_on, ForceFieldOutput& out);
 };
 
 }  // namespace pioneer_tracking

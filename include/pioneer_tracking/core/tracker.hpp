@@ -1,15 +1,9 @@
 // The tracker's logic, ROS-free: the tracking controller of ControllerParams::method (the
 // linear-algebra law of controller.hpp or a baseline of baselines.hpp) wrapped in what
-// a controller on a real robot needs (faults.md) — validated inputs, start/stop, the trajectory
+// a controller on a real robot needs — validated inputs, start/stop, the trajectory
 // clock, staleness, a stop zone ahead from the laser, deceleration to zero on every fault, and an
 // output that is always finite and inside the limits. The ROS node (tracker_node and its nodelet)
 // only converts messages and calls these methods; nothing here throws after construction.
-//
-// Triggering: one control step per accepted odometry message (the robot's own ~10 Hz cycle): the
-// sample time is the message's stamp, and the trajectory time is stamp − start. A rejected message
-// still answers with one (safe) command, so a lockstep simulator is never left waiting. A timer
-// (onTimer) catches odometry that stopped arriving. Time jumping back by more than 1 s (a
-// simulator reset, a replayed bag) restarts everything that remembers time.
 #pragma once
 
 #include <cstdint>
@@ -22,7 +16,8 @@
 #include "pioneer_tracking/core/controller.hpp"
 #include "pioneer_tracking/core/force_field.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
-#include "pioneer_tracking/core/sim_robot.hpp"
+#include "pioneer_tracking/core/robot_geometry.hpp"
+#include "pioneer_tracking/core/scan_obstacles.hpp"
 #include "pioneer_tracking/core/trajectory.hpp"
 #include "pioneer_tracking/core/validators.hpp"
 
@@ -91,7 +86,11 @@ class TrackerCore {
               TrajectoryPtr trajectory, const RobotGeometry& geometry = {},
               const ForceFieldParams& avoidance = {});
 
-  /// One odometry message (base_link in the trajectory's frame): always returns a command.
+  /// One odometry message (base_link in the trajectory's frame): always returns a command. One
+  /// control step per accepted message (the robot's own ~10 Hz cycle): the sample time is the
+  /// message's stamp, the trajectory time is stamp − start. A rejected message still answers with
+  /// one (safe) command, so a lockstep simulator is never left waiting. Time jumping back by more
+  /// than 1 s (a simulator reset, a replayed bag) restarts everything that remembers time.
   TrackerStep onOdometry(const OdometryInput& odom);
   /// One scan, with the laser's pose in base_link (a static transform from the URDF/tf).
   /// Returns kNone when accepted.
@@ -99,8 +98,8 @@ class TrackerCore {
   /// A scan the caller could not even place (no transform from its frame to the robot's):
   /// counted under `reason` (kUnknownFrame) like the scans onScan rejects.
   void rejectScan(Reject reason) { scan_rejects_.add(reason); }
-  /// The watchdog timer at time `now`: publishes a decelerating (then zero) command while
-  /// odometry is stale; nothing otherwise.
+  /// The watchdog timer at time `now` (it catches odometry that stopped arriving): publishes a
+  /// decelerating (then zero) command while odometry is stale; nothing otherwise.
   TrackerStep onTimer(double now);
   /// Starts (or restarts) the trajectory at the next valid odometry.
   void start();
@@ -143,6 +142,21 @@ class TrackerCore {
   Command decelerate(double dt) const;
   Command limited(const Command& c) const;
   bool passedEnd(const Vec2& end, const Vec2& point, double yaw) const;
+  // The phases of onOdometry, in their order.
+  /// Restart: time went back by more than a second; everything that remembers time starts over.
+  void restartIfTimeWentBack(double stamp);
+  /// Start: the trajectory's clock starts when a start was requested and the robot can move.
+  void startIfRequested(double stamp, const Vec2& cp);
+  /// Finish (after the trajectory's end): sets finish_reason_ when arrived, passed the end,
+  /// stalled or timed out.
+  void checkFinish(double t, const State& x, const Vec2& reference, double error);
+  /// Input fault: the reason to decelerate (no_scan, stale_scan, scan_rate, odometry_rate), or
+  /// nullptr when the inputs are fresh.
+  const char* inputFault(double stamp, double odom_gap) const;
+  /// Control: the force field (or a baseline planner) and the law; fills s.avoidance, s.output.
+  Command control(double t, const State& x, TrackerStep& s);
+  /// Cap: arrival braking after the end, the stop zone, the limits.
+  Command capped(double t, Command c, TrackerStep& s) const;
   /// The baselines (ForceFieldParams::method ≠ force_field): the command of the potential field
   /// or the dynamic window, and the avoidance state in the force field's terms.
   ForceFieldOutput baselineStep(double t, const State& x, const ReferencePair& ref,

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "pioneer_tracking/core/sim_robot.hpp"
+#include "pioneer_tracking/core/robot_geometry.hpp"
 
 namespace pioneer_tracking {
 

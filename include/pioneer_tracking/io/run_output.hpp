@@ -5,8 +5,8 @@
 #include <ostream>
 #include <string>
 
-#include "pioneer_tracking/core/closed_loop.hpp"
-#include "pioneer_tracking/core/scenario.hpp"
+#include "pioneer_tracking/sim/closed_loop.hpp"
+#include "pioneer_tracking/sim/scenario.hpp"
 
 namespace pioneer_tracking {
 

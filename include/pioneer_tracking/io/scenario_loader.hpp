@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "pioneer_tracking/core/scenario.hpp"
+#include "pioneer_tracking/sim/scenario.hpp"
 
 namespace pioneer_tracking {
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "pioneer_tracking/core/geometry.hpp"
-#include "pioneer_tracking/core/laser.hpp"
+#include "pioneer_tracking/sim/laser.hpp"
 #include "pioneer_tracking/core/types.hpp"
 #include "pioneer_tracking/core/validators.hpp"
 

@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "pioneer_tracking/core/simulator.hpp"
+#include "pioneer_tracking/sim/simulator.hpp"
 #include "pioneer_tracking/io/scenario_loader.hpp"
 
 namespace pioneer_tracking {

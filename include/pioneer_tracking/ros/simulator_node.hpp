@@ -34,10 +34,10 @@
 #include <vector>
 
 #include "pioneer_tracking/SetPose.h"
-#include "pioneer_tracking/core/closed_loop.hpp"
-#include "pioneer_tracking/core/metrics.hpp"
-#include "pioneer_tracking/core/scenario.hpp"
-#include "pioneer_tracking/core/simulator.hpp"
+#include "pioneer_tracking/sim/closed_loop.hpp"
+#include "pioneer_tracking/sim/metrics.hpp"
+#include "pioneer_tracking/sim/scenario.hpp"
+#include "pioneer_tracking/sim/simulator.hpp"
 
 namespace pioneer_tracking {
 

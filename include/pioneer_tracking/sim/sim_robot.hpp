@@ -1,21 +1,5 @@
 // One simulated Pioneer 3-DX: the dynamic model of eq. (1) as the plant, driven like the real
 // robot behind RosAria, with the laser mount and footprint of the URDF. Eigen + std only.
-//
-//  * Commands arrive as (uc, ωc) with the time they were received. RosAria's watchdog: when no
-//    command came for `watchdog_timeout` (0.6 s, sim time) the robot is commanded zero.
-//    Non-finite commands are ignored and counted (the watchdog then stops the robot).
-//  * Optional acceleration limits on the velocity set-point (RosAria's trans_accel/decel,
-//    rot_accel/decel). Off by default: the identified model (θ) already contains the robot's own
-//    response to a set-point step, so limiting again would count it twice.
-//  * The velocity loop: eq. (1) with the plant's θ by default; a driver-model robot
-//    (setDriverLoop(), the profile's `dynamics: driver`) has its velocities follow the set-point
-//    ramped at the driver's limits with no lag, θ unused (the firmware's loop seen on AMRISim).
-//  * Optional odometry drift (a scale error on distance and a heading drift per metre): the
-//    odometry pose integrates the true motion with those errors; the ground truth is kept apart.
-//  * Collisions of the footprint with any obstacle are detected at every integration sub-step:
-//    the robot is put back to its last free pose and stopped, as the bumper would; each contact is
-//    recorded once (time, place, what was hit, and whether the robot was driving into it faster
-//    than 0.05 m/s: "robot at fault").
 #pragma once
 
 #include <cstdint>
@@ -26,22 +10,10 @@
 #include "pioneer_tracking/core/dynamic_model.hpp"
 #include "pioneer_tracking/core/geometry.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
-#include "pioneer_tracking/core/world.hpp"
+#include "pioneer_tracking/core/robot_geometry.hpp"
+#include "pioneer_tracking/sim/world.hpp"
 
 namespace pioneer_tracking {
-
-/// Geometry of the robot, from the URDF (the single source of geometry); defaults are the
-/// Pioneer 3-DX of interfaces.md.
-struct RobotGeometry {
-  /// Footprint in base_link (the axle centre): 0.511 m × 0.425 m, 0.210 m ahead of the axle and
-  /// 0.301 m behind (ARIA's p3dx-sh.p).
-  Shape footprint = Shape::box(Vec2(-0.0455, 0.0), 0.511, 0.425);
-  Pose2 laser_mount{0.02, 0.0, 0.0};  ///< laser frame in base_link (LMS200 ≈ 0.02 m ahead)
-  double wheel_separation = 0.33;     ///< [m]
-  double wheel_radius = 0.0975;       ///< [m]
-  std::string left_wheel_joint = "left_wheel_joint";  ///< URDF joint names (joint_states)
-  std::string right_wheel_joint = "right_wheel_joint";
-};
 
 struct SimRobotParams {
   double watchdog_timeout = 0.6;  ///< [s] RosAria stops the robot this long after the last command
@@ -78,6 +50,22 @@ struct Collision {
   bool robot_at_fault = false;   ///< closing_speed > fault_speed
 };
 
+/// One simulated robot, driven like the real one behind RosAria:
+///  * Commands arrive as (uc, ωc) with the time they were received. RosAria's watchdog: when no
+///    command came for `watchdog_timeout` (0.6 s, sim time) the robot is commanded zero.
+///    Non-finite commands are ignored and counted (the watchdog then stops the robot).
+///  * Optional acceleration limits on the velocity set-point (RosAria's trans_accel/decel,
+///    rot_accel/decel). Off by default: the identified model (θ) already contains the robot's own
+///    response to a set-point step, so limiting again would count it twice.
+///  * The velocity loop: eq. (1) with the plant's θ by default; a driver-model robot
+///    (setDriverLoop(), the profile's `dynamics: driver`) has its velocities follow the set-point
+///    ramped at the driver's limits with no lag, θ unused (the firmware's loop seen on AMRISim).
+///  * Optional odometry drift (a scale error on distance and a heading drift per metre): the
+///    odometry pose integrates the true motion with those errors; the ground truth is kept apart.
+///  * Collisions of the footprint with any obstacle are detected at every integration sub-step:
+///    the robot is put back to its last free pose and stopped, as the bumper would; each contact is
+///    recorded once (time, place, what was hit, and whether the robot was driving into it faster
+///    than 0.05 m/s: "robot at fault").
 class SimRobot {
  public:
   /// `model` is the plant (θ and a); `initial` the base_link (axle centre) pose. Throws
@@ -128,6 +116,15 @@ class SimRobot {
   bool inContact() const { return in_contact_; }
 
  private:
+  /// step: the contacts of footprint `fp` (after a sub-step; `fp_before` before it) with
+  /// `shapes`, recorded at `t_contact` when new; sets `contact` on any. True when one blocks.
+  bool contacts(double t_contact, const State& before, const Pose2& pose_before,
+                const Shape& fp_before, const Shape& fp, const std::vector<Shape>& shapes,
+                const std::vector<std::string>& names, std::vector<Collision>& collisions,
+                bool& contact);
+  /// step: odometry integrates the true increment of one sub-step with its errors.
+  void advanceOdometry(const State& before, const Pose2& pose_before, const Pose2& pose_after);
+
   std::string name_;
   DynamicModel model_;
   std::optional<DriverLoop> driver_;

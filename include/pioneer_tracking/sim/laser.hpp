@@ -1,4 +1,4 @@
-// A SICK LMS200 as the `sicklms` driver publishes it (interfaces.md): a planar scan of
+// A SICK LMS200 as the `sicklms` driver publishes it: a planar scan of
 // `beams` rays from angle_min to angle_max in the laser frame, ranges up to range_max, Gaussian
 // range noise, +inf where nothing is in range (REP 117), exact ray casting against the world's
 // shapes at the instant of the scan (moving obstacles included).
@@ -9,8 +9,8 @@
 
 #include "pioneer_tracking/core/geometry.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
-#include "pioneer_tracking/core/profile.hpp"
 #include "pioneer_tracking/core/validators.hpp"
+#include "pioneer_tracking/sim/profile.hpp"
 
 namespace pioneer_tracking {
 
