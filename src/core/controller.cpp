@@ -538,7 +538,7 @@ ControllerOutput LinearAlgebraController::step(const State& measured, const Refe
                              : law(predicted, predicted, ref.now, ref.next);
   out.predicted = predicted;
   out.adapted = adapted;
-  if (params_.limit_cycle_guard && out.valid && degrade_level_ < kGuardLevels &&
+  if (params_.limit_cycle_guard && out.valid && degrade_level_ < kGuardLevels && !ref.modified &&
       (ref.now - predicted.position()).norm() < kGuardError) {
     const Command before = sent_.empty() ? Command{} : sent_.back();  // the previous command
     const double swing = std::abs(out.command.u - before.u) +

@@ -307,8 +307,8 @@ Command TrackerCore::control(double t, const State& x, TrackerStep& s) {
                               period, controller_->params().model.a);
     // The field's two-point reference while it avoids; the trajectory itself otherwise (the same
     // for the linear-algebra law; the tracking baselines use its velocity and look further ahead).
-    const ReferencePair field_ref{s.avoidance.reference.now + shift,
-                                  s.avoidance.reference.next + shift};
+    ReferencePair field_ref{s.avoidance.reference.now + shift, s.avoidance.reference.next + shift};
+    field_ref.modified = true;
     s.output = s.avoidance.mode == AvoidanceMode::kAvoiding
                    ? controller_->step(x, field_ref)
                    : controller_->step(x, *trajectory_, t, anchor_);

@@ -3,9 +3,9 @@
 #include <cctype>
 #include <sstream>
 
-#include "pioneer_tracking/sim/profile.hpp"
 #include "pioneer_tracking/ros/param_reader.hpp"
 #include "pioneer_tracking/ros/simulator_node.hpp"
+#include "pioneer_tracking/sim/profile.hpp"
 
 namespace pioneer_tracking {
 

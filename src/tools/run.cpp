@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
-#include "pioneer_tracking/sim/closed_loop.hpp"
 #include "pioneer_tracking/io/run_output.hpp"
 #include "pioneer_tracking/io/scenario_loader.hpp"
+#include "pioneer_tracking/sim/closed_loop.hpp"
 
 using namespace pioneer_tracking;
 

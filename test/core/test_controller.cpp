@@ -67,6 +67,30 @@ TEST(LinearAlgebraController, Eq15IntoEq10LandsOnDesiredPoint) {
 
 // (b) Eq. (7) applied to the velocity rows of the Euler model (2) gives u(k+1) = ud and
 // ω(k+1) = ωd exactly (perfect model).
+// The limit-cycle guard watches the law on the trajectory: commands at the limits, swinging from
+// side to side, with the reference within 0.1 m, trip it within its 5 s window; the same commands
+// on the force field's modified point (an avoidance) do not.
+TEST(LinearAlgebraController, LimitCycleGuardWatchesTheTrajectoryNotTheFieldsPoint) {
+  for (const bool modified : {false, true}) {
+    ControllerParams cp = ControllerParams::defaults();
+    cp.estimate_latency = cp.estimate_response = false;
+    cp.limit_cycle_guard = true;
+    LinearAlgebraController c(cp);
+    const State x{0.0, 0.0, 0.0, 0.0, 0.0};
+    bool degraded = false;
+    int saturated = 0;
+    for (int k = 0; k < 60; ++k) {
+      ReferencePair ref{Vec2(0.05, k % 2 ? 0.05 : -0.05), Vec2(0.08, k % 2 ? 0.05 : -0.05)};
+      ref.modified = modified;
+      const ControllerOutput out = c.step(x, ref);
+      saturated += out.saturated_u || out.saturated_omega;
+      degraded = degraded || out.degraded;
+    }
+    EXPECT_GT(saturated, 50) << "the test's commands must be at the limit";
+    EXPECT_EQ(degraded, !modified) << (modified ? "modified point" : "trajectory");
+  }
+}
+
 TEST(LinearAlgebraController, Eq7OnEulerRowsReachesDesiredVelocities) {
   std::mt19937 rng(7);
   for (const char* set : {"nominal", "laser", "loaded"}) {

@@ -207,3 +207,26 @@ world:
   EXPECT_NE(js.str().find("\"collisions_robot_at_fault\": 1"), std::string::npos) << js.str();
   EXPECT_NE(js.str().find("\"min_clearance_m\": "), std::string::npos) << js.str();
 }
+
+// The paper's V (Fig. 10) under the lab profile, ten seeds: every run gets out of the V and to
+// the line's end without touching it. (The limit-cycle guard once took the field's saturated
+// swings inside the V for the law hunting the path, halved θ1 and θ2, and the robot stayed in the
+// V until it touched an arm: seed 7.)
+TEST(Runner, LabVShapeEverySeedArrivesWithoutContact) {
+  const std::string dir = ::testing::TempDir() + "/pt_vshape";
+  for (int seed = 1; seed <= 10; ++seed) {
+    const std::string out = dir + "/" + std::to_string(seed);
+    ASSERT_EQ(runBinary(scenarioPath("vshape") + " --profile lab --seed " + std::to_string(seed) +
+                            " --out " + out + " --quiet",
+                        dir + ".err"),
+              0)
+        << readFile(dir + ".err");
+    const std::string js = readFile(out + "/summary.json");
+    EXPECT_NE(js.find("\"collisions\": 0,"), std::string::npos) << "seed " << seed;
+    EXPECT_NE(js.find("\"limit_cycle_guard_tripped\": false"), std::string::npos)
+        << "seed " << seed;
+    const auto at = js.find("\"final_distance_to_end_m\": ");
+    ASSERT_NE(at, std::string::npos);
+    EXPECT_LT(std::stod(js.substr(at + 27)), 0.05) << "seed " << seed;
+  }
+}

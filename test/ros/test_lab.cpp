@@ -36,8 +36,8 @@
 #include <vector>
 
 #include "pioneer_tracking/TrackerStatus.h"
-#include "pioneer_tracking/sim/metrics.hpp"
 #include "pioneer_tracking/io/scenario_loader.hpp"
+#include "pioneer_tracking/sim/metrics.hpp"
 #include "spin_until.hpp"
 
 using namespace pioneer_tracking;

@@ -26,9 +26,9 @@
 #include "pioneer_tracking/CollisionEvent.h"
 #include "pioneer_tracking/ControllerConfig.h"
 #include "pioneer_tracking/TrackerStatus.h"
+#include "pioneer_tracking/io/scenario_loader.hpp"
 #include "pioneer_tracking/sim/closed_loop.hpp"
 #include "pioneer_tracking/sim/metrics.hpp"
-#include "pioneer_tracking/io/scenario_loader.hpp"
 #include "spin_until.hpp"
 
 using namespace pioneer_tracking;

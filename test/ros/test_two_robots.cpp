@@ -31,12 +31,12 @@
 
 #include "pioneer_tracking/CollisionEvent.h"
 #include "pioneer_tracking/TrackerStatus.h"
+#include "pioneer_tracking/io/robot_description.hpp"
+#include "pioneer_tracking/io/scenario_loader.hpp"
 #include "pioneer_tracking/sim/closed_loop.hpp"
 #include "pioneer_tracking/sim/laser.hpp"
 #include "pioneer_tracking/sim/metrics.hpp"
 #include "pioneer_tracking/sim/simulator.hpp"
-#include "pioneer_tracking/io/robot_description.hpp"
-#include "pioneer_tracking/io/scenario_loader.hpp"
 #include "spin_until.hpp"
 
 using namespace pioneer_tracking;

@@ -203,6 +203,10 @@ struct ReferencePair {
   Vec2 after = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
   /// x_ref(k+2): `after`, or its extrapolation.
   Vec2 afterOrExtrapolated() const { return after.allFinite() ? after : Vec2(2.0 * next - now); }
+  /// True when this is the force field's modified point (the robot avoiding), not the
+  /// trajectory: the limit-cycle guard does not watch it (the field's own swings and its commands
+  /// at the limits inside a V are not the law hunting the path).
+  bool modified = false;
 };
 
 /// Result of one control step, with the intermediate quantities of the law for logging.

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "pioneer_tracking/core/geometry.hpp"
-#include "pioneer_tracking/sim/laser.hpp"
 #include "pioneer_tracking/core/types.hpp"
 #include "pioneer_tracking/core/validators.hpp"
+#include "pioneer_tracking/sim/laser.hpp"
 
 namespace pioneer_tracking {
 

@@ -29,8 +29,8 @@
 #include <string>
 #include <vector>
 
-#include "pioneer_tracking/sim/simulator.hpp"
 #include "pioneer_tracking/io/scenario_loader.hpp"
+#include "pioneer_tracking/sim/simulator.hpp"
 
 namespace pioneer_tracking {
 
