@@ -13,10 +13,10 @@
 #include <memory>
 
 #include "pioneer_tracking/core/baselines.hpp"
-#include "pioneer_tracking/sim/closed_loop.hpp"
 #include "pioneer_tracking/core/local_planners.hpp"
 #include "pioneer_tracking/core/nmpc.hpp"
 #include "pioneer_tracking/core/validators.hpp"
+#include "pioneer_tracking/sim/closed_loop.hpp"
 
 using namespace pioneer_tracking;
 

@@ -17,8 +17,8 @@
 #include <memory>
 #include <vector>
 
-#include "pioneer_tracking/sim/simulator.hpp"
 #include "pioneer_tracking/core/tracker.hpp"
+#include "pioneer_tracking/sim/simulator.hpp"
 
 using namespace pioneer_tracking;
 
