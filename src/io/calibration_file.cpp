@@ -1,5 +1,7 @@
 #include "pioneer_tracking/io/calibration_file.hpp"
 
+#include "pioneer_tracking/core/param_text.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -215,9 +217,10 @@ template <class T>
 void yamlRows(std::ostringstream& os, const ParamTable<T>& table, const T& def,
               const std::string& indent) {
   for (const auto& s : table) {
-    os << indent << "# " << s.doc << ". " << (s.unit.empty() ? "" : "[" + s.unit + "] ") << "range "
-       << s.range.str() << "\n"
-       << indent << s.name << ": " << formatValue(s.get(def)) << "\n";
+    const ParamText t = paramText(s, def);
+    os << indent << "# " << t.doc << ". " << (t.unit.empty() ? "" : t.unit + " ") << t.allowed
+       << "\n"
+       << indent << t.name << ": " << t.value << "\n";
   }
 }
 }  // namespace

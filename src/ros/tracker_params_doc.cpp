@@ -2,8 +2,8 @@
 
 #include <sstream>
 
+#include "pioneer_tracking/core/param_text.hpp"
 #include "pioneer_tracking/core/tracker.hpp"
-#include "pioneer_tracking/ros/param_text.hpp"
 #include "pioneer_tracking/ros/reconfigure.hpp"
 
 namespace pioneer_tracking {

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "pioneer_tracking/core/param_text.hpp"
 #include "pioneer_tracking/ros/param_reader.hpp"
-#include "pioneer_tracking/ros/param_text.hpp"
 #include "pioneer_tracking/ros/reconfigure.hpp"
 #include "pioneer_tracking/ros/tracker.hpp"
 

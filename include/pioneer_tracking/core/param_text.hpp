@@ -1,5 +1,6 @@
 // The texts of a core parameter table entry, formatted in this one place for every document
-// generated from the tables (config/tracker.yaml, the dynamic_reconfigure .cfg files).
+// generated from the tables (config/tracker.yaml, the dynamic_reconfigure .cfg files,
+// config/calibrate.yaml). ROS-free.
 #pragma once
 
 #include <string>
