@@ -168,7 +168,7 @@ target_include_directories(calibrate_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(calibrate_node ${PROJECT_NAME}_ros)
 strict_warnings(calibrate_node)
 
-# Breaks odometry, scans and /clock on a schedule (faults.md; the fault rostests use it).
+# Breaks odometry, scans and /clock on a schedule (docs/faults.md; the fault rostests use it).
 add_executable(fault_injector src/ros/fault_injector.cpp)
 target_include_directories(fault_injector SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(fault_injector ${catkin_LIBRARIES})
@@ -331,7 +331,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/two_robots.test
     DEPENDENCIES test_two_robots simulator_node tracker_node)
 
-  # One rostest per row of the fault table (README "Faults"): fault_injector breaks the input,
+  # One rostest per row of the fault table (docs/faults.md): fault_injector breaks the input,
   # test_fault_rows checks the row's promise.
   add_executable(test_fault_rows EXCLUDE_FROM_ALL test/ros/test_fault_rows.cpp)
   target_include_directories(test_fault_rows SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

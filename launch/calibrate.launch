@@ -3,7 +3,7 @@
   only) inside a small box ahead of it, with the laser's stop zone active; θ and the actuation
   latency are identified from the run, and a trusted result is written to `output`, the file the
   tracker applies at its next start (tracker.launch / robot.launch calibration:=, same default).
-  On the robot (the drivers as in robot.launch; README "Calibration in one command"):
+  On the robot (the drivers as in robot.launch; docs/robot.md "Calibration in one command"):
     roslaunch pioneer_tracking calibrate.launch with_rosaria:=true port:=/dev/ttyUSB0 \
         with_laser:=true laser_port:=/dev/ttyUSB1
   Against our simulator (sim time, lockstep; the plant of scenario_file):

@@ -12,7 +12,7 @@
   pioneer_tracking_identify: it applies on top of the scenario), calibration (the file
   calibrate.launch writes; applied when it exists, "": none), anchor_at_robot, auto_start
   (false: the robot moves after `rosservice call /tracker/start`).
-  No sim time here: /use_sim_time is false on the robot. README "On the lab robot".
+  No sim time here: /use_sim_time is false on the robot. docs/robot.md.
 -->
 <launch>
   <arg name="with_rosaria" default="false"/>

@@ -4,8 +4,7 @@
   `scenario` names config/scenarios/NAME.yaml (world, trajectory, profile, controller); the run
   ends when the trajectory does (duration:=-1) and, with results_dir set, the simulator writes the
   ground truth (truth.csv) and the tracking summary (summary.json) there.
-  Two robots in one world, each with its own tracker (launch/sim_multi.launch; README "Several
-  robots"):
+  Two robots in one world, each with its own tracker (launch/sim_multi.launch; docs/multi_robot.md):
     roslaunch pioneer_tracking sim.launch scenario_set:=two_robots
   `scenario_set` names config/scenarios/NAME/ with robot_0.yaml and robot_1.yaml; it replaces
   `scenario` (rviz, dump and record are for the single robot).

@@ -12,7 +12,7 @@
   The topics: pose_topic (odometry in), cmd_vel_topic (commands out), scan_topic (the laser in);
   e.g. a RosAria node called robot: pose_topic:=robot/pose cmd_vel_topic:=robot/cmd_vel.
   tf_prefix:=robot_0 makes the tracker's frames robot_0/odom, robot_0/base_link, robot_0/laser
-  (several robots: include this file inside the robot's <group ns>; README "Several robots").
+  (several robots: include this file inside the robot's <group ns>; docs/multi_robot.md).
 -->
 <launch>
   <arg name="scenario_file" default=""/>

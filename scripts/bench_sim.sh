@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The simulator's real-time factors again (README "The simulator", Speed): the core
+# The simulator's real-time factors again (docs/results.md, Speed): the core
 # (pioneer_tracking_bench_world: one robot, 361-beam laser at 10 Hz, 0 and 10 moving obstacles; one
 # 361-beam scan) and simulator_node free-running (scripts/bench_sim_node.sh). Writes the bench_sim
 # block of docs/benchmarks.md (not with --smoke or --no-docs).

@@ -4,7 +4,7 @@
   and the tracker (footprint, laser mount, wheel separation and radius; read through urdfdom by
   include/pioneer_tracking/io/robot_description.hpp) and for robot_state_publisher / RViz.
 
-  Geometry (interfaces.md, from ARIA's p3dx-sh.p): the footprint is base_link's <collision> box,
+  Geometry (from ARIA's p3dx-sh.p): the footprint is base_link's <collision> box,
   0.511 m long (0.210 m ahead of the wheel axle, 0.301 m behind), 0.425 m wide; wheels of radius
   0.0975 m (195 mm tyres), 0.33 m apart (the wheel joints, the wheels' <collision> cylinders); the
   LMS200's scan centre 0.02 m ahead of the axle centre, 0.31 m above it (the laser joint). These

@@ -1,5 +1,5 @@
 // calibrate_node: the Calibrator (include/pioneer_tracking/ros/calibrator.hpp) and main().
-//   roslaunch pioneer_tracking calibrate.launch            (README "Calibration in one command")
+//   roslaunch pioneer_tracking calibrate.launch            (docs/robot.md)
 //   rosrun pioneer_tracking calibrate_node --print-params  (config/calibrate.yaml)
 // Exits when done: 0 written, 3 not trusted (nothing written), 1 bad parameters.
 #include <geometry_msgs/Twist.h>

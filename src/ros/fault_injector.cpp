@@ -1,5 +1,5 @@
 // fault_injector: relays odometry and scans between a robot (or the simulator) and the tracker and,
-// on a schedule, breaks them the ways the fault table lists (README "Faults") — for rostests, and
+// on a schedule, breaks them the ways the fault table lists (docs/faults.md) — for rostests, and
 // for a lab that wants to see its own tracker fail toward stopping before it drives near people.
 //
 //   rosrun pioneer_tracking fault_injector _faults:="['pose:drop:8:10', 'clock:back:12:12']"

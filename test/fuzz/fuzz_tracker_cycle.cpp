@@ -1,4 +1,4 @@
-// libFuzzer target (issue 11 item 3; faults.md "Fuzzing the message → validate → step path"): a
+// libFuzzer target (the message → validate → step path; docs/faults.md): a
 // serialized sensor_msgs/LaserScan and nav_msgs/Odometry → the node's conversion
 // (ros/conversions.hpp, as tracker_node does it) → TrackerCore's validation and control cycle
 // (onScan, onOdometry, onTimer).

@@ -4,7 +4,7 @@
 Each file: n (uint32 little-endian) + a serialized sensor_msgs/LaserScan of n bytes + a
 serialized nav_msgs/Odometry (genpy's serialization: the same wire format roscpp reads). The
 seeds are realistic messages (the simulator's 181-beam LMS200 scan, RosAria's odometry) and the
-bad inputs of faults.md, one per file, named after what they hold.
+bad inputs the fault table lists (docs/faults.md), one per file, named after what they hold.
 
     /usr/bin/python3 test/fuzz/make_corpus.py [OUT_DIR]
 """

@@ -1,4 +1,4 @@
-"""Parameter faults (faults.md, README "Faults"): tracker_node refuses to start, with one clear
+"""Parameter faults (docs/faults.md): tracker_node refuses to start, with one clear
 line naming the parameter, its value and what is allowed — for a wrong type (nh.param would fall
 back silently), NaN, zero or negative where a positive is needed, a value out of its range, min >
 max, a zero rate, a scenario file that is not there, a trajectory without its type, a calibration file that cannot

@@ -1,4 +1,4 @@
-<!-- One row of the fault table (README "Faults"): simulator (lockstep, sim time, the circle under
+<!-- One row of the fault table (docs/faults.md): simulator (lockstep, sim time, the circle under
      the lab profile) -> fault_injector -> tracker_node, checked by test_fault_rows, which also relays the odometry to the injector and the commands to the
      robot (so it knows which observation each command answers). Included by
      the test/ros/fault_*.test files, one per row. -->

@@ -1,4 +1,4 @@
-// One row of the fault table (../shared/design/faults.md, README "Faults"): the simulator
+// One row of the fault table (docs/faults.md): the simulator
 // (lockstep, sim time) drives the robot on the circle, fault_injector breaks odometry, scans or
 // /clock in a window [~start, ~end), and this test checks what the row promises (~expect):
 //   stop          the commands are zero from ~start + ~stop_within until ~end, the robot comes to

@@ -1,4 +1,4 @@
-# Two robots side by side, robot_0 (sim.launch scenario_set:=two_robots; README "Several robots"):
+# Two robots side by side, robot_0 (sim.launch scenario_set:=two_robots; docs/multi_robot.md):
 # the paper's circle (r = 0.6 m, u_ref = 0.4 m/s, three laps) around (0, 0), from its centre.
 # robot_1 runs the same circle 2.4 m to the +x side, in phase, so the two robots keep 2.4 m
 # between their axles all the time and each laser sees the other during half of each lap. The

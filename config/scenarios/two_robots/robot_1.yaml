@@ -1,4 +1,4 @@
-# Two robots side by side, robot_1 (sim.launch scenario_set:=two_robots; README "Several robots"):
+# Two robots side by side, robot_1 (sim.launch scenario_set:=two_robots; docs/multi_robot.md):
 # the circle of robot_0.yaml moved 2.4 m to the +x side (centre (2.4, 0), starting there), in
 # phase with robot_0's: see robot_0.yaml. Its world, profile and seed are those of robot_0.yaml
 # (the simulator refuses a pair whose profiles differ, or a second world). Its trajectory is in

@@ -12,7 +12,7 @@
 // With ~robots = [robot_0, robot_1, ...] every robot's topics are under its namespace
 // (robot_0/RosAria/cmd_vel, robot_0/scan, ...) and its frames carry the namespace as a prefix
 // (robot_0/odom, robot_0/base_link, robot_0/laser); one world, one core Simulator, one /clock,
-// and the lockstep pace waits for the commands of every robot (README "Several robots").
+// and the lockstep pace waits for the commands of every robot (docs/multi_robot.md).
 //
 // Parameters: simulatorNodeParams() below, one table (name, type, default, allowed values, doc);
 // config/simulator.yaml is generated from it (`simulator_node --print-params`).
