@@ -2,7 +2,8 @@
 // test/fuzz/corpus/ goes through LLVMFuzzerTestOneInput of fuzz_tracker_cycle.cpp, compiled here
 // with gcc and PT_FUZZ_REPLAY (a finding throws instead of aborting). Checks that no input breaks
 // the invariant (finite, limited commands; nothing thrown), and that the corpus reaches what it
-// is for: tracking, every scan and odometry rejection of the fault table (docs/faults.md), and undeserializable input.
+// is for: tracking, every scan and odometry rejection of the fault table (docs/faults.md), and
+// undeserializable input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
