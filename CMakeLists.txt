@@ -144,9 +144,14 @@ target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_io ${catkin_LIB
 add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 strict_warnings(${PROJECT_NAME}_ros)
 
-add_executable(simulator_node src/ros/simulator_node.cpp src/ros/simulator_init.cpp
-  src/ros/simulator_params.cpp src/ros/simulator_publish.cpp src/ros/simulator_results.cpp
-  src/ros/simulator_run.cpp)
+add_executable(simulator_node
+  src/ros/simulator_init.cpp
+  src/ros/simulator_node.cpp
+  src/ros/simulator_params.cpp
+  src/ros/simulator_publish.cpp
+  src/ros/simulator_results.cpp
+  src/ros/simulator_run.cpp
+)
 target_include_directories(simulator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(simulator_node ${PROJECT_NAME}_ros)
 add_dependencies(simulator_node ${PROJECT_NAME}_generate_messages_cpp)
