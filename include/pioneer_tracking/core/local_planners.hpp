@@ -1,54 +1,12 @@
 // The avoidance baselines of the benchmark, beside the paper's modified force field
-// (force_field.hpp): two classic reactive local planners that turn the same laser returns (the
-// ObstacleSet of ScanObstacles, odom frame) and the same time-parameterised reference into a
-// command (u, ω) directly. TrackerCore runs the one chosen by ForceFieldParams::method, so
-// tracker_node and the headless runner run them identically; the stop zone, validation, faults and
-// finishing logic stay the tracker's. Eigen + std only.
-//
-// potential_field — O. Khatib, "Real-time obstacle avoidance for manipulators and mobile robots",
-//   Int. J. Robotics Research 5(1), 1986. At the controlled point p (a ahead of the axle, where the
-//   paper's law and the force field measure too):
-//     F_att = k_att (x_ref(t) − p) + feedforward · ẋ_ref(t)          [m/s]
-//     F_rep = Σ_q η (1/ρ − 1/ρ0) / ρ² · (p − q)/ρ  over the returns q with ρ = |p − q| ≤ ρ0
-//   (Khatib's FIRAS repulsion, the gradient of η/2 (1/ρ − 1/ρ0)², here one term per laser return,
-//   so η depends on the scan's angular resolution: tuned for the LMS200's 1°), |F_rep| bounded by
-//   max_repulsion. Khatib's attraction is a spring to a fixed goal; the goal here moves, and
-//   without the reference's own velocity as feed-forward the spring lags u_ref/k_att behind it.
-//   F → (u, ω) by a heading controller: ψ_F = atan2 F, e = wrap(ψ_F − ψ), ω = k_heading e,
-//   u = |F| cos e (≥ 0: it turns in place when F points behind), both clamped to the controller's
-//   limits. Known failure (Koren & Borenstein, "Potential field methods and their inherent
-//   limitations for mobile robot navigation", ICRA 1991): local minima — an obstacle dead ahead,
-//   symmetric about the line to the goal, gives a repulsion straight against the attraction and no
-//   side force, so the robot stops in front of it (until noise, or the moving reference's growing
-//   pull, breaks the symmetry); and oscillation in narrow passages (the repulsions of the two sides
-//   alternate). Avoiding: while a return is within ρ0 (the repulsion acts).
-//
-// dwa — D. Fox, W. Burgard, S. Thrun, "The dynamic window approach to collision avoidance", IEEE
-//   Robotics & Automation Magazine 4(1), 1997. Every period: the dynamic window is the velocities
-//   reachable within one period from the measured (u, ω) with accelerations accel_linear,
-//   accel_angular, cut to the limits (u ≥ 0 unless reversing is allowed); v_samples × omega_samples
-//   (3 × 20) evenly spaced (v, ω) of it are each rolled out `horizon` (1.7 s) as a constant-(v, ω)
-//   arc of the axle, sampled every `step`; along each arc the clearance of the footprint
-//   (RobotGeometry's box) to every return is computed. Admissible: clearance > margin at every
-//   sampled pose after the start (or, when the robot is already within the margin, never closer
-//   than now: it may back out of it). Fox's objective, adapted to a moving goal:
-//     G = w_goal (1 − |p_T − g|/s) + w_heading (1 − |wrap(atan2(g − p_T) − ψ_T)|/π)
-//       + w_clearance dist/dist_max + w_velocity v/u_max,
-//   dist (Fox's) the free length along the arc continued past the horizon (up to dist_max, or one
-//   turn) before the footprint comes within the margin of a return — an arc heading at an
-//   obstacle scores low long before it becomes inadmissible;
-//   with g = x_ref(t + horizon) (clamped to the trajectory's end), p_T, ψ_T the controlled point
-//   and heading at the arc's end, s = u_max · horizon. Fox's heading term alone makes a robot
-//   overtake a moving goal; the goal-distance term (as in ROS's dwa_local_planner) is what makes it
-//   keep pace with the reference, so it tracks while nothing is near. No normalisation over the
-//   window (Fox's smoothing): each term is scaled to about [0, 1] (the goal term is left unbounded
-//   below, so that a robot fallen far behind the reference still has a gradient toward it). The
-//   best admissible sample is sent; none admissible → stop (0, 0). Avoiding: while the obstacles
-//   change the choice (the best sample without the clearance term and the admissibility test is
-//   another one), or none is admissible.
-//
-// After an avoidance both are "returning" (excluded from the tracking error, Remark 6) by the force
-// field's own rule: until the error to x_ref is below return_distance and no longer decreasing.
+// (force_field.hpp, Section 4): two classic reactive local planners, Khatib's potential field and
+// Fox, Burgard and Thrun's dynamic window, that turn the same laser returns (the ObstacleSet of
+// ScanObstacles, odom frame) and the same time-parameterised reference into a command (u, ω)
+// directly. TrackerCore runs the one chosen by ForceFieldParams::method, so tracker_node and the
+// headless runner run them identically; the stop zone, validation, faults and finishing logic stay
+// the tracker's. After an avoidance both are "returning" (excluded from the tracking error, Remark
+// 6) by the force field's rule: until the error to x_ref is below return_distance and no longer
+// decreasing.
 #pragma once
 
 #include <string>
@@ -93,9 +51,8 @@ struct DwaParams {
   double accel_linear = 1.0;   ///< [m/s²] the dynamic window's half-width / period, linear
   double accel_angular = 3.0;  ///< [rad/s²] … angular
   double margin = 0.05;        ///< [m] the footprint's inflation in the collision check
-  // The weights tuned on seed 2 (scripts/tune_avoidance.py; docs/benchmarks.md): Fox's heading
-  // term toward x_ref(t + horizon) points through the obstacle and made it stall (0); dist needs
-  // about the goal term's weight (0.2: 7 of 30 tuning episodes timed out, 1: none).
+  // The weights are tuned on seed 2 (scripts/tune_avoidance.py): docs/benchmarks.md, "How the
+  // baselines were tuned", says what each choice was measured against.
   double w_goal = 1.0;       ///< weight: end of the arc close to x_ref(t + horizon)
   double w_heading = 0.0;    ///< weight: heading at the arc's end toward that point (Fox)
   double w_clearance = 1.0;  ///< weight: Fox's dist, the free length along the arc
@@ -130,24 +87,68 @@ struct PlannerDecision {
   Vec2 nearest_point = Vec2::Zero();
 };
 
-/// Khatib's potential field with a heading controller. Stateless; never throws after construction.
+/// Khatib's potential field with a heading controller (method potential_field):
+/// O. Khatib, "Real-time obstacle avoidance for manipulators and mobile robots",
+///   Int. J. Robotics Research 5(1), 1986. At the controlled point p (a ahead of the axle, where
+///   the paper's law and the force field measure too):
+///     F_att = k_att (x_ref(t) − p) + feedforward · ẋ_ref(t)          [m/s]
+///     F_rep = Σ_q η (1/ρ − 1/ρ0) / ρ² · (p − q)/ρ  over the returns q with ρ = |p − q| ≤ ρ0
+///   (Khatib's FIRAS repulsion, the gradient of η/2 (1/ρ − 1/ρ0)², here one term per laser return,
+///   so η depends on the scan's angular resolution: tuned for the LMS200's 1°), |F_rep| bounded by
+///   max_repulsion. Khatib's attraction is a spring to a fixed goal; the goal here moves, and
+///   without the reference's own velocity as feed-forward the spring lags u_ref/k_att behind it.
+///   F → (u, ω) by a heading controller: ψ_F = atan2 F, e = wrap(ψ_F − ψ), ω = k_heading e,
+///   u = |F| cos e (≥ 0: it turns in place when F points behind), both clamped to the controller's
+///   limits. Known failure (Koren & Borenstein, "Potential field methods and their inherent
+///   limitations for mobile robot navigation", ICRA 1991): local minima — an obstacle dead ahead,
+///   symmetric about the line to the goal, gives a repulsion straight against the attraction and no
+///   side force, so the robot stops in front of it (until noise, or the moving reference's growing
+///   pull, breaks the symmetry); and oscillation in narrow passages (the repulsions of the two
+///   sides alternate). Avoiding: while a return is within ρ0 (the repulsion acts).
+/// Stateless; never throws after construction.
 class PotentialField {
  public:
   explicit PotentialField(const PotentialFieldParams& p);
   const PotentialFieldParams& params() const { return p_; }
   ParamErrors setParams(const PotentialFieldParams& p);
+  /// The command for one period from `in` (finite, inside the limits), and what shaped it.
   PlannerDecision decide(const PlannerInput& in) const;
 
  private:
   PotentialFieldParams p_;
 };
 
-/// The dynamic window approach. Never throws after construction.
+/// The dynamic window approach (method dwa):
+/// D. Fox, W. Burgard, S. Thrun, "The dynamic window approach to collision avoidance", IEEE
+///   Robotics & Automation Magazine 4(1), 1997. Every period: the dynamic window is the velocities
+///   reachable within one period from the measured (u, ω) with accelerations accel_linear,
+///   accel_angular, cut to the limits (u ≥ 0 unless reversing is allowed); v_samples ×
+///   omega_samples (3 × 20) evenly spaced (v, ω) of it are each rolled out `horizon` (1.7 s) as a
+///   constant-(v, ω) arc of the axle, sampled every `step`; along each arc the clearance of the
+///   footprint (RobotGeometry's box) to every return is computed. Admissible: clearance > margin at
+///   every sampled pose after the start (or, when the robot is already within the margin, never
+///   closer than now: it may back out of it). Fox's objective, adapted to a moving goal:
+///     G = w_goal (1 − |p_T − g|/s) + w_heading (1 − |wrap(atan2(g − p_T) − ψ_T)|/π)
+///       + w_clearance dist/dist_max + w_velocity v/u_max,
+///   dist (Fox's) the free length along the arc continued past the horizon (up to dist_max, or one
+///   turn) before the footprint comes within the margin of a return — an arc heading at an
+///   obstacle scores low long before it becomes inadmissible;
+///   with g = x_ref(t + horizon) (clamped to the trajectory's end), p_T, ψ_T the controlled point
+///   and heading at the arc's end, s = u_max · horizon. Fox's heading term alone makes a robot
+///   overtake a moving goal; the goal-distance term (as in ROS's dwa_local_planner) is what makes
+///   it keep pace with the reference, so it tracks while nothing is near. No normalisation over the
+///   window (Fox's smoothing): each term is scaled to about [0, 1] (the goal term is left unbounded
+///   below, so that a robot fallen far behind the reference still has a gradient toward it). The
+///   best admissible sample is sent; none admissible → stop (0, 0). Avoiding: while the obstacles
+///   change the choice (the best sample without the clearance term and the admissibility test is
+///   another one), or none is admissible.
+/// Never throws after construction.
 class DynamicWindow {
  public:
   DynamicWindow(const DwaParams& p, const RobotGeometry& geometry);
   const DwaParams& params() const { return p_; }
   ParamErrors setParams(const DwaParams& p);
+  /// The best admissible sample of the window for `in`; none admissible: stop (0, 0).
   PlannerDecision decide(const PlannerInput& in);
 
   /// The footprint's clearance [m] to the nearest of `pts` (odom) with the axle at `pose`
