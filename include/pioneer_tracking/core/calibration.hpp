@@ -1,34 +1,7 @@
-// Calibration in one run (beyond the paper): a safe excitation of the robot inside a small box,
-// and the identification of θ of eq. (1) *and* of the actuation latency (whole samples) from the
-// log it produces. Eigen + std only; the ROS shell is calibrate_node, the offline one
-// pioneer_tracking_identify --latency auto.
-//
-// Latency. The command sent at sample k acts from k + L (L whole samples: the driver, its cycle,
-// the robot's status packet). For each candidate L = 0 … latency_max the velocity rows of eq. (1)
-// are identified (ThetaIdentifier without forgetting: instrumental-variable least squares over
-// the whole log) with the command sent L samples before the one that acted; the candidate's cost
-// is how much of the velocity changes its identified model leaves unexplained,
-//
-//   cost(L) = Σ e_u² / Σ (u(k+1) − u(k))² + Σ e_ω² / Σ (ω(k+1) − ω(k))²,
-//
-// e the one-step residual of the exact discretisation (identification.hpp) with the θ identified
-// for L. The latency is the candidate of least cost; it is *clear* when that cost is below
-// latency_margin × every other candidate's (the neighbours of a fractional or jittering latency
-// explain the data almost alike: then it is ambiguous, and the result is not trusted).
-//
-// Trusted when the latency is clear, the identification at that latency is trusted
-// (identification.hpp: excited, θ within the bounds, relative errors of θ1, θ2 small), and each
-// row's model explains at least min_explained of the velocity changes (else the plant is not of
-// eq. (1)'s kind, or the log is mostly noise).
-//
-// Excitation. Forward only (u ≥ u_min > 0 while moving: the laser sees ahead; never reversing
-// blind): steps of (uc, ωc) held for hold_min … hold_max, drawn from a few levels within the
-// limits (a fixed seed: every run alike), inside a square of side box_size that begins at the
-// robot's start position and extends ahead of it. When the robot's centre, predicted lookahead
-// ahead at its present speed, would leave the circle of radius box_size/2 − edge around the box's
-// centre while heading outward, it turns back at u_min toward the centre (those turns are
-// excitation too). Leaving the box itself (by more than kBoxTolerance) is reported (the caller
-// stops).
+// Calibration in one run (beyond the paper): a safe excitation of the robot inside a small box
+// (Excitation), and the identification of θ of eq. (1) *and* of the actuation latency (whole
+// samples) from the log it produces (calibrate()). Eigen + std only; the ROS shell is
+// calibrate_node, the offline one pioneer_tracking_identify --latency auto.
 #pragma once
 
 #include <cstdint>
@@ -93,6 +66,24 @@ constexpr double kFastLead = kFastestLead;
 
 /// θ and the latency from a log at `period`. fixed_latency ≥ 0: only that candidate (the latency
 /// is given, then always "clear"). Throws InvalidParameter on invalid params or period ≤ 0.
+///
+/// Latency. The command sent at sample k acts from k + L (L whole samples: the driver, its cycle,
+/// the robot's status packet). For each candidate L = 0 … latency_max the velocity rows of eq. (1)
+/// are identified (ThetaIdentifier without forgetting: instrumental-variable least squares over
+/// the whole log) with the command sent L samples before the one that acted; the candidate's cost
+/// is how much of the velocity changes its identified model leaves unexplained,
+///
+///   cost(L) = Σ e_u² / Σ (u(k+1) − u(k))² + Σ e_ω² / Σ (ω(k+1) − ω(k))²,
+///
+/// e the one-step residual of the exact discretisation (identification.hpp) with the θ identified
+/// for L. The latency is the candidate of least cost; it is *clear* when that cost is below
+/// latency_margin × every other candidate's (the neighbours of a fractional or jittering latency
+/// explain the data almost alike: then it is ambiguous, and the result is not trusted).
+///
+/// Trusted when the latency is clear, the identification at that latency is trusted
+/// (identification.hpp: excited, θ within the bounds, relative errors of θ1, θ2 small), and each
+/// row's model explains at least min_explained of the velocity changes (else the plant is not of
+/// eq. (1)'s kind, or the log is mostly noise).
 CalibrationResult calibrate(const std::vector<CalibrationSample>& log, const Theta& prior,
                             double period, const CalibrationParams& params = {},
                             int fixed_latency = -1,
@@ -128,6 +119,14 @@ struct ExcitationStep {
   bool outside = false;  ///< the robot's centre is outside the box: stop (the caller reports it)
 };
 
+/// Excitation. Forward only (u ≥ u_min > 0 while moving: the laser sees ahead; never reversing
+/// blind): steps of (uc, ωc) held for hold_min … hold_max, drawn from a few levels within the
+/// limits (a fixed seed: every run alike), inside a square of side box_size that begins at the
+/// robot's start position and extends ahead of it. When the robot's centre, predicted lookahead
+/// ahead at its present speed, would leave the circle of radius box_size/2 − edge around the box's
+/// centre while heading outward, it turns back at u_min toward the centre (those turns are
+/// excitation too). Leaving the box itself (by more than kBoxTolerance) is reported (the caller
+/// stops).
 class Excitation {
  public:
   /// Throws InvalidParameter when `params` does not validate or `period` ≤ 0.

@@ -1,85 +1,10 @@
 // The linear-algebra trajectory-tracking controller of the paper (Section 3 and Appendix):
-// at every sample k it computes, in closed form and without any matrix inversion,
-//
-//   (A13)  xd = x_ref(k+1) − k_x (x_ref(k) − x_k),   yd = y_ref(k+1) − k_y (y_ref(k) − y_k)
-//          Δx = xd − x_k,   Δy = yd − y_k
-//   (A10)  ψez(k+1) = ψ_k + (−Δx sinψ_k + Δy cosψ_k) / a
-//   (A14)  ψd = ψez(k+1) − k_ψ wrap(ψez(k) − ψ_k),   Δψ = ψd − ψ_k   (Δψ is NOT wrapped)
-//   (15)   ud = k_u (Δx cosψ_k + Δy sinψ_k) / To
-//          ωd = k_ω (−a Δx sinψ_k + a Δy cosψ_k + Δψ) / (To (a² + 1))
-//          — the least-squares solution of B v = c, eqs. (11)–(14)
-//   (7)    uc = θ1 (ud − u_k)/To − θ3 ω_k² + θ4 u_k
-//          ωc = θ2 (ωd − ω_k)/To + θ5 u_k ω_k + θ6 ω_k
-//          — the least-squares solution of A μ = b, eqs. (3)–(6), with δ = 0 (Remark 1)
-//   (A2)   |u| ≤ u_max, |ω| ≤ ω_max on the desired velocities and on the command sent
-//
-// Deviations and choices (also in the README, "Deviations from the paper"):
-//  * One-sample delay: eq. (15) computes the velocity needed *during* [k, k+1]; eq. (7) reaches
-//    it only *at* k+1 (the paper relabels it ud(k+1); proof step A17 assumes it acts at k). On a
-//    straight line with the Euler plant and a perfect model the error therefore obeys
-//    e(k+2) − e(k+1) + k_u (1 − k_x) e(k) = 0, not e(k+1) = k_x e(k). The paper preset runs it as
-//    printed; `predict_step` removes it (below).
-//
-// Beyond the paper (each its own parameter, all on in the default preset, all off in the paper
-// preset, so that the contribution of each can be measured):
-//  * `mid_heading` — the arc. Over one period with constant (u, ω) the controlled point moves
-//    exactly by Δp = R(ψ + ωTo/2) [u To sinc(ωTo/2); a ω To sinc(ωTo/2)], while eq. (15)'s B uses
-//    ψ_k and the straight segment. On a circle the feedback turns that bias into a steady error
-//    e_ss ≈ u ω To² / (2 (1 − k_x)) (≈ 13 mm on the paper's circle at k_x = 0.9). The option
-//    solves eq. (15) with B at the mid-interval heading ψ_m = ψ_k + To ω_d / 2 and divides by
-//    sinc(ω_d To / 2) (the chord of the arc), by fixed-point iteration on ω_d (kArcIterations).
-//  * `predict_step` — the one-sample lag. The command computed at k fixes the velocity at k+1,
-//    so the velocity of eq. (15) acts over [k+1, k+2]. The option predicts x̂(k+1) with the
-//    internal model (RK4 over one period from x_k, under the command being computed: two
-//    fixed-point passes starting from the previous command), and solves (A13)–(15) from x̂(k+1)
-//    against x_ref(k+1), x_ref(k+2); eq. (7) (or its exact form) still starts from the velocity
-//    at k. On the Euler model this is the paper's e(k+2) = k_x e(k+1) (A28) exactly: k_x = 0 is
-//    dead-beat. It composes with `latency` (the Smith predictor first, then this step).
-//  * `velocity_ramp` (off by default) — with predict_step the velocity of eq. (15) is assumed to
-//    hold over [k+1, k+2], but the next command moves it on within that interval; the option asks
-//    v(k+1) for w times the change the reference implies (w ≈ 0.53, the weight of an interval's
-//    end in the velocity row's transient; the change from the reference seen in the robot's
-//    frame, zero on a circle). On the ideal eight 6.9 → 1 mm; with the loaded plant worse (the
-//    weight is the nominal θ's), hence not the default.
-//  * `exact_inverse` — eq. (7) is the inverse of the Euler step of eq. (2); the plant integrates
-//    the ODE. The option inverts the exact solution of the first-order rows over one period
-//    (ω² and u of the coupling terms frozen at their means over a ramp from k to k+1):
-//      uc = (ud − A_u u_k)/b_u − θ3 (ω_k² + ω_k ωd + ωd²)/3,  A_u = exp(−θ4 To/θ1),  b_u = (1 −
-//      A_u)/θ4 ωc = (ωd − A_ω ω_k)/b_ω,          λ = (θ5 ū + θ6)/θ2, A_ω = exp(−λ To), b_ω = (1 −
-//      A_ω)/(θ2 λ)
-//    (b → To/θ when the damping → 0), so that the model reaches (ud, ωd) exactly at k+1; eq. (7)
-//    reaches ≈ 82 % of a velocity step on the nominal plant.
-//  * `estimate_latency` and `estimate_response` — the robot's pipeline and its velocity loop are
-//    not the paper's: RosAria adds samples of latency, another firmware or driver ramps the
-//    set-point instead of lagging it, a load slows it. Eq. (7) inverts θ; a plant three times
-//    faster than θ says is over-driven about threefold (the law then saturates and limit-cycles),
-//    one three times slower is under-driven. Every step, each candidate model — latency n = 0 …
-//    latency_max/To samples × θ1 (for u) or θ2 (for ω) scaled by s ∈ kResponseScales — predicts
-//    the velocity just measured with its own observer (the exact one-period solution of the
-//    velocity row from its previous estimate, under the command it says acted, corrected by a
-//    fraction of each miss and by a slowly adapting offset so that a steady-state gain error does
-//    not count as dynamics); the discounted squared miss scores it. The latency with the clearly
-//    smallest score (kLatencyMargin) is adopted once the commands have changed enough
-//    (kLatencyExcitation); then, at that latency, the scale of each channel moves to the best
-//    candidate when it explains the data clearly better than the scale in use (kScaleMargin).
-//    Observers rather than one-step predictions from the measured velocity: the measurement's
-//    noise then weighs alike on every candidate instead of favouring the fastest model.
-//  * Angle wrapping: only the heading difference ψez(k) − ψ_k is wrapped. Δψ is left alone: with
-//    k_ψ = 0 it is a lateral step divided by a, not an angle difference, and wrapping it would
-//    reverse the turn once the lateral error exceeds π·a.
-//  * Limits: the desired velocities (ud, ωd) are clamped before eq. (7) (A2 bounds the robot's
-//    velocities, so an unreachable desired velocity is not asked for) and the command (uc, ωc)
-//    is clamped again, because the dynamic compensation can ask for more than u_max to
-//    accelerate. Without allow_reverse the linear command stays ≥ 0: the LMS200 sees only
-//    forward, so the robot never backs into what it cannot see. The paper preset keeps (A2) as
-//    printed (|u| ≤ u_max, reversing allowed); the project's default does not reverse.
-//  * Gains: the paper never prints them; paperPreset() is k_x = k_y = 0.9, k_ψ = 0,
-//    k_u = k_ω = 1 (the edge of the paper's ranges, which its stability proof effectively uses).
-//  * The interface TrackingController (below) is what the closed loop and the tracker core run;
-//    the baselines (baselines.hpp) implement it too, makeController() builds the one `method`
-//    names.
-//  * Bad input never throws: a non-finite state or reference gives a zero command and
-//    `valid == false`, and leaves the controller's memory (ψez) untouched.
+// eqs. (A13), (A10), (A14), (15) (the least-squares solution of eqs. 11–14) and (7) (that of
+// eqs. 3–6), in closed form, with the limits (A2). Declares ControllerParams (every law's
+// parameters), the TrackingController interface the closed loop and the tracker core run (the
+// baselines of baselines.hpp and nmpc.hpp implement it too), LinearAlgebraController, and the
+// pieces the laws share (eq. 7 and its exact form, the Smith predictor, the limits). The
+// deviations from the paper and the options beyond it: docs/algorithm.md.
 #pragma once
 
 #include <array>
@@ -113,11 +38,9 @@ struct ControllerParams {
   TrackingMethod method = TrackingMethod::kLinearAlgebra;  ///< the law (baselines.hpp)
   ModelParams model;    ///< the controller's internal model (θ and a); nominal θ by default
   double period = 0.1;  ///< To [s], the sample period the law is designed for
-  // The default law's gains: tuned by scripts/tune_baselines.py --method linear_algebra
-  // (coordinate search) on the tuning seeds 1000-1009, never the reported ones; the criterion:
-  // the mean over the circle, the eight and the random trajectories under lab, lab + loaded and
-  // lab_jitter + loaded of the p95 over seeds of the max error after reaching (13.9 mm at the
-  // paper's 0.9, 0.9, 0 -> 12.0 mm). The paper preset keeps 0.9, 0.9, 0.
+  // The default law's gains: tuned by scripts/tune_baselines.py --method linear_algebra on the
+  // tuning seeds 1000-1009, never the reported ones (docs/algorithm.md, "Gains"). The paper
+  // preset keeps 0.9, 0.9, 0.
   double k_x = 0.8;      ///< weight of the x error, (A13), in (0, 1)
   double k_y = 0.9;      ///< weight of the y error, (A13), in (0, 1)
   double k_psi = 0.3;    ///< weight of the heading error, (A14), in [0, 1)
@@ -127,19 +50,50 @@ struct ControllerParams {
   double omega_max = 60.0 * M_PI / 180.0;  ///< [rad/s] limit on |ω| (A2); the paper: 60 °/s
   bool allow_reverse = false;              ///< allow uc < 0 (the LMS200 sees only forward)
   bool kinematic_only = false;             ///< skip eq. (7): send (ud, ωd) directly (a baseline)
-  bool mid_heading = true;     ///< eq. (15) for the arc: B at ψ_k + To ω_d/2, chord (see above)
-  bool predict_step = true;    ///< solve (A13)–(15) from x̂(k+1) against x_ref(k+2) (see above)
-  bool exact_inverse = true;   ///< invert the exact discretisation instead of eq. (7) (see above)
-  bool velocity_ramp = false;  ///< with predict_step: the velocity's change within [k+1, k+2]
-  double latency = 0.0;        ///< [s] actuation latency to compensate (Smith predictor); 0: none
+  /// The arc. Over one period with constant (u, ω) the controlled point moves exactly by
+  /// Δp = R(ψ + ωTo/2) [u To sinc(ωTo/2); a ω To sinc(ωTo/2)], while eq. (15)'s B uses ψ_k and
+  /// the straight segment; on a circle the feedback turns that bias into a steady error
+  /// e_ss ≈ u ω To² / (2 (1 − k_x)) to first order (docs/algorithm.md has the exact one). The
+  /// option solves eq. (15) with B at the mid-interval heading ψ_m = ψ_k + To ω_d / 2 and divides
+  /// by sinc(ω_d To / 2) (the chord of the arc), by fixed-point iteration on ω_d (kArcIterations).
+  bool mid_heading = true;
+  /// The one-sample lag. The command computed at k fixes the velocity at k+1, so the velocity of
+  /// eq. (15) acts over [k+1, k+2]. The option predicts x̂(k+1) with the internal model (RK4 over
+  /// one period from x_k, under the command being computed: kPredictPasses fixed-point passes
+  /// starting from the previous command) and solves (A13)–(15) from x̂(k+1) against x_ref(k+1),
+  /// x_ref(k+2); eq. (7) (or its exact form) still starts from the velocity at k. On the Euler
+  /// model this is the paper's e(k+2) = k_x e(k+1) (A28) exactly: k_x = 0 is dead-beat. It
+  /// composes with `latency` (the Smith predictor first, then this step).
+  bool predict_step = true;
+  /// Eq. (7) is the inverse of the Euler step of eq. (2); the plant integrates the ODE. The option
+  /// inverts the exact solution of the first-order rows over one period (exactCompensation()), so
+  /// that the model reaches (ud, ωd) exactly at k+1.
+  bool exact_inverse = true;
+  /// With predict_step the velocity of eq. (15) is assumed to hold over [k+1, k+2], but the next
+  /// command moves it on within that interval; the option asks v(k+1) for w times the change the
+  /// reference implies (w ≈ 0.53, the weight of an interval's end in the velocity row's
+  /// transient; the change from the reference seen in the robot's frame, zero on a circle).
+  bool velocity_ramp = false;
+  double latency = 0.0;  ///< [s] actuation latency to compensate (Smith predictor); 0: none
   /// Estimate the latency online (whole samples, 0 … latency_max) from the velocity response to
-  /// the commands sent; `latency` is the value used until the data decide (see below).
+  /// the commands sent; `latency` is the value used until the data decide. Every step each
+  /// candidate model — latency n samples × θ1 (for u) or θ2 (for ω) scaled by s ∈ kResponseScales
+  /// — predicts the velocity just measured with its own observer (the exact one-period solution
+  /// of the velocity row from its previous estimate, under the command it says acted, corrected
+  /// by kObserverGain of each miss and by a slowly adapting offset, so that a steady-state gain
+  /// error does not count as dynamics); the discounted squared miss scores it. The latency with
+  /// the clearly smallest score (kLatencyMargin) is adopted once the commands have changed enough
+  /// (kLatencyExcitation). Observers rather than one-step predictions from the measured velocity:
+  /// the measurement's noise then weighs alike on every candidate instead of favouring the
+  /// fastest model.
   bool estimate_latency = true;
   double latency_max = 0.3;  ///< [s] the largest latency estimate_latency considers
   /// With estimate_latency: estimate too how fast the robot answers — θ1 and θ2 each scaled by
   /// one of kResponseScales (0.2× … 3.3×) — from the same velocity data, and run the law (eq. 7,
   /// the predictors) on the scaled θ: a robot (or driver) faster or slower than θ says is not
-  /// over- or under-driven into a limit cycle (see below).
+  /// over- or under-driven into a limit cycle. At the latency adopted, the scale of each channel
+  /// moves to the best candidate when it explains the data clearly better than the scale in use
+  /// (kScaleMargin).
   bool estimate_response = true;
   /// The safety net: when more than kGuardFraction of the commands of the last kGuardWindow
   /// samples were at a limit while the robot was on the path (within kGuardError), and the
@@ -156,20 +110,15 @@ struct ControllerParams {
   bool estimate_disturbance = false;
   double disturbance_gain = 0.2;  ///< the observer's gain per sample, in (0, 1]
   bool adaptive = false;          ///< identify θ online (identification.hpp); used while trusted
-  // The baselines' gains (baselines.hpp). Defaults tuned by scripts/tune_baselines.py
-  // (coordinate search on a grid) on the tuning seeds 1000-1009, never the reported ones; the
-  // criterion: the mean over the circle, the eight and the random trajectories of
-  // scripts/bench_tracking.py under `lab` of the p95 over seeds of the max error after reaching
-  // the path (kanayama and kanayama_dynamic share their gains and were tuned on the mean of both:
-  // 27.1 mm; pure pursuit 39.9 mm).
+  // The baselines' gains (baselines.hpp): tuned by scripts/tune_baselines.py on the tuning seeds
+  // 1000-1009, never the reported ones (docs/algorithm.md, history of experiments).
   double kanayama_k_x = 3.0;       ///< K_x [1/s], Kanayama (1990): > 0
   double kanayama_k_y = 16.0;      ///< K_y [1/m²]: > 0
   double kanayama_k_theta = 8.0;   ///< K_θ [1/m]: > 0 (critical damping: 2 √K_y = 8)
   double pursuit_lookahead = 0.8;  ///< [s] look-ahead time T_L on the reference (pure pursuit)
   double pursuit_k_v = 2.0;        ///< [1/s] along-track speed correction (pure pursuit)
-  // NMPC (nmpc.hpp). Horizon and rate weight tuned by scripts/tune_baselines.py --method nmpc on
-  // the tuning seeds 1000-1009 (criterion as for the baselines above, with the latency told:
-  // 17.9 mm; see nmpc.hpp); the budget: a solve takes ≈ 5–15 ms of CPU on this machine.
+  // NMPC (nmpc.hpp): horizon and rate weight tuned by scripts/tune_baselines.py --method nmpc on
+  // the tuning seeds 1000-1009 (docs/algorithm.md, history of experiments).
   int nmpc_horizon = 15;              ///< N [samples] of the prediction horizon
   double nmpc_rate_weight = 1e-3;     ///< ρ [s²]: weight of the input-rate penalty
   double nmpc_terminal_weight = 1.0;  ///< extra weight of the horizon's last error
@@ -270,9 +219,16 @@ class TrackingController {
 /// period To) reach the desired velocities (ud, ωd) at the next sample from (u, ω) of `x`.
 Command dynamicCompensation(const Theta& theta, double To, double ud, double wd, const State& x);
 
-/// The exact counterpart of eq. (7) (`exact_inverse`, see above): the command that makes the
-/// first-order rows of eq. (1), integrated exactly over To with the coupling terms frozen at the
-/// interval's mean, reach (ud, ωd) at the next sample from (u, ω) of `x`.
+/// The exact counterpart of eq. (7) (`exact_inverse`): the command that makes the first-order
+/// rows of eq. (1), integrated exactly over To with the coupling terms frozen at the interval's
+/// mean (ω² and u over a ramp from k to k+1), reach (ud, ωd) at the next sample from (u, ω) of
+/// `x`:
+///     uc = (ud − A_u u_k)/b_u − θ3 (ω_k² + ω_k ωd + ωd²)/3,
+///          A_u = exp(−θ4 To/θ1),  b_u = (1 − A_u)/θ4
+///     ωc = (ωd − A_ω ω_k)/b_ω,
+///          λ = (θ5 ū + θ6)/θ2,  A_ω = exp(−λ To),  b_ω = (1 − A_ω)/(θ2 λ)
+/// (b → To/θ when the damping → 0). Eq. (7) reaches only ≈ 82 % of a velocity step on the
+/// nominal plant.
 Command exactCompensation(const Theta& theta, double To, double ud, double wd, const State& x);
 
 /// The Smith predictor: the state `L` seconds ahead of `x` under the commands `sent` (newest last;
@@ -292,11 +248,42 @@ void replaceLastSent(std::deque<Command>& sent, const Command& c);
 /// eq. (7) with `theta` when `dynamic` (else the limited velocities are the command), then the
 /// same limits on the command: fills out.raw, out.command and the saturation flags. Shared by the
 /// linear-algebra law and the baselines that go through eq. (7).
+/// The desired velocities are clamped before eq. (7) because (A2) bounds the robot's velocities,
+/// so an unreachable desired velocity is not asked for; the command is clamped again because the
+/// dynamic compensation can ask for more than u_max to accelerate. Without allow_reverse the
+/// linear command stays ≥ 0 (u_min = 0): the LMS200 sees only forward, so the robot never backs
+/// into what it cannot see.
 /// `delta`: eq. (3)'s uncertainty as estimated (accelerations on the velocity rows), compensated
 /// in eq. (7) by the command θ1 δu, θ2 δω less.
 void limitAndCompensate(const ControllerParams& p, const Theta& theta, double u_min, bool dynamic,
                         const State& x, ControllerOutput& out, const Disturbance& delta = {});
 
+/// The paper's law. At every sample k, in closed form and without any matrix inversion:
+///
+///   (A13)  xd = x_ref(k+1) − k_x (x_ref(k) − x_k),   yd = y_ref(k+1) − k_y (y_ref(k) − y_k)
+///          Δx = xd − x_k,   Δy = yd − y_k
+///   (A10)  ψez(k+1) = ψ_k + (−Δx sinψ_k + Δy cosψ_k) / a
+///   (A14)  ψd = ψez(k+1) − k_ψ wrap(ψez(k) − ψ_k),   Δψ = ψd − ψ_k   (Δψ is NOT wrapped)
+///   (15)   ud = k_u (Δx cosψ_k + Δy sinψ_k) / To
+///          ωd = k_ω (−a Δx sinψ_k + a Δy cosψ_k + Δψ) / (To (a² + 1))
+///          — the least-squares solution of B v = c, eqs. (11)–(14)
+///   (7)    uc = θ1 (ud − u_k)/To − θ3 ω_k² + θ4 u_k
+///          ωc = θ2 (ωd − ω_k)/To + θ5 u_k ω_k + θ6 ω_k
+///          — the least-squares solution of A μ = b, eqs. (3)–(6), with δ = 0 (Remark 1)
+///   (A2)   |u| ≤ u_max, |ω| ≤ ω_max on the desired velocities and on the command sent
+///
+/// One-sample delay, as printed: eq. (15) computes the velocity needed *during* [k, k+1]; eq. (7)
+/// reaches it only *at* k+1 (the paper relabels it ud(k+1); proof step A17 assumes it acts at
+/// k). On a straight line with the Euler plant and a perfect model the error therefore obeys
+/// e(k+2) − e(k+1) + k_u (1 − k_x) e(k) = 0, not e(k+1) = k_x e(k). The paper preset runs it as
+/// printed; `predict_step` removes it.
+///
+/// Angle wrapping: only the heading difference ψez(k) − ψ_k is wrapped. Δψ is left alone: with
+/// k_ψ = 0 it is a lateral step divided by a, not an angle difference, and wrapping it would
+/// reverse the turn once the lateral error exceeds π·a.
+///
+/// Bad input never throws: a non-finite state or reference gives a zero command and
+/// `valid == false`, and leaves the controller's memory (ψez) untouched.
 class LinearAlgebraController : public TrackingController {
  public:
   /// Throws InvalidParameter when `params` does not validate (start-up only).
