@@ -1,25 +1,7 @@
-// Online identification of the dynamic model's θ (beyond the paper). Rows 4 and 5 of
-// eq. (1) are linear in the parameters; over one sample period To, holding the command and the
-// small coupling terms (θ3 ω², θ5 u ω) constant, they discretise exactly to
-//
-//   u(k+1) = a_u u(k) + b_u (uc(k) + θ3 ω(k)²),        a_u = exp(−θ4 To / θ1), b_u = (1 − a_u) / θ4
-//   ω(k+1) = a_ω ω(k) + b_ω (ωc(k) − θ5 u(k) ω(k)),    a_ω = exp(−θ6 To / θ2), b_ω = (1 − a_ω) / θ6
-//
-// — linear in p_u = [a_u, b_u, b_u θ3] with regressor [u, uc, ω²], and in p_ω = [a_ω, b_ω, −b_ω θ5]
-// with regressor [ω, ωc, u ω]. Written this way the measurement noise is in the target (the next
-// velocity), not in a differentiated regressor (u̇ from 10 Hz odometry would be ±0.14 m/s² of
-// noise and bias the estimate toward zero). Each row is estimated by recursive least squares
-// with exponential forgetting (λ) — instrumental-variable RLS, the instruments being the previous
-// sample's measured velocities, since the noisy u(k) is both regressor and (shifted) target and
-// plain RLS was biased (θ1 21 % low at 0.01 m/s of odometry noise) — and θ is recovered: θ4 = (1 −
-// a_u)/b_u, θ1 = −θ4 To / ln a_u, θ3 = p_u3 / b_u (and likewise θ6, θ2, θ5).
-//
-// Guards, because a wrong θ in eq. (7) is worse than the nominal one: the covariance's trace is
-// capped (no wind-up while the data do not excite the model, e.g. a straight line at constant
-// speed); the estimate is *trusted* only when the relative standard errors of θ1 and θ2 —
-// from the estimate's covariance (an IV sandwich, lag-1 Newey–West) by the delta method — are below
-// trust_error and θ lies within [bound_low, bound_high] × the prior (θ1, θ2, θ4, θ6) and |θ3|, |θ5|
-// ≤ coupling_max. The caller falls back to the prior when it is not trusted. Eigen + std only.
+// Online identification of the dynamic model's θ (beyond the paper): rows 4 and 5 of eq. (1),
+// discretised exactly over one period, estimated by instrumental-variable recursive least squares
+// with forgetting, with the guards that decide when the estimate is trusted. Declares
+// IdentificationParams, ThetaEstimate and ThetaIdentifier. Eigen + std only.
 #pragma once
 
 #include <Eigen/Core>
@@ -67,6 +49,28 @@ struct ThetaEstimate {
   Eigen::Vector3d row_omega = Eigen::Vector3d::Zero();
 };
 
+/// Online identification of θ. Rows 4 and 5 of eq. (1) are linear in the parameters; over one
+/// sample period To, holding the command and the small coupling terms (θ3 ω², θ5 u ω) constant,
+/// they discretise exactly to
+///
+///   u(k+1) = a_u u(k) + b_u (uc(k) + θ3 ω(k)²),      a_u = exp(−θ4 To / θ1), b_u = (1 − a_u) / θ4
+///   ω(k+1) = a_ω ω(k) + b_ω (ωc(k) − θ5 u(k) ω(k)),  a_ω = exp(−θ6 To / θ2), b_ω = (1 − a_ω) / θ6
+///
+/// — linear in p_u = [a_u, b_u, b_u θ3] with regressor [u, uc, ω²], and in p_ω = [a_ω, b_ω, −b_ω
+/// θ5] with regressor [ω, ωc, u ω]. Written this way the measurement noise is in the target (the
+/// next velocity), not in a differentiated regressor (u̇ from 10 Hz odometry would be ±0.14 m/s² of
+/// noise and bias the estimate toward zero). Each row is estimated by recursive least squares
+/// with exponential forgetting (λ) — instrumental-variable RLS, the instruments being the previous
+/// sample's measured velocities, since the noisy u(k) is both regressor and (shifted) target and
+/// plain RLS is biased (docs/algorithm.md, history of experiments) — and θ is recovered: θ4 = (1 −
+/// a_u)/b_u, θ1 = −θ4 To / ln a_u, θ3 = p_u3 / b_u (and likewise θ6, θ2, θ5).
+///
+/// Guards, because a wrong θ in eq. (7) is worse than the nominal one: the covariance's trace is
+/// capped (no wind-up while the data do not excite the model, e.g. a straight line at constant
+/// speed); the estimate is *trusted* only when the relative standard errors of θ1 and θ2 —
+/// from the estimate's covariance (an IV sandwich, lag-1 Newey–West) by the delta method — are
+/// below trust_error and θ lies within [bound_low, bound_high] × the prior (θ1, θ2, θ4, θ6) and
+/// |θ3|, |θ5| ≤ coupling_max. The caller falls back to the prior when it is not trusted.
 class ThetaIdentifier {
  public:
   /// Throws InvalidParameter when `params` does not validate or `period` ≤ 0.

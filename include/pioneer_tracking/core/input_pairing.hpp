@@ -1,17 +1,5 @@
 // Which scan goes with which odometry: the tracker's input pairing, ROS-free (tracker_node feeds
 // it the stamps and the messages; TrackerCore's state is read through PairingView).
-//
-// A control step must see the obstacles of its own instant. Odometry and scan of one instant
-// travel on two connections, so either may arrive first:
-// - before the start, while a scan is required and none has been accepted, an odometry is held
-//   until a scan arrives (the first step then sees both), or replaced by newer odometry;
-// - afterwards, with a source that stamps scans and odometry alike (the last kEvidence odometry
-//   messages each found the scan of their stamp: a simulator), an odometry whose scan has not
-//   arrived yet is held until a scan of at least its stamp arrives, or until the wait runs out
-//   (tracker_node's ~pair_wait, wall time; a time-out drops the evidence until pairs match again).
-//   A real robot's stamps never coincide: no evidence, no wait there.
-// Every odometry is answered once, in the order it arrived. A held odometry is answered before a
-// newer one.
 #pragma once
 
 #include <cstdint>
@@ -31,6 +19,18 @@ struct PairingView {
 };
 
 /// The pairing rules on stamps alone, and the evidence they keep.
+///
+/// A control step must see the obstacles of its own instant. Odometry and scan of one instant
+/// travel on two connections, so either may arrive first:
+/// - before the start, while a scan is required and none has been accepted, an odometry is held
+///   until a scan arrives (the first step then sees both), or replaced by newer odometry;
+/// - afterwards, with a source that stamps scans and odometry alike (the last kEvidence odometry
+///   messages each found the scan of their stamp: a simulator), an odometry whose scan has not
+///   arrived yet is held until a scan of at least its stamp arrives, or until the wait runs out
+///   (tracker_node's ~pair_wait, wall time; a time-out drops the evidence until pairs match again).
+///   A real robot's stamps never coincide: no evidence, no wait there.
+/// Every odometry is answered once, in the order it arrived. A held odometry is answered before a
+/// newer one.
 class PairingRules {
  public:
   /// Consecutive same-stamp pairs that show a source stamping scans and odometry alike.

@@ -1,23 +1,6 @@
 // Moving obstacles (Section 4.3, eq. 20): the compact clusters of consecutive scans are associated
 // into tracks, and each track's velocity is estimated in the odom frame, where the robot's own
-// motion cancels. Eq. (20) is a backward difference of two positions; on a laser cluster's centre
-// (σ ≈ 2 mm per scan here) a one-sample difference is ±3 cm/s of noise per 0.1 s, so the velocity
-// is the least-squares slope of the centre over a short window (`window`, 0.6 s) — eq. (20)
-// averaged, the same estimator for a constant velocity. The heading is atan2 of it.
-//
-// Only compact clusters are tracked (radius ≤ compact_radius, not a wall, not cut by the edge of
-// the field of view): the nearest return of a wall slides along it as the robot drives, and so does
-// the visible piece of anything the field of view cuts, which a tracker would read as motion;
-// walls, large and truncated clusters stay static. A track is "moving" once confirmed (`confirm`
-// scans) and faster than moving_speed, and static again below half of it (hysteresis), so laser
-// noise does not make a box move. The centre of a static box still moves as the robot drives round
-// it (its faces come into view one after the other), so a track is moving only if its *surface*
-// moved too: the quarter of its returns nearest to its returns of a window ago are further than
-// static_match from them (a static box's old face still matches; a mover's whole surface has
-// shifted). A track whose cluster changes size (a piece of a wall sliding into view, a box turning
-// another face to the laser) restarts its estimate. Association: nearest neighbour within a gate
-// that grows with the time since the track was seen; a track unseen for lost_time dies; an
-// unassociated cluster starts a track. Eigen + std only.
+// motion cancels. Declares TrackingParams, ObstacleTrack and ObstacleTracker. Eigen + std only.
 #pragma once
 
 #include <cstddef>
@@ -65,6 +48,24 @@ struct ObstacleTrack {
   double heading() const;  ///< atan2 of the velocity, eq. (20) [rad]
 };
 
+/// Eq. (20) is a backward difference of two positions; on a laser cluster's centre
+/// (σ ≈ 2 mm per scan here) a one-sample difference is ±3 cm/s of noise per 0.1 s, so the velocity
+/// is the least-squares slope of the centre over a short window (`window`, 0.6 s) — eq. (20)
+/// averaged, the same estimator for a constant velocity. The heading is atan2 of it.
+///
+/// Only compact clusters are tracked (radius ≤ compact_radius, not a wall, not cut by the edge of
+/// the field of view): the nearest return of a wall slides along it as the robot drives, and so
+/// does the visible piece of anything the field of view cuts, which a tracker would read as motion;
+/// walls, large and truncated clusters stay static. A track is "moving" once confirmed (`confirm`
+/// scans) and faster than moving_speed, and static again below half of it (hysteresis), so laser
+/// noise does not make a box move. The centre of a static box still moves as the robot drives round
+/// it (its faces come into view one after the other), so a track is moving only if its *surface*
+/// moved too: the quarter of its returns nearest to its returns of a window ago are further than
+/// static_match from them (a static box's old face still matches; a mover's whole surface has
+/// shifted). A track whose cluster changes size (a piece of a wall sliding into view, a box turning
+/// another face to the laser) restarts its estimate. Association: nearest neighbour within a gate
+/// that grows with the time since the track was seen; a track unseen for lost_time dies; an
+/// unassociated cluster starts a track.
 class ObstacleTracker {
  public:
   explicit ObstacleTracker(const TrackingParams& params = {});

@@ -1,17 +1,7 @@
 // A headless closed loop: trajectory → controller → the simulator core (plant of eq. 1 with RK4,
 // realism profile, world, laser) → metrics, one controller step per sample period To. The same
 // Simulator class runs behind the ROS node, so the runner and the node move the robot alike.
-//
-// Sample k at t = k·To: the robot's odometry is read (true state plus the profile's noise), the
-// controller computes a command from it, the command enters the simulator (acting after the
-// profile's latency), and the simulator advances one period (zero-order hold). Metrics use the
-// true state.
-//
-// With the laser on and the force field enabled, the loop runs the tracker's own core
-// (TrackerCore: scan validation, obstacles, the force field, the stop zone, the end of the run)
-// fed with the same odometry and scans the ROS simulator node publishes, so the runner and the
-// tracker node avoid alike. Samples during an avoidance (and the return after it) are excluded
-// from the tracking metrics (Remark 6).
+// Declares ClosedLoopConfig, ClosedLoopSample, ClosedLoopResult and runClosedLoop().
 #pragma once
 
 #include <cstdint>
@@ -78,6 +68,16 @@ struct ClosedLoopResult {
 };
 
 /// Runs the loop for the configured duration: samples at t = k·To for every k with t ≤ duration.
+/// Sample k at t = k·To: the robot's odometry is read (true state plus the profile's noise), the
+/// controller computes a command from it, the command enters the simulator (acting after the
+/// profile's latency), and the simulator advances one period (zero-order hold). Metrics use the
+/// true state.
+///
+/// With the laser on and the force field enabled, the loop runs the tracker's own core
+/// (TrackerCore: scan validation, obstacles, the force field, the stop zone, the end of the run)
+/// fed with the same odometry and scans the ROS simulator node publishes, so the runner and the
+/// tracker node avoid alike. Samples during an avoidance (and the return after it) are excluded
+/// from the tracking metrics (Remark 6).
 /// The metrics count the samples with t ≤ the trajectory's duration (after it, the reference is
 /// at rest and the robot stopping: logged, not counted).
 /// Deterministic: the same configuration and seed give bit-identical results.

@@ -1,23 +1,6 @@
-// Tracking metrics as the paper defines them (Remarks 5 and 6).
-//
-// The error at time t is the distance between the reference point x_ref(t) and the robot's
-// controlled point at the same t. It counts only once the robot "has reached the geometric
-// pre-defined path" (Remark 5), and only while the force field is not acting (Remark 6): samples
-// flagged `excluded` are left out, and the excluded intervals are recorded.
-//
-// "Reached" is the project's reading of Remark 5, which the paper does not define. The path is
-// reached at the first sample k such that
-//   (a) the approach is over: the error has stopped decreasing at k (e(k+1) > e(k) − settle_step),
-//   (b) it is on the path: the error stays below `reach_threshold` from k for `reach_hold` s.
-// Why not simply "first below the threshold": a robot converging from afar crosses the threshold
-// while still approaching, so the maximum after that instant is the threshold itself (≈ 47 mm on
-// the paper's circle with 50 mm) and says nothing about tracking; and a robot sweeping through
-// the reference at its turn-rate limit (the loaded plant on the circle: 19 mm, then 70 mm)
-// has not reached it. A robot that did reach the path (held it for reach_hold) and leaves it
-// again is counted: its later error is part of the maximum.
-//
-// Online with bounded memory: only the samples of the current reach candidate (at most
-// reach_hold / period of them) are buffered until the hold is confirmed or broken.
+// Tracking metrics as the paper defines them (Remarks 5 and 6): the error between x_ref(t) and
+// the robot's controlled point at the same t, counted once the path is reached and while the
+// force field is not acting. Declares MetricsParams, TrackingSummary and TrackingMetrics.
 #pragma once
 
 #include <cstddef>
@@ -28,6 +11,16 @@
 
 namespace pioneer_tracking {
 
+/// "Reached" is the project's reading of Remark 5, which the paper does not define. The path is
+/// reached at the first sample k such that
+///   (a) the approach is over: the error has stopped decreasing at k (e(k+1) > e(k) − settle_step),
+///   (b) it is on the path: the error stays below `reach_threshold` from k for `reach_hold` s.
+/// Why not simply "first below the threshold": a robot converging from afar crosses the threshold
+/// while still approaching, so the maximum after that instant is the threshold itself (≈ 47 mm on
+/// the paper's circle with 50 mm) and says nothing about tracking; and a robot sweeping through
+/// the reference at its turn-rate limit (the loaded plant on the circle: 19 mm, then 70 mm)
+/// has not reached it. A robot that did reach the path (held it for reach_hold) and leaves it
+/// again is counted: its later error is part of the maximum.
 struct MetricsParams {
   double reach_threshold = 0.05;  ///< [m] the error must be below this to count as reached
   double settle_step = 1e-4;      ///< [m] approach over when the error drops less than this
@@ -62,6 +55,14 @@ struct TrackingSummary {
 
 /// Accumulates the metrics sample by sample (O(1) per sample except the interval list and the
 /// bounded reach candidate).
+///
+/// The error at time t is the distance between the reference point x_ref(t) and the robot's
+/// controlled point at the same t. It counts only once the robot "has reached the geometric
+/// pre-defined path" (Remark 5), and only while the force field is not acting (Remark 6): samples
+/// flagged `excluded` are left out, and the excluded intervals are recorded.
+///
+/// Online with bounded memory: only the samples of the current reach candidate (at most
+/// reach_hold / period of them) are buffered until the hold is confirmed or broken.
 class TrackingMetrics {
  public:
   /// Throws InvalidParameter when `params` does not validate.

@@ -1,22 +1,7 @@
-// Realism profiles: what separates a simulated run from the ideal loop of the paper's equations.
-//
-//   ideal — the plant is the controller's own model, no noise, no latency.
-//   lab   — the plant's θ differs from the controller's (default: the "laser" identification of
-//           the same robot), odometry noise (position σ 2 mm, linear velocity σ 0.01 m/s), and
-//           one sample of actuation latency (RosAria and the serial link: the command computed
-//           from odometry k acts from k+1 on).
-//   lab_jitter — lab with the latency jittering ±20 ms.
-//   driver — a robot that is not the θ-model: its firmware's velocity loop follows the set-point
-//           itself, ramped at acceleration limits, with no first-order lag (what RosAria drives
-//           on AMRISim, the open MobileSim); commands quantised as the Pioneer protocol sends them
-//           (translation in whole mm/s, rotation in whole degrees per second), odometry reported
-//           in 0.5 mm, 0.5 mm/s and whole degrees per second, lab's noise, and three samples
-//           between a command and its action (tracker → RosAria → the ARIA cycle → the robot → its
-//           status packet). The paper's θ then over-states the robot's lag: identified on such a
-//           robot, θ1 ≈ θ2 ≈ 0.1 s against the nominal 0.24 s.
-//
-// Noise is added to what the controller measures, never to the plant's true state (the metrics
-// and the logs' ground truth). Every number is a parameter; the simulator node reuses them.
+// Realism profiles: what separates a simulated run from the ideal loop of the paper's equations
+// (ideal, lab, lab_jitter, driver), and the deterministic noise they draw from. Noise is added to
+// what the controller measures, never to the plant's true state (the metrics and the logs' ground
+// truth). Every number is a parameter; the simulator node reuses them.
 #pragma once
 
 #include <cmath>
@@ -36,6 +21,22 @@ enum class PlantDynamics {
   kDriver = 1,  ///< the velocity follows the set-point ramped at the driver_* limits; θ unused
 };
 
+/// One realism profile; the named presets:
+///
+///   ideal — the plant is the controller's own model, no noise, no latency.
+///   lab   — the plant's θ differs from the controller's (default: the "laser" identification of
+///           the same robot), odometry noise (position σ 2 mm, linear velocity σ 0.01 m/s), and
+///           one sample of actuation latency (RosAria and the serial link: the command computed
+///           from odometry k acts from k+1 on).
+///   lab_jitter — lab with the latency jittering ±20 ms.
+///   driver — a robot that is not the θ-model: its firmware's velocity loop follows the set-point
+///           itself, ramped at acceleration limits, with no first-order lag (what RosAria drives
+///           on AMRISim, the open MobileSim); commands quantised as the Pioneer protocol sends them
+///           (translation in whole mm/s, rotation in whole degrees per second), odometry reported
+///           in 0.5 mm, 0.5 mm/s and whole degrees per second, lab's noise, and three samples
+///           between a command and its action (tracker → RosAria → the ARIA cycle → the robot → its
+///           status packet). The paper's θ then over-states the robot's lag: identified on such a
+///           robot, θ1 ≈ θ2 ≈ 0.1 s against the nominal 0.24 s.
 struct ProfileParams {
   double position_noise = 0.0;          ///< [m] σ of the measured x and y (each axis)
   double heading_noise = 0.0;           ///< [rad] σ of the measured ψ

@@ -2,16 +2,6 @@
 // profile (odometry noise, actuation latency), and the collision record. The ROS node
 // `simulator_node` and the headless runner both drive this class, so a scenario gives the same
 // motion with or without ROS. Eigen + std only.
-//
-// One step() advances sim time by `period` (the control period): the commands whose latency has
-// expired are handed to their robots, every robot is integrated against the obstacles at the
-// step's start time and against the other robots' footprints, and obstacles move with time.
-//
-// Measurement noise (the profile's σ) is added to the controlled point's state (x, y, ψ, u, ω),
-// exactly as the headless loop always did; the ROS node converts that to the base_link pose it
-// publishes, and the tracker converts back, so both see the same numbers. Odometry noise and laser
-// noise come from two independent seeded streams: adding a laser does not change the odometry
-// noise of a run.
 #pragma once
 
 #include <cstdint>
@@ -35,6 +25,12 @@ struct SimulatorParams {
 };
 
 /// What a robot's sensors report at the current sim time.
+///
+/// Measurement noise (the profile's σ) is added to the controlled point's state (x, y, ψ, u, ω),
+/// exactly as the headless loop always did; the ROS node converts that to the base_link pose it
+/// publishes, and the tracker converts back, so both see the same numbers. Odometry noise and laser
+/// noise come from two independent seeded streams: adding a laser does not change the odometry
+/// noise of a run.
 struct Measurement {
   double time = 0.0;  ///< [s]
   State truth;        ///< ground truth, controlled point (eq. 1)
@@ -65,7 +61,9 @@ class Simulator {
   /// A command for robot i received now; it acts after the profile's latency. Returns false
   /// (counted by the robot) when not finite.
   bool command(std::size_t i, const Command& c);
-  /// Advances sim time by one period.
+  /// Advances sim time by one period (the control period): the commands whose latency has
+  /// expired are handed to their robots, every robot is integrated against the obstacles at the
+  /// step's start time and against the other robots' footprints, and obstacles move with time.
   void step();
 
   /// Odometry of robot i now (draws the profile's noise: call once per published message).

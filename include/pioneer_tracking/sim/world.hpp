@@ -1,15 +1,5 @@
 // The simulated world: static obstacles (walls, boxes/polygons, circles) and moving obstacles
 // (circles or robot footprints) on smooth paths, each with a speed. Eigen + std only.
-//
-// Paths of moving obstacles (the paper's assumption A3: obstacles move smoothly, at most 80 % of
-// the robot's u_max — the loader warns when a world breaks it):
-//   pingpong — back and forth between two points with a smooth (sinusoidal) speed profile whose
-//              peak is `speed`: s(t) = L/2 (1 − cos(2 v t / L + φ)); period π L / v.
-//   circle   — around a centre at constant speed (counter-clockwise for speed > 0).
-//   loop     — a closed waypoint polygon at constant speed (turns on the spot at the corners: the
-//              one non-smooth path, for people walking between waypoints).
-// A moving obstacle's shape is given in its own frame, which follows the path's position and
-// heading (the direction of motion), so a robot footprint turns with its path.
 #pragma once
 
 #include <string>
@@ -19,6 +9,15 @@
 
 namespace pioneer_tracking {
 
+/// Paths of moving obstacles (the paper's assumption A3: obstacles move smoothly, at most 80 % of
+/// the robot's u_max — the loader warns when a world breaks it):
+///   pingpong — back and forth between two points with a smooth (sinusoidal) speed profile whose
+///              peak is `speed`: s(t) = L/2 (1 − cos(2 v t / L + φ)); period π L / v.
+///   circle   — around a centre at constant speed (counter-clockwise for speed > 0).
+///   loop     — a closed waypoint polygon at constant speed (turns on the spot at the corners: the
+///              one non-smooth path, for people walking between waypoints).
+/// A moving obstacle's shape is given in its own frame, which follows the path's position and
+/// heading (the direction of motion), so a robot footprint turns with its path.
 struct MotionPath {
   enum class Kind { kPingPong, kCircle, kLoop };
   Kind kind = Kind::kPingPong;
