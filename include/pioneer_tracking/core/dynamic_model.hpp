@@ -1,20 +1,9 @@
 // The dynamic model of the unicycle-like Pioneer 3-DX, eqs. (1) and (2) of
 //   "Trajectory tracking of mobile robots in dynamic environments — a linear algebra approach",
-//   Robotica 27 (2009); identification of θ from De la Cruz & Carelli (2008).
-//
-// Continuous model, eq. (1), with the controlled point (x, y) a distance `a` ahead of the axle:
-//
-//   ẋ = u cosψ − a ω sinψ + δx
-//   ẏ = u sinψ + a ω cosψ + δy
-//   ψ̇ = ω
-//   u̇ = (θ3/θ1) ω² − (θ4/θ1) u + uc/θ1 + δu
-//   ω̇ = −(θ5/θ2) u ω − (θ6/θ2) ω + ωc/θ2 + δω
-//
-// Erratum: eq. (1) prints 1/θ1 in the ω row of the input matrix; eqs. (2) and (6) show 1/θ2,
-// which is what is implemented. "θ4⁰" in the paper is θ4.
-//
-// Inputs (uc, ωc) are the reference velocities of the robot's own PID loops (RosAria cmd_vel).
-// SI units throughout; θ are identified for SI velocities.
+//   Robotica 27 (2009); identification of θ from De la Cruz & Carelli (2008). Declares Theta,
+// ModelParams and DynamicModel (eq. 1 as a plant or as the controller's internal model). Inputs
+// (uc, ωc) are the reference velocities of the robot's own PID loops (RosAria cmd_vel). SI units
+// throughout; θ are identified for SI velocities.
 #pragma once
 
 #include <string>
@@ -66,6 +55,18 @@ struct ModelParams {
 };
 
 /// Eq. (1) as a plant or as the controller's internal model.
+///
+/// Continuous model, eq. (1), with the controlled point (x, y) a distance `a` ahead of the axle:
+///
+///   ẋ = u cosψ − a ω sinψ + δx
+///   ẏ = u sinψ + a ω cosψ + δy
+///   ψ̇ = ω
+///   u̇ = (θ3/θ1) ω² − (θ4/θ1) u + uc/θ1 + δu
+///   ω̇ = −(θ5/θ2) u ω − (θ6/θ2) ω + ωc/θ2 + δω
+///
+/// Erratum: eq. (1) prints 1/θ1 in the ω row of the input matrix; eqs. (2) and (6) show 1/θ2,
+/// which is what is implemented. "θ4⁰" in the paper is θ4.
+///
 class DynamicModel {
  public:
   /// Throws InvalidParameter when `params` does not validate.

@@ -4,9 +4,7 @@
 // ScanObstacles, odom frame) and the same time-parameterised reference into a command (u, ω)
 // directly. TrackerCore runs the one chosen by ForceFieldParams::method, so tracker_node and the
 // headless runner run them identically; the stop zone, validation, faults and finishing logic stay
-// the tracker's. After an avoidance both are "returning" (excluded from the tracking error, Remark
-// 6) by the force field's rule: until the error to x_ref is below return_distance and no longer
-// decreasing.
+// the tracker's, and so does the "returning" after an avoidance (the force field's rule, Remark 6).
 #pragma once
 
 #include <string>

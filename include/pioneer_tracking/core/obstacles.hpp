@@ -2,12 +2,8 @@
 // one scan, validated by checkScan (validators.hpp, REP 117) and put into the odom frame with the
 // robot's pose at the scan's stamp, are cut into clusters where consecutive returns jump apart,
 // and every cluster is fitted with straight segments (iterative end-point fit, "split"), so that a
-// wall is recognised as a wall: a cluster with a segment at least `wall_length` long.
-//
-// The force field (force_field.hpp) works on these points: the nearest return of any cluster is
-// the paper's obstacle position (xb, yb) and its distance the paper's dist_k; the segments tell
-// the principal obstacle from "another obstacle in the normal direction" (distn_k, the V-shape
-// escape). Eigen + std only.
+// wall is recognised as a wall: a cluster with a segment at least `wall_length` long. Eigen + std
+// only.
 #pragma once
 
 #include <cstddef>
@@ -56,6 +52,10 @@ struct ObstacleCluster {
 };
 
 /// The obstacles of one scan, in the odom frame.
+/// The force field (force_field.hpp) works on these points: the nearest return of any cluster is
+/// the paper's obstacle position (xb, yb) and its distance the paper's dist_k; the segments tell
+/// the principal obstacle from "another obstacle in the normal direction" (distn_k, the V-shape
+/// escape).
 struct ObstacleSet {
   double stamp = 0.0;                ///< [s] the scan's stamp
   Pose2 laser_pose;                  ///< the laser in odom at the stamp

@@ -1,13 +1,6 @@
-// Time-parameterised reference trajectories of the controlled point (x_ref(t), y_ref(t)).
-//
-// Every trajectory is defined on t ∈ [0, duration()] (seconds since it started) and gives the
-// position, velocity and acceleration of the reference point at any t; before 0 it holds its start
-// and after duration() its end, both with zero velocity and acceleration, so a controller
-// sampling x_ref(k+1) past the end sees a point at rest. The reference velocities of the paper
-// (u_ref, ω_ref, ψ_ref; Assumption 1, eq. A12) follow from the derivatives through
-// referenceVelocities().
-//
-// Trajectories of the paper (Section 3.3): the circle x = r cos(ω_r t), y = r sin(ω_r t) (Fig. 3)
+// Time-parameterised reference trajectories of the controlled point (x_ref(t), y_ref(t)): the
+// Trajectory interface, the reference velocities of Assumption 1 / eq. (A12), and the
+// trajectories of the paper (Section 3.3): the circle x = r cos(ω_r t), y = r sin(ω_r t) (Fig. 3)
 // and the eight x = r sin(ω_r t), y = r cos(ω_r t / 2) (Fig. 4).
 #pragma once
 
@@ -37,6 +30,13 @@ struct ReferenceVelocities {
 ReferenceVelocities referenceVelocities(const TrajectorySample& s);
 
 /// Interface of every trajectory.
+///
+/// Every trajectory is defined on t ∈ [0, duration()] (seconds since it started) and gives the
+/// position, velocity and acceleration of the reference point at any t; before 0 it holds its start
+/// and after duration() its end, both with zero velocity and acceleration, so a controller
+/// sampling x_ref(k+1) past the end sees a point at rest. The reference velocities of the paper
+/// (u_ref, ω_ref, ψ_ref; Assumption 1, eq. A12) follow from the derivatives through
+/// referenceVelocities().
 class Trajectory {
  public:
   virtual ~Trajectory() = default;
