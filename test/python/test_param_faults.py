@@ -5,11 +5,12 @@ max, a zero rate, a scenario file that is not there, a trajectory without its ty
 be used (a missing one is no error: the tracker starts and says so). Each case starts
 the real node against a private roscore (loopback)."""
 import os
-import socket
 import subprocess
 import time
 
 import pytest
+
+import ros_refusal
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 WS = os.environ.get("PT_WS", os.path.join(ROOT, ".ws"))
@@ -39,39 +40,15 @@ CASES = [  # (id, {private parameter: YAML value}, words the one line must conta
 
 @pytest.fixture(scope="module")
 def master():
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port, ROS_HOSTNAME="localhost")
-    env.pop("ROS_IP", None)
-    core = subprocess.Popen(["roscore", "-p", str(port)], env=env, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
-    for _ in range(100):
-        if subprocess.run(["rosparam", "list"], env=env, stdout=subprocess.DEVNULL,
-                          stderr=subprocess.DEVNULL).returncode == 0:
-            break
-        time.sleep(0.1)
+    env, core = ros_refusal.private_master()
     yield env
-    core.terminate()
-    core.wait(timeout=20)
+    ros_refusal.stop_master(core)
 
 
 @pytest.mark.skipif(not os.path.exists(NODE), reason="tracker_node is not built")
 @pytest.mark.parametrize("case,params,words", CASES, ids=[c[0] for c in CASES])
 def test_refuses_to_start_with_one_clear_line(master, case, params, words):
-    # Set on the master as YAML (as a launch file would: .nan is a float), removed afterwards.
-    subprocess.run(["rosparam", "delete", "/tracker"], env=master, stdout=subprocess.DEVNULL,
-                   stderr=subprocess.DEVNULL)
-    for name, value in params.items():
-        subprocess.run(["rosparam", "set", "/tracker/" + name, value], env=master, check=True)
-    p = subprocess.run([NODE, "__name:=tracker"], env=master, stdout=subprocess.PIPE,
-                       stderr=subprocess.STDOUT, universal_newlines=True, timeout=30)
-    assert p.returncode != 0, "started despite %s:\n%s" % (params, p.stdout[-2000:])
-    lines = [l for l in p.stdout.splitlines() if all(w in l for w in words)]
-    assert lines, "no line naming %s in:\n%s" % (words, p.stdout[-2000:])
-    fatal = [l for l in p.stdout.splitlines() if "FATAL" in l]
-    assert len(fatal) == 1, "not one line: %s" % fatal
+    ros_refusal.assert_refuses_with_one_line(master, NODE, "tracker", params, words)
 
 
 def start_and_read(master, params, wanted, limit=30):
