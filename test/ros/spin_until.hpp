@@ -1,10 +1,12 @@
-// Shared by the rostest clients: spin ROS callbacks until a condition holds. Wall time appears
-// only as a guard against a hung run (false: a failure, never a pass).
+// Shared by the rostest clients: spin ROS callbacks until a condition holds (wall time appears
+// only as a guard against a hung run: false, a failure, never a pass), and read a string
+// parameter of the test node.
 #pragma once
 
 #include <ros/ros.h>
 
 #include <functional>
+#include <string>
 
 namespace pioneer_tracking {
 
@@ -17,6 +19,13 @@ inline bool spinUntil(const std::function<bool()>& pred, double wall_limit = 90.
     ros::WallDuration(0.0005).sleep();
   }
   return pred();
+}
+
+/// The test node's private string parameter `name` ("" when unset).
+inline std::string privateParam(const std::string& name) {
+  std::string v;
+  ros::NodeHandle("~").getParam(name, v);
+  return v;
 }
 
 }  // namespace pioneer_tracking

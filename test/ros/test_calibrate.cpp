@@ -35,12 +35,6 @@ using namespace pioneer_tracking;
 
 namespace {
 
-std::string param(const std::string& name) {
-  std::string v;
-  ros::NodeHandle("~").getParam(name, v);
-  return v;
-}
-
 double paramOr(const std::string& name, double def) {
   double v = def;
   ros::NodeHandle("~").getParam(name, v);
@@ -50,8 +44,8 @@ double paramOr(const std::string& name, double def) {
 }  // namespace
 
 TEST(Calibrate, FindsThePlantsThetaAndLatencyAndTheTrackerUsesThem) {
-  const std::string output = param("output");
-  const Scenario sc = loadScenario(param("scenario"));
+  const std::string output = privateParam("output");
+  const Scenario sc = loadScenario(privateParam("scenario"));
   // The truth: the simulated plant's θ and latency (or what a plant of another kind should read).
   const double theta1 = paramOr("expect_theta1", sc.plant_theta.theta1);
   const double theta2 = paramOr("expect_theta2", sc.plant_theta.theta2);
@@ -99,7 +93,7 @@ TEST(Calibrate, FindsThePlantsThetaAndLatencyAndTheTrackerUsesThem) {
   // A tracker started now, with the scenario file (whose controller has the nominal θ and no
   // latency) and the calibration file, as tracker.launch passes them.
   ros::NodeHandle pnh("/tracker");
-  pnh.setParam("scenario", param("scenario"));
+  pnh.setParam("scenario", privateParam("scenario"));
   pnh.setParam("calibration", output);
   pnh.setParam("anchor_at_robot", true);  // the robot stands wherever the calibration left it
   std::vector<TrackerStatus> statuses;
@@ -159,7 +153,7 @@ TEST(Calibrate, FindsThePlantsThetaAndLatencyAndTheTrackerUsesThem) {
 
 TEST(Calibrate, StopsWhenSomethingComesIntoTheStopZone) {
   // A wall inside the box: the run stops on the stop zone, reports it, writes no calibration.
-  const std::string output = param("output");
+  const std::string output = privateParam("output");
   std::vector<std::string> stops;
   int collisions = 0;
   ros::NodeHandle nh;

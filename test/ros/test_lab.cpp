@@ -44,12 +44,6 @@ using namespace pioneer_tracking;
 
 namespace {
 
-std::string param(const std::string& name) {
-  std::string v;
-  ros::NodeHandle("~").getParam(name, v);
-  return v;
-}
-
 /// The master's view: topic -> nodes, for publications (0) or subscriptions (1).
 std::map<std::string, std::set<std::string>> systemState(int which) {
   std::map<std::string, std::set<std::string>> out;
@@ -128,8 +122,8 @@ double jsonNumber(const std::string& text, const std::string& key) {
 // ---------------------------------------------------------------------------------------------
 
 TEST(RobotLaunch, TrackerUsesTheRemappedTopics) {
-  const std::string pose = param("pose_topic"), cmd = param("cmd_vel_topic"),
-                    scan = param("scan_topic");
+  const std::string pose = privateParam("pose_topic"), cmd = privateParam("cmd_vel_topic"),
+                    scan = privateParam("scan_topic");
   ASSERT_FALSE(pose.empty() || cmd.empty() || scan.empty());
   std::map<std::string, std::set<std::string>> subs, pubs;
   const bool up = spinUntil(
@@ -150,8 +144,8 @@ TEST(RobotLaunch, TrackerUsesTheRemappedTopics) {
 
 TEST(RobotLaunch, MissingScanReportedByNameUntilItArrivesThenOverlayThetaInTheLaw) {
   ros::NodeHandle nh;
-  const std::string pose = param("pose_topic"), cmd = param("cmd_vel_topic"),
-                    scan = param("scan_topic");
+  const std::string pose = privateParam("pose_topic"), cmd = privateParam("cmd_vel_topic"),
+                    scan = privateParam("scan_topic");
   // What the operator sees: /diagnostics and the log (/rosout).
   int warn_naming_scan = 0;
   bool ok_after_scans = false;
@@ -239,10 +233,10 @@ TEST(RobotLaunch, MissingScanReportedByNameUntilItArrivesThenOverlayThetaInTheLa
     EXPECT_DOUBLE_EQ(tracking.back().theta[i], theta[i]) << "theta" << i + 1;
   }
   // The scenario's own theta (nominal) is not what the law uses.
-  const Scenario sc = loadScenario(param("scenario"));
+  const Scenario sc = loadScenario(privateParam("scenario"));
   EXPECT_NE(sc.controller.model.theta.theta1, theta[0]);
-  EXPECT_EQ(preset, param("expect_preset"));
-  EXPECT_EQ(scenario, param("scenario"));
+  EXPECT_EQ(preset, privateParam("expect_preset"));
+  EXPECT_EQ(scenario, privateParam("scenario"));
   // robot.launch anchors the trajectory at the robot (odometry frame origin = wherever the driver
   // started): the reference starts at the controlled point, not at the scenario's coordinates.
   const auto& first = tracking.front();
@@ -259,11 +253,11 @@ TEST(RealtimeRun, SummaryIsTheTrackersOwnView) {
   Scenario sc;
   {
     ScenarioOverrides ov;
-    ov.profile = param("profile");
-    sc = loadScenario(param("scenario"), ov);
+    ov.profile = privateParam("profile");
+    sc = loadScenario(privateParam("scenario"), ov);
   }
   const double T = sc.trajectory->duration();
-  const std::string summary_file = param("results_dir") + "/summary.json";
+  const std::string summary_file = privateParam("results_dir") + "/summary.json";
   std::remove(summary_file.c_str());
   std::vector<pioneer_tracking::TrackerStatus> statuses;  // all, from before the restart on
   auto status_sub = nh.subscribe<pioneer_tracking::TrackerStatus>(
