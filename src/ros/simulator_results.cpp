@@ -24,9 +24,7 @@ void SimulatorNode::record() {
     smp.state = r.trueState();
     smp.measured = io.measured;
     smp.min_range = io.min_range;
-    sim_->shapesFor(i, shapes_, nullptr);
-    const Shape fp = r.footprintNow();
-    for (const auto& sh : shapes_) smp.clearance = std::min(smp.clearance, clearance(fp, sh));
+    smp.clearance = std::min(smp.clearance, sim_->clearanceOf(i, shapes_));
     io.commands_at_observation = io.commands - io.rejected;
     io.samples.push_back(smp);
   }

@@ -105,9 +105,7 @@ ClosedLoopResult runClosedLoop(const Trajectory& trajectory, TrackingController&
     if (smp.t <= t_end + 1e-9)
       metrics.add(smp.t, smp.reference, smp.state.position(), smp.avoidance.excluded);
     if (!config.world.obstacles.empty()) {
-      sim.shapesFor(0, shapes, nullptr);
-      const Shape fp = sim.robot(0).footprintNow();
-      for (const auto& sh : shapes) smp.clearance = std::min(smp.clearance, clearance(fp, sh));
+      smp.clearance = std::min(smp.clearance, sim.clearanceOf(0, shapes));
       result.min_clearance = std::min(result.min_clearance, smp.clearance);
     }
     if (config.load_change_time >= 0.0 && !load_changed &&

@@ -1,6 +1,8 @@
 #include "pioneer_tracking/sim/simulator.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pioneer_tracking {
 
@@ -77,6 +79,14 @@ bool Simulator::command(std::size_t i, const Command& c) {
                      quantise(c.omega, profile_.command_step_omega)};
   e.queue.emplace_back(due, sent);
   return true;
+}
+
+double Simulator::clearanceOf(std::size_t i, std::vector<Shape>& scratch) const {
+  shapesFor(i, scratch, nullptr);
+  const Shape fp = robot(i).footprintNow();
+  double c = std::numeric_limits<double>::infinity();
+  for (const auto& sh : scratch) c = std::min(c, clearance(fp, sh));
+  return c;
 }
 
 void Simulator::shapesFor(std::size_t i, std::vector<Shape>& shapes,

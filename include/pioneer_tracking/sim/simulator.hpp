@@ -91,6 +91,9 @@ class Simulator {
 
   /// World shapes seen by robot i now: every obstacle and every other robot's footprint.
   void shapesFor(std::size_t i, std::vector<Shape>& shapes, std::vector<std::string>* names) const;
+  /// [m] Clearance of robot i's footprint to the nearest of those shapes now (+inf when there
+  /// are none); `scratch` holds the shapes meanwhile (reused to spare an allocation per call).
+  double clearanceOf(std::size_t i, std::vector<Shape>& scratch) const;
 
  private:
   struct Entry {
