@@ -235,6 +235,9 @@ void addAvoidanceKeys(std::vector<ScenarioKey>& k) {
   addTableKeys(k, "avoidance", ForceFieldParams::params(), ForceFieldParams{}, nestedKeyHidden);
   k.push_back({"avoidance.obstacles", "map", "{}", "", "", "laser returns to obstacles"});
   addTableKeys(k, "avoidance.obstacles", ObstacleParams::params(), ObstacleParams{}, nullptr);
+  k.push_back({"avoidance.tracking", "map", "{}", "", "",
+               "obstacle tracking: which clusters move, and how fast (eq. 20)"});
+  addTableKeys(k, "avoidance.tracking", TrackingParams::params(), TrackingParams{}, nullptr);
   k.push_back({"avoidance.potential_field", "map", "{}", "", "",
                "method potential_field: Khatib (1986) with a heading controller"});
   addTableKeys(k, "avoidance.potential_field", PotentialFieldParams::params(),

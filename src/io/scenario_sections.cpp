@@ -194,6 +194,10 @@ void parseAvoidance(const Parser& P, const YAML::Node& n, Scenario& sc) {
     P.tableSection(a["obstacles"], a.key("obstacles"), ObstacleParams::params(),
                    sc.avoidance.obstacles);
   }
+  if (a.has("tracking")) {
+    P.tableSection(a["tracking"], a.key("tracking"), TrackingParams::params(),
+                   sc.avoidance.tracking);
+  }
   if (a.has("potential_field")) {
     P.tableSection(a["potential_field"], a.key("potential_field"), PotentialFieldParams::params(),
                    sc.avoidance.potential_field);
