@@ -221,6 +221,8 @@ avoidance:
   lane_angle: 0.5
   # giving way: no closer than this to a static return at the side. [m] range [0, 5]
   wall_margin: 0.35
+  # giving way where give_way_width and wall_margin do not fit: the body's edges at least this far from the mover and the wall (the free width shared in their proportion). [m] range [0, 1]
+  give_way_clearance: 0.05
   obstacles:
     # consecutive laser returns further apart than this start a new cluster. [m] range (0, 5]
     cluster_gap: 0.15

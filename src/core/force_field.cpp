@@ -97,6 +97,10 @@ const ParamTable<ForceFieldParams>& ForceFieldParams::params() {
                   "giving way: the lane change to the side at most this far off the way"),
         makeParam("wall_margin", &P::wall_margin, Range::closed(0.0, 5.0), "m",
                   "giving way: no closer than this to a static return at the side"),
+        makeParam("give_way_clearance", &P::give_way_clearance, Range::closed(0.0, 1.0), "m",
+                  "giving way where give_way_width and wall_margin do not fit: the body's edges "
+                  "at least this far from the mover and the wall (the free width shared in "
+                  "their proportion)"),
     };
     for (auto& s : nestParams(ObstacleParams::params(), "obstacles/", &P::obstacles))
       t.push_back(s);
@@ -242,6 +246,7 @@ ForceField::GiveWayMeeting ForceField::nearestMeeting(const Vec2& pr, const Refe
       // robot keeps to its lane; the lateral part of a 2-s prediction is mostly velocity noise).
       m.mover_lat = (c.centre - ref.now).dot(left);
       m.need = width;
+      m.radius = c.radius;
       m.mover_at = c.centre;
       m.mover_reach = c.radius + 0.3;
     }
@@ -257,7 +262,11 @@ bool ForceField::takeGiveWaySide(double t, const State& x, const ReferencePair& 
   const Vec2 left(-dir.y(), dir.x());
   // Room at each side of the reference's path: the static returns of the current scan ahead
   // (within the meeting's distance + 1 m) and beside the robot.
+  // A squeezed place (placeBeside) must stay clear for longer: its lane is checked 1.5 m further
+  // and only a wall may bound it.
   double room_l = kInf, room_r = kInf;
+  double far_l = kInf, far_r = kInf;    // the same, up to 1.5 m further ahead
+  bool wall_l = false, wall_r = false;  // the nearest return of that side (far) is a wall's
   const double ahead = std::max(vref, x.u) * m.best_t + 1.5;
   for (std::size_t i = 0; i < obs.points.size(); ++i) {
     // Not the mover given way to (also where it is not tracked as moving: merged with a wall
@@ -266,26 +275,36 @@ bool ForceField::takeGiveWaySide(double t, const State& x, const ReferencePair& 
     if ((obs.points[i] - m.mover_at).norm() < m.mover_reach) continue;
     const Vec2 v = obs.points[i] - pr;
     const double along = v.dot(dir);
-    if (along < -0.3 || along > ahead) continue;
+    if (along < -0.3 || along > ahead + 1.5) continue;
     const double lat = (obs.points[i] - ref.now).dot(left);
-    if (lat > 0.0) room_l = std::min(room_l, lat);
-    if (lat < 0.0) room_r = std::min(room_r, -lat);
+    if (lat == 0.0) continue;
+    const std::size_t ci = i < obs.cluster.size() ? obs.cluster[i] : obs.clusters.size();
+    const bool wall = ci < obs.clusters.size() && obs.clusters[ci].wall;
+    double& room = lat > 0.0 ? room_l : room_r;
+    double& far = lat > 0.0 ? far_l : far_r;
+    bool& far_wall = lat > 0.0 ? wall_l : wall_r;
+    if (along <= ahead) room = std::min(room, std::abs(lat));
+    if (std::abs(lat) < far) {
+      far = std::abs(lat);
+      far_wall = wall;
+    }
   }
-  const double hi = room_l - p.wall_margin, lo = -(room_r - p.wall_margin);
-  const double yl = m.mover_lat + m.need, yr = m.mover_lat - m.need;  // the place left / right
-  const bool ok_l = yl <= hi, ok_r = yr >= lo;
+  const GiveWayPlace place_l = placeBeside(+1, m, room_l, wall_l ? far_l : -kInf),
+                     place_r = placeBeside(-1, m, room_r, wall_r ? far_r : -kInf);
   int side = 0;
   if (gw_side_ != 0) {
     side = gw_side_;  // the side taken is kept for this meeting (crossing back is the danger)
-  } else if (ok_l && ok_r) {
-    side = hi - yl > yr - lo ? +1 : -1;  // the side with more room to spare
-  } else if (ok_l) {
+  } else if (place_l.fits && place_r.fits) {
+    side = place_l.spare > place_r.spare ? +1 : -1;  // the side with more room to spare
+  } else if (place_l.fits) {
     side = +1;
-  } else if (ok_r) {
+  } else if (place_r.fits) {
     side = -1;
   } else {  // no room: as far out of its way as the room allows, and wait there
-    side = hi - m.mover_lat > m.mover_lat - lo ? +1 : -1;
+    side = room_l - m.mover_lat > m.mover_lat + room_r ? +1 : -1;
   }
+  const bool ok_l = place_l.fits, ok_r = place_r.fits;
+  const double hi = room_l - p.wall_margin, lo = -(room_r - p.wall_margin);
   gw_yield_ = side > 0 ? !ok_l : !ok_r;
   if (gw_yield_ && !p.yield) {
     // No room on the side to give way to: left to the force field (eq. 16 with dpred, the
@@ -297,7 +316,7 @@ bool ForceField::takeGiveWaySide(double t, const State& x, const ReferencePair& 
     gw_until_ = -kInf;
     return false;
   }
-  const double target = side > 0 ? std::min(yl, hi) : std::max(yr, lo);
+  const double target = side > 0 ? (ok_l ? place_l.y : hi) : (ok_r ? place_r.y : lo);
   // Never less of a shift than already taken for this meeting (no creeping back into it).
   if (gw_side_ == side)
     gw_offset_ = side > 0 ? std::max(gw_offset_, target) : std::min(gw_offset_, target);
@@ -310,6 +329,35 @@ bool ForceField::takeGiveWaySide(double t, const State& x, const ReferencePair& 
   // beside a wall merges with it in the scan and is no longer tracked as moving.
   gw_until_ = std::max(gw_until_, t + m.best_t + 1.5);
   return true;
+}
+
+ForceField::GiveWayPlace ForceField::placeBeside(int s, const GiveWayMeeting& m, double wall,
+                                                 double squeeze_wall) const {
+  const ForceFieldParams& p = params_;
+  const double hw = body_half_width_;
+  // Unsigned, from the mover's edge on side s to the wall: the free width E beside the body.
+  const double edge = s * m.mover_lat + m.radius;
+  const double free_width = wall - edge - 2.0 * hw;
+  // The clearances wanted at the body's edges: give_way_width (from the mover's edge to the
+  // controlled point) and wall_margin, less the half-width.
+  const double want_m = std::max(0.0, p.give_way_width - hw);
+  const double want_w = std::max(0.0, p.wall_margin - hw);
+  GiveWayPlace out;
+  out.spare = free_width - 2.0 * p.give_way_clearance;
+  double gap_m = want_m;  // the clearance kept to the mover
+  if (free_width < want_m + want_w) {
+    // Squeezed only along a wall: beside a box or a pillar the field turns the point off its
+    // place (seen: between a Pioneer and a box of the paper's corridor, into the slot behind it).
+    const double squeeze_width = squeeze_wall - edge - 2.0 * hw;
+    out.spare = squeeze_width - 2.0 * p.give_way_clearance;
+    if (out.spare < 0.0) return out;
+    const double share = want_m + want_w > 0.0 ? want_m / (want_m + want_w) : 0.5;
+    gap_m = std::clamp(share * squeeze_width, p.give_way_clearance,
+                       squeeze_width - p.give_way_clearance);
+  }
+  out.fits = true;
+  out.y = s * (edge + hw + gap_m);
+  return out;
 }
 
 ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair& ref,

@@ -80,6 +80,7 @@ TrackerCore::TrackerCore(const ControllerParams& controller, const TrackerParams
   throwIfInvalid(params_.validate());
   if (!trajectory_) throw InvalidParameter({{"trajectory", "none", "a trajectory", "missing"}});
   start_requested_ = params_.start_on_odometry;
+  field_.setBodyHalfWidth(geometry_.halfWidth());
 }
 
 ParamErrors TrackerCore::setControllerParams(const ControllerParams& p) {

@@ -220,6 +220,35 @@ TEST(ForceFieldDynamic, NoRoomToGiveWayYieldsSlowly) {
   EXPECT_NEAR(std::abs(o.give_way), 0.6 - ForceFieldParams{}.wall_margin, 1e-9);
 }
 
+TEST(ForceFieldDynamic, ANarrowCorridorIsSharedByTheBodysEdges) {
+  // Walls at ±0.9 m, the person (radius 0.15) on the path: beside it 0.75 m to either wall,
+  // less than give_way_width + wall_margin (0.9 m) but room for the Pioneer's 0.425 m body with
+  // 0.325 m to spare. The free width is shared in the proportion of the two wanted clearances
+  // (give_way_width − half-width : wall_margin − half-width), computed here by hand.
+  ObstacleSet s = corridorWith(Vec2(2.0, 0.0), Vec2(-0.5, 0.0));
+  for (std::size_t i = 1; i < s.points.size(); ++i) s.points[i].y() *= 0.75;
+  const State x{0.0, 0.0, 0.0, 0.3, 0.0};
+  const ReferencePair ref{Vec2::Zero(), Vec2(0.03, 0.0)};
+  const ForceFieldParams p = giveWay();
+  const double hw = 0.2125;  // RobotGeometry's footprint: 0.425 m wide
+  EXPECT_DOUBLE_EQ(RobotGeometry{}.halfWidth(), hw);
+  ForceField ff{p};
+  const ForceFieldOutput o = ff.step(0.0, x, ref, Vec2(0.6, 0.0), s, 0.6, 0.1, 0.2);
+  ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
+  EXPECT_FALSE(o.yield);
+  const double free_width = 0.9 - 0.15 - 2.0 * hw;  // 0.325
+  const double want_m = p.give_way_width - hw, want_w = p.wall_margin - hw;
+  const double gap_m = free_width * want_m / (want_m + want_w);
+  EXPECT_NEAR(std::abs(o.give_way), 0.15 + hw + gap_m, 1e-12);
+  EXPECT_GE(0.9 - std::abs(o.give_way) - hw, p.give_way_clearance);  // the wall's side
+  // A body 0.3 m wider does not fit with give_way_clearance at both edges: no giving way.
+  ForceField wide{p};
+  wide.setBodyHalfWidth(hw + 0.15);
+  const ForceFieldOutput q = wide.step(0.0, x, ref, Vec2(0.6, 0.0), s, 0.6, 0.1, 0.2);
+  EXPECT_EQ(q.mode, AvoidanceMode::kFree);
+  EXPECT_EQ(q.give_way, 0.0);
+}
+
 TEST(ForceFieldDynamic, PredictedDistanceIsEq21) {
   // An obstacle 1.0 m ahead coming straight at the robot at 0.3 m/s, robot at 0.4 m/s, Tp 1 s:
   // dpred = |(1.0 − 0.3) − 0.4| = 0.3 m, inside D although it is beyond it now.

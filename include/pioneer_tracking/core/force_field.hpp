@@ -8,11 +8,14 @@
 // history of experiments).
 #pragma once
 
+#include <cmath>
+
 #include "pioneer_tracking/core/controller.hpp"
 #include "pioneer_tracking/core/local_planners.hpp"
 #include "pioneer_tracking/core/obstacle_tracking.hpp"
 #include "pioneer_tracking/core/obstacles.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
+#include "pioneer_tracking/core/robot_geometry.hpp"
 #include "pioneer_tracking/core/types.hpp"
 
 namespace pioneer_tracking {
@@ -74,6 +77,8 @@ struct ForceFieldParams {
   double give_way_angle = M_PI / 6.0;  ///< [rad] … to movers heading this close to straight at it
   double lane_angle = 0.5;             ///< [rad] … in a lane change at most this far off the way
   double wall_margin = 0.35;           ///< [m] give way no closer than this to a static return
+  double give_way_clearance = 0.05;    ///< [m] … or, where that does not fit, the body's edges
+                                       ///< at least this far from the mover and the wall
   bool yield = false;         ///< … without room: wait aside (false: leave it to the field)
   double yield_speed = 0.05;  ///< [m/s] … without the room for it: the point at most this fast
   ObstacleParams obstacles;   ///< scan → clusters → segments
@@ -128,6 +133,10 @@ class ForceField {
   /// Forgets the avoidance in progress (trajectory restart).
   void reset();
   AvoidanceMode mode() const { return mode_; }
+  /// The robot body's half-width across its heading [m] (RobotGeometry::halfWidth): giving way
+  /// in a narrow passage, the free width beside a mover is shared between the mover and the wall
+  /// by the body's edges, not its centre line. Default: the Pioneer 3-DX's (RobotGeometry{}).
+  void setBodyHalfWidth(double w) { body_half_width_ = std::isfinite(w) && w > 0.0 ? w : 0.0; }
 
   /// One step at sample time `t` [s]: `x` the measured state of the controlled point, `ref` the
   /// original references x_ref(k), x_ref(k+1), `look`
@@ -151,12 +160,14 @@ class ForceField {
   double gw_until_ = -kInf;   ///< … until this time (held after the last threat) [s]
   bool gw_yield_ = false;     ///< … without room: waiting
   int gw_track_ = -1;         ///< … to this mover's track
+  double body_half_width_ = RobotGeometry{}.halfWidth();  ///< [m] setBodyHalfWidth
   /// The nearest predicted meeting with a mover coming at the robot (giveWay).
   struct GiveWayMeeting {
     bool threat = false;           ///< a mover to give way to
     double best_t = kInf;          ///< [s] until the closest approach
     double mover_lat = 0.0;        ///< [m] its lateral place from the reference's path
     double need = 0.0;             ///< [m] the lateral distance to keep from it
+    double radius = 0.0;           ///< [m] its radius
     Vec2 mover_at = Vec2::Zero();  ///< [m] where it is now
     double mover_reach = 0.0;      ///< [m] its returns: within this of mover_at
   };
@@ -172,6 +183,19 @@ class ForceField {
   /// leave; false when there is no room and yielding is off (giving way is then cancelled).
   bool takeGiveWaySide(double t, const State& x, const ReferencePair& ref, const ObstacleSet& obs,
                        const Vec2& dir, double vref, const GiveWayMeeting& m);
+  /// takeGiveWaySide: the lateral place beside the mover on side `s` (+1 left) with the nearest
+  /// static return of that side at `wall` (unsigned lateral distance from the reference's path):
+  /// give_way_width from the mover and wall_margin from the wall where both fit; where they do
+  /// not but the body fits beside it with give_way_clearance at both edges up to `squeeze_wall`
+  /// (the nearest wall's return a little further ahead; −inf: not a wall), the free width shared
+  /// in the proportion of the two margins. `fits` false: no room on that side; `spare`: the free
+  /// width beyond the least clearances.
+  struct GiveWayPlace {
+    bool fits = false;
+    double y = 0.0;      ///< [m] the controlled point's lateral place (signed, left > 0)
+    double spare = 0.0;  ///< [m] free width beside the body beyond the least clearances
+  };
+  GiveWayPlace placeBeside(int s, const GiveWayMeeting& m, double wall, double squeeze_wall) const;
 
   // The phases of step(), one per equation of the paper's Section 4.
   /// dist_k, with dpred of eq. (21) for a moving obstacle: the nearest return (into out: dist,

@@ -3,6 +3,8 @@
 // that the controller needs nothing of the simulator. Eigen + std only.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "pioneer_tracking/core/geometry.hpp"
@@ -20,6 +22,15 @@ struct RobotGeometry {
   double wheel_radius = 0.0975;       ///< [m]
   std::string left_wheel_joint = "left_wheel_joint";  ///< URDF joint names (joint_states)
   std::string right_wheel_joint = "right_wheel_joint";
+  /// The footprint's largest distance from the x axis of base_link [m]: half the body's width
+  /// across its heading.
+  double halfWidth() const {
+    if (footprint.kind == Shape::Kind::kCircle)
+      return std::abs(footprint.center.y()) + footprint.radius;
+    double w = 0.0;
+    for (const Vec2& q : footprint.points) w = std::max(w, std::abs(q.y()));
+    return w;
+  }
 };
 
 }  // namespace pioneer_tracking
