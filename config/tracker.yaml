@@ -238,6 +238,28 @@ avoidance:
     memory_time: 3
     # ... while they are within this distance of the laser. [m] range [0, 100]
     memory_range: 1.5
+  # which clusters move, and how fast (eq. 20)
+  tracking:
+    # association gate of a cluster to a track (plus max_speed x the time unseen). [m] range (0, 5]
+    gate: 0.3
+    # fastest obstacle the association expects. [m/s] range (0, 10]
+    max_speed: 1.2
+    # eq. (20) smoothed: least-squares slope of the centre over this window. [s] range (0, 10]
+    window: 0.6
+    # scans before a track's velocity is trusted. range [1, 1000]
+    confirm: 4
+    # a track is moving above this speed, static again below half of it. [m/s] range (0, 10]
+    moving_speed: 0.15
+    # a track not seen for this long is dropped. [s] range (0, 60]
+    lost_time: 0.5
+    # a cluster whose returns lie this close to its returns of a window ago is static. [m] range (0, 5]
+    static_match: 0.03
+    # only clusters this close to the laser are tracked (far ones: grazing pieces). [m] range (0, 100]
+    range: 4
+    # a track whose cluster radius changes more than this between scans restarts. [m] range (0, 10]
+    size_jump: 0.1
+    # clusters larger than this (and walls) are static, never tracked. [m] range (0, 10]
+    compact_radius: 0.5
   # method potential_field: Khatib (1986)
   potential_field:
     # Khatib's eta: gain of the repulsion eta (1/rho - 1/rho0)/rho^2, per laser return. [m^3/s] range [0, 10]

@@ -154,6 +154,8 @@ std::string trackerParamsYaml() {
   yamlTable(os, ForceFieldParams::params(), ForceFieldParams{}, "  ", isNested);
   os << "  obstacles:\n";
   yamlTable(os, ObstacleParams::params(), ObstacleParams{}, "    ", nullptr);
+  os << "  # which clusters move, and how fast (eq. 20)\n  tracking:\n";
+  yamlTable(os, TrackingParams::params(), TrackingParams{}, "    ", nullptr);
   os << "  # method potential_field: Khatib (1986)\n  potential_field:\n";
   yamlTable(os, PotentialFieldParams::params(), PotentialFieldParams{}, "    ", nullptr);
   os << "  # method dwa: the dynamic window approach (Fox, Burgard, Thrun 1997)\n  dwa:\n";
