@@ -97,6 +97,11 @@ const ParamTable<ForceFieldParams>& ForceFieldParams::params() {
                   "giving way: the lane change to the side at most this far off the way"),
         makeParam("wall_margin", &P::wall_margin, Range::closed(0.0, 5.0), "m",
                   "giving way: no closer than this to a static return at the side"),
+        makeParam("cross_hold", &P::cross_hold, Range{}, "",
+                  "paced: a mover crossing ahead - the modified point waits short of the band "
+                  "it sweeps until it has passed (passing behind it, Section 4.2)"),
+        makeParam("cross_margin", &P::cross_margin, Range::closed(0.0, 2.0), "m",
+                  "... this far from that band (its radius + the body's half-width)"),
         makeParam("give_way_clearance", &P::give_way_clearance, Range::closed(0.0, 1.0), "m",
                   "giving way where give_way_width and wall_margin do not fit: the body's edges "
                   "at least this far from the mover and the wall (the free width shared in "
@@ -392,7 +397,15 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
   // Paced: |F| > 0 (eq. 16) — the field acts; giving way to a mover coming at the robot.
   const bool field_on = out.dist <= p.D || out.dist_now <= p.d;
   const bool giving = paced && p.give_way && p.dynamic && giveWay(t, x, ref, obs, period, vr);
-  updateMode(t, pr, ref, start || giving, hold || (paced && (field_on || giving)), out);
+  // A mover crossing ahead that the robot would meet in its band: wait short of it.
+  const Vec2 way = ref.next - ref.now;
+  const Vec2 dir = way.norm() > 1e-9 ? Vec2(way / way.norm()) : head;
+  const double cross_limit = paced && p.cross_hold && p.dynamic && !giving
+                                 ? crossingLimit(pr, dir, std::max(x.u, 0.0), obs)
+                                 : kInf;
+  const bool crossing = cross_limit < p.D + p.t_look * std::max(x.u, 0.0);
+  updateMode(t, pr, ref, start || giving || crossing,
+             hold || crossing || (paced && (field_on || giving)), out);
   if (mode_ != AvoidanceMode::kAvoiding) return out;
 
   if (field_on) out.force = eq16Force(x.u, u_max, out.dist, out.dist_now);
@@ -403,6 +416,13 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
     distnEscape(pr, obs, nearest, out);
   const Vec2 b = eq18DesiredStep(ref, look, pr, head, u_max, period, giving, out);
   eq18Advance(pr, b, field_on, out);
+  const double along = (out.reference.next - pr).dot(dir);
+  if (along > cross_limit) {  // held short of a crossing mover's band
+    const Vec2 held = out.reference.next - (along - cross_limit) * dir;
+    out.reference.next = held;
+    xd_alpha_ = held;
+    out.cross_hold = true;
+  }
   return out;
 }
 
@@ -638,6 +658,43 @@ Vec2 ForceField::eq18DesiredStep(const ReferencePair& ref, const Vec2& look, con
   out.give_way = gw_offset_;
   out.yield = gw_yield_;
   return b;
+}
+
+double ForceField::crossingLimit(const Vec2& pr, const Vec2& dir, double speed,
+                                 const ObstacleSet& obs) const {
+  const ForceFieldParams& p = params_;
+  const Vec2 left(-dir.y(), dir.x());
+  double limit = kInf;
+  for (const ObstacleCluster& c : obs.clusters) {
+    if (!c.moving || c.size() == 0) continue;
+    const Vec2 vo = c.velocity;
+    const double v = vo.norm(), v_lat = vo.dot(left);
+    // Crossing: at least 30° across the way (coming at the robot is given way to, not this).
+    if (v < 1e-6 || std::abs(v_lat) < 0.5 * v) continue;
+    const Vec2 r = c.centre - pr;
+    const double lat = r.dot(left);
+    if (lat * v_lat >= 0.0 && std::abs(lat) > c.radius + body_half_width_) continue;  // leaving
+    // The band it sweeps, as the way meets it: where its path crosses the way (s_x ahead of the
+    // controlled point, at the body's front), ± (its radius + margin) across its path, widened
+    // along the way by the body's half-width where the path is oblique.
+    const double w = c.radius + body_half_width_ + p.cross_margin;
+    const double sin_a = std::abs(v_lat) / v, cot_a = std::abs(vo.dot(dir)) / std::abs(v_lat);
+    const double s_x = r.dot(dir) - lat * vo.dot(dir) / v_lat;
+    const double half = (c.radius + p.cross_margin) / sin_a + body_half_width_ * cot_a;
+    // It is in the way from t_in to t_out (its centre within w of the way line).
+    const double t_out = (-lat + std::copysign(w, v_lat)) / v_lat;
+    if (t_out <= 0.0) continue;
+    // The front already in its path (without the margin): going on is the way out; the field
+    // answers. Short of it: as close to the margin as the robot can still stop.
+    if (s_x - (half - p.cross_margin / sin_a) <= 0.0) continue;
+    const double entry = std::max(0.0, s_x - half);
+    // Through before it comes: the whole body (a + the rear) past the band by t_in.
+    const double t_in = std::max(0.0, (-lat - std::copysign(w, v_lat)) / v_lat);
+    const double clear = s_x + half + 0.6;  // + the controlled point to the rear (0.5 m), 0.1 m
+    if (speed > 1e-3 && clear / speed < t_in) continue;
+    limit = std::min(limit, entry);
+  }
+  return limit;
 }
 
 void ForceField::eq18Advance(const Vec2& pr, const Vec2& b, bool field_on, ForceFieldOutput& out) {

@@ -249,6 +249,45 @@ TEST(ForceFieldDynamic, ANarrowCorridorIsSharedByTheBodysEdges) {
   EXPECT_EQ(q.give_way, 0.0);
 }
 
+TEST(ForceFieldDynamic, WaitsShortOfACrossingMoversBand) {
+  // A person (radius 0.2 m) 1.5 m ahead and 1.5 m to the right, walking straight across the
+  // way at 0.4 m/s; the robot at 0.3 m/s. The person is in the robot's way while its centre is
+  // within its radius + the body's half-width + cross_margin of the way: from (1.5 − 0.5125) /
+  // 0.4 = 2.5 s on, long before the robot's rear could be past its path (2.1 m at 0.3 m/s). So
+  // the modified point waits short of its path by its radius + cross_margin: by hand 1.2 m ahead.
+  ObstacleSet s = mover(Vec2(1.5, -1.5), Vec2(0.0, 0.4));
+  s.clusters[0].radius = 0.2;
+  const State x{0.0, 0.0, 0.0, 0.3, 0.0};
+  const ReferencePair ref{Vec2::Zero(), Vec2(0.03, 0.0)};
+  const ForceFieldParams p;
+  const double entry = 1.5 - (0.2 + p.cross_margin);
+  ForceField ff{p};
+  double furthest = 0.0;
+  ForceFieldOutput o;
+  for (int k = 0; k < 60; ++k) {  // (the scene held still: the same prediction every step)
+    o = ff.step(0.1 * k, x,
+                ReferencePair{ref.now + Vec2(0.03 * k, 0.0), ref.next + Vec2(0.03 * k, 0.0)},
+                Vec2(0.6 + 0.03 * k, 0.0), s, 0.6, 0.1, 0.2);
+    ASSERT_EQ(o.mode, AvoidanceMode::kAvoiding);
+    furthest = std::max(furthest, o.reference.next.x());
+  }
+  EXPECT_TRUE(o.cross_hold);
+  EXPECT_NEAR(furthest, entry, 1e-9);  // the reference itself is 1.8 m along by now
+  // Without cross_hold the field does not act (the person is beyond D, also predicted).
+  ForceFieldParams off = p;
+  off.cross_hold = false;
+  ForceField f2{off};
+  EXPECT_EQ(f2.step(0.0, x, ref, Vec2(0.6, 0.0), s, 0.6, 0.1, 0.2).mode, AvoidanceMode::kFree);
+  // Far enough away that the robot, at 0.6 m/s, is through before the person comes: no wait.
+  ObstacleSet far = mover(Vec2(1.5, -4.0), Vec2(0.0, 0.4));
+  far.clusters[0].radius = 0.2;
+  ForceField f3{p};
+  const State fast{0.0, 0.0, 0.0, 0.6, 0.0};
+  const ForceFieldOutput q = f3.step(0.0, fast, ref, Vec2(0.6, 0.0), far, 0.6, 0.1, 0.2);
+  EXPECT_EQ(q.mode, AvoidanceMode::kFree);
+  EXPECT_FALSE(q.cross_hold);
+}
+
 TEST(ForceFieldDynamic, PredictedDistanceIsEq21) {
   // An obstacle 1.0 m ahead coming straight at the robot at 0.3 m/s, robot at 0.4 m/s, Tp 1 s:
   // dpred = |(1.0 − 0.3) − 0.4| = 0.3 m, inside D although it is beyond it now.

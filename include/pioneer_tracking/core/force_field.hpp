@@ -77,6 +77,8 @@ struct ForceFieldParams {
   double give_way_angle = M_PI / 6.0;  ///< [rad] … to movers heading this close to straight at it
   double lane_angle = 0.5;             ///< [rad] … in a lane change at most this far off the way
   double wall_margin = 0.35;           ///< [m] give way no closer than this to a static return
+  bool cross_hold = true;              ///< a mover crossing ahead: wait short of its lane
+  double cross_margin = 0.1;           ///< [m] … this far from the band it sweeps
   double give_way_clearance = 0.05;    ///< [m] … or, where that does not fit, the body's edges
                                        ///< at least this far from the mover and the wall
   bool yield = false;         ///< … without room: wait aside (false: leave it to the field)
@@ -119,6 +121,7 @@ struct ForceFieldOutput {
   double sigma = 1.0;        ///< σ used (1 when not avoiding)
   double give_way = 0.0;     ///< lateral offset given way to an oncoming mover [m] (0: none)
   bool yield = false;        ///< no room to give way: waiting out of its way
+  bool cross_hold = false;   ///< waiting short of a crossing mover's band (cross_hold)
   Vec2 look = Vec2::Zero();  ///< P_d of the cosine test [m]
 };
 
@@ -223,6 +226,11 @@ class ForceField {
                        double u_max, double period, bool giving, ForceFieldOutput& out);
   /// eq. (18): xdα(k+1) = xdα(k) + σ_k R(α_k) b, into out.reference.
   void eq18Advance(const Vec2& pr, const Vec2& b, bool field_on, ForceFieldOutput& out);
+  /// Paced, cross_hold: the farthest the modified point may advance along the way `dir` from the
+  /// controlled point `pr` — short of the band a mover crossing ahead sweeps (its radius, the
+  /// body's half-width and cross_margin about its path) while it is in or coming into the way
+  /// and the robot, at `speed`, would not be through before it; +inf when nothing holds it.
+  double crossingLimit(const Vec2& pr, const Vec2& dir, double speed, const ObstacleSet& obs) const;
 };
 
 }  // namespace pioneer_tracking
