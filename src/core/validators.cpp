@@ -88,7 +88,6 @@ Reject checkScan(const ScanInput& in, std::vector<Vec2>& pts, BeamTable* table) 
     return Reject::kBadRangeLimits;
   }
   if (in.intensities != 0 && in.intensities != in.ranges.size()) return Reject::kBadIntensities;
-  pts.reserve(in.ranges.size());
   const size_t n = in.ranges.size();
   if (table && !(table->angle_min == in.angle_min && table->angle_increment == in.angle_increment &&
                  table->cos.size() == n)) {
@@ -102,26 +101,32 @@ Reject checkScan(const ScanInput& in, std::vector<Vec2>& pts, BeamTable* table) 
       table->sin[i] = std::sin(a);
     }
   }
+  // Written in place (at most one point per beam; the buffer keeps its capacity from scan to scan).
+  pts.resize(n);
+  Vec2* out = pts.data();
+  size_t kept = 0;
+  const float* ranges = in.ranges.data();
+  const double range_min = in.range_min, range_max = in.range_max;
   for (size_t i = 0; i < n; ++i) {
-    const double r = in.ranges[i];
+    const double r = ranges[i];
     double d;
-    if (std::isnan(r)) continue;                // erroneous
-    if (r == INFINITY) continue;                // nothing in range: free
-    if (r < 0.0 && r != -INFINITY) continue;    // negative (RosAria's −1: ignored beam)
-    if (r == -INFINITY || r <= in.range_min) {  // something too close
-      d = in.range_min;
-    } else if (r > in.range_max) {
-      continue;  // beyond range: discarded
-    } else {
+    if (r > range_min && r <= range_max) {  // the usual case: a return in range
       d = r;
+    } else if (r == -INFINITY || (r >= 0.0 && r <= range_min)) {  // something too close
+      d = range_min;
+    } else {
+      // NaN (erroneous), +Inf (nothing in range: free), negative (RosAria's −1: an ignored beam),
+      // beyond range_max (discarded).
+      continue;
     }
     if (table) {
-      pts.emplace_back(d * table->cos[i], d * table->sin[i]);
+      out[kept++] = Vec2(d * table->cos[i], d * table->sin[i]);
     } else {
       const double a = in.angle_min + static_cast<double>(i) * in.angle_increment;
-      pts.emplace_back(d * std::cos(a), d * std::sin(a));
+      out[kept++] = Vec2(d * std::cos(a), d * std::sin(a));
     }
   }
+  pts.resize(kept);
   return Reject::kNone;
 }
 
