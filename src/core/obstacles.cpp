@@ -68,13 +68,22 @@ void fitSegments(ObstacleSet& s, std::size_t first, std::size_t last, double tol
     const Vec2 a = s.points[i];
     const Vec2 d = s.points[j] - a;
     const double n = d.norm();
-    for (std::size_t k = i + 1; k < j; ++k) {
-      const Vec2& p = s.points[k];
-      const double e = n < 1e-12 ? (p - a).norm()
-                                 : std::abs(d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x())) / n;
-      if (e > worst) {
-        worst = e;
-        at = k;
+    if (n < 1e-12) {
+      for (std::size_t k = i + 1; k < j; ++k) {
+        const double e = (s.points[k] - a).norm();
+        if (e > worst) {
+          worst = e;
+          at = k;
+        }
+      }
+    } else {
+      for (std::size_t k = i + 1; k < j; ++k) {
+        const Vec2& p = s.points[k];
+        const double e = std::abs(d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x())) / n;
+        if (e > worst) {
+          worst = e;
+          at = k;
+        }
       }
     }
     if (worst > tol && at > i && at < j) {
@@ -91,10 +100,9 @@ void fitSegments(ObstacleSet& s, std::size_t first, std::size_t last, double tol
     seg.a = s.points[i];
     seg.b = s.points[j];
     // A return shared by two pieces (the split point) belongs to the first.
-    for (std::size_t k = i; k <= j; ++k) {
-      if (k == i && k > first && s.segment[k] != static_cast<std::size_t>(-1)) continue;
-      s.segment[k] = s.segments.size();
-    }
+    const bool shared = i > first && s.segment[i] != static_cast<std::size_t>(-1);
+    std::fill(s.segment.begin() + static_cast<long>(shared ? i + 1 : i),
+              s.segment.begin() + static_cast<long>(j + 1), s.segments.size());
     s.segments.push_back(seg);
   }
 }
@@ -126,6 +134,56 @@ struct BearingWindow {
   }
 };
 
+// The opposite certainty: a point of the laser frame lies, beyond doubt, outside the bearings
+// [lo, hi] (then atan2 of it, and of the same vector in odom less the yaw, wrapped, is outside
+// too). The window is widened by the same 1e-6 rad margin and must stay inside (−π, π), and not
+// within the margin of π wide: narrower than π it is the intersection of the two half-planes of
+// its bounding rays, so outside one of them is outside it; wider, it is their union, so the point
+// must be outside both. Anything else is "not sure".
+struct OutsideWindow {
+  bool usable = false, wide = false;
+  double ca = 0.0, sa = 0.0, cb = 0.0, sb = 0.0;
+  OutsideWindow(double lo, double hi) {
+    const double m = 1e-6;
+    const double a = lo - m, b = hi + m;
+    usable = std::isfinite(a) && std::isfinite(b) && a > -M_PI && b < M_PI && a < b &&
+             std::abs(b - a - M_PI) > m;
+    if (!usable) return;
+    wide = b - a > M_PI;
+    ca = std::cos(a);
+    sa = std::sin(a);
+    cb = std::cos(b);
+    sb = std::sin(b);
+  }
+  bool surelyOutside(const Vec2& p) const {
+    if (!usable) return false;
+    const double tol = 1e-12 * (std::abs(p.x()) + std::abs(p.y()));
+    if (!(tol > 0.0)) return false;
+    const bool before_a = ca * p.y() - sa * p.x() < -tol;  // clockwise of the ray at a
+    const bool after_b = p.x() * sb - p.y() * cb < -tol;   // counter-clockwise of the ray at b
+    return wide ? before_a && after_b : before_a || after_b;
+  }
+};
+
+// Whether |v| > r exactly as `v.norm() > r` decides it, the square root taken only where the
+// squared norm lies within a relative 1e-12 of r² (elsewhere the answer is certain: sqrt is
+// correctly rounded, and that margin is far above the rounding of r² and of the bounds).
+struct NormAbove {
+  double r, below2, above2;
+  explicit NormAbove(double radius)
+      : r(radius),
+        below2(radius * radius * (1.0 - 1e-12)),
+        above2(radius * radius * (1.0 + 1e-12)) {
+    if (!(r >= 0.0 && above2 < kInf)) below2 = -1.0, above2 = kInf;  // always the exact test
+  }
+  bool operator()(const Vec2& v) const {
+    const double d2 = v.squaredNorm();
+    if (d2 < below2) return false;
+    if (d2 > above2) return true;
+    return std::sqrt(d2) > r;
+  }
+};
+
 // The bearing of kept return k (atan2 of its point in the laser frame).
 double bearingOf(const std::vector<Vec2>& points_laser, const ObstacleWork& work, std::size_t k) {
   const Vec2& pl = points_laser[work.source[k]];
@@ -133,11 +191,17 @@ double bearingOf(const std::vector<Vec2>& points_laser, const ObstacleWork& work
 }
 
 // Whether a cluster ends between kept returns k − 1 and k (k < n); `begin` is the cluster's first.
+// `near_gap`: a step surely not above cluster_gap (the usual case), which is never a cut.
 bool isCut(const ObstacleSet& out, const std::vector<Vec2>& points_laser, const ObstacleWork& work,
-           std::size_t begin, std::size_t k, double inc, const ObstacleParams& p) {
-  const std::vector<double>& range = work.range;
-  const double gap = std::max(p.cluster_gap, p.gap_beams * inc * std::max(range[k], range[k - 1]));
-  const double step = (out.points[k] - out.points[k - 1]).norm();
+           std::size_t begin, std::size_t k, double inc, const ObstacleParams& p,
+           const NormAbove& near_gap) {
+  const Vec2 jump = out.points[k] - out.points[k - 1];
+  if (!near_gap(jump)) return false;  // step ≤ cluster_gap ≤ gap
+  // The ranges of the two returns (norms in the laser frame) only where a cut is possible.
+  const double range_k = points_laser[work.source[k]].norm();
+  const double range_km1 = points_laser[work.source[k - 1]].norm();
+  const double gap = std::max(p.cluster_gap, p.gap_beams * inc * std::max(range_k, range_km1));
+  const double step = jump.norm();
   bool cut = step > gap;
   // A wall seen at grazing incidence: its returns are further apart than the gap, but each
   // comes from the next beam and continues the straight run of the two before it (within
@@ -174,10 +238,15 @@ void closeCluster(ObstacleSet& out, const std::vector<Vec2>& points_laser, Obsta
   Vec2 sum = Vec2::Zero();
   for (std::size_t i = begin; i < k; ++i) sum += out.points[i];
   c.centre = sum / static_cast<double>(k - begin);
+  // The largest distance from the centre: one square root of the largest squared distance (sqrt
+  // is correctly rounded, hence monotone: the same value as the largest of the distances).
+  double radius2 = 0.0;
+  const std::size_t index = out.clusters.size();
   for (std::size_t i = begin; i < k; ++i) {
-    c.radius = std::max(c.radius, (out.points[i] - c.centre).norm());
-    out.cluster[i] = out.clusters.size();
+    radius2 = std::max(radius2, (out.points[i] - c.centre).squaredNorm());
+    out.cluster[i] = index;
   }
+  c.radius = std::sqrt(radius2);
   for (std::size_t s = c.seg_begin; s < c.seg_end; ++s)
     c.wall = c.wall || out.segments[s].length() >= p.wall_length;
   for (std::size_t i = begin; i < k && !c.truncated; ++i) {
@@ -197,23 +266,25 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
   out.laser_pose = laser_in_odom;
   const double inc = std::isfinite(angle_increment) ? std::abs(angle_increment) : 0.0;
   out.points.reserve(points_laser.size());
-  // Per kept return: its range and its index in points_laser (its bearing, atan2 of it, is
-  // computed only where a test needs it). Kept between calls: no allocation per scan.
+  // Per kept return: its index in points_laser (its range and bearing, the norm and atan2 of it,
+  // are computed only where a test needs them). Kept between calls: no allocation per scan.
   ObstacleWork local;
   ObstacleWork& work = work_buffers ? *work_buffers : local;
-  std::vector<double>& range = work.range;
   std::vector<std::size_t>& source = work.source;
-  range.clear();
-  source.clear();
+  source.resize(points_laser.size());
+  out.points.resize(points_laser.size());
   const PoseTransform to_odom(laser_in_odom);
+  const NormAbove too_far(p.max_range);
+  std::size_t kept = 0;
   for (std::size_t i = 0; i < points_laser.size(); ++i) {
     const Vec2& pl = points_laser[i];
-    const double r = pl.norm();
-    if (!pl.allFinite() || r > p.max_range) continue;
-    out.points.push_back(to_odom.apply(pl));
-    range.push_back(r);
-    source.push_back(i);
+    if (!pl.allFinite() || too_far(pl)) continue;
+    out.points[kept] = to_odom.apply(pl);
+    source[kept] = i;
+    ++kept;
   }
+  out.points.resize(kept);
+  source.resize(kept);
   const double edge = 2.0 * inc + 1e-9;
   const double lo = fov_min + edge, hi = fov_max - edge;
   const BearingWindow inside(lo, hi);
@@ -221,9 +292,10 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
   out.segment.assign(n, static_cast<std::size_t>(-1));
   out.cluster.assign(n, 0);
   out.seen.assign(n, out.stamp);
+  const NormAbove near_gap(p.cluster_gap);
   std::size_t begin = 0;
   for (std::size_t k = 1; k <= n; ++k) {
-    if (k != n && !isCut(out, points_laser, work, begin, k, inc, p)) continue;
+    if (k != n && !isCut(out, points_laser, work, begin, k, inc, p, near_gap)) continue;
     closeCluster(out, points_laser, work, begin, k, lo, hi, inside, p);
     begin = k;
   }
@@ -240,6 +312,9 @@ void rememberObstacles(const ObstacleSet& before, double fov_min, double fov_max
   // A return surely inside the field of view needs no atan2 (see BearingWindow): in the laser's
   // frame (rotation by −yaw, rounding ~1e-16 m) it lies clearly within [fov_min, fov_max].
   const BearingWindow in_view(fov_min, fov_max);
+  // And a return surely outside it needs none either (OutsideWindow): most remembered ones.
+  const OutsideWindow out_of_view(fov_min, fov_max);
+  const NormAbove too_far(p.memory_range);
   const double cy = std::cos(L.yaw), sy = std::sin(L.yaw);
   // Old cluster/segment index -> new one (only those with a remembered return).
   ObstacleWork local;
@@ -251,11 +326,14 @@ void rememberObstacles(const ObstacleSet& before, double fov_min, double fov_max
   for (std::size_t i = 0; i < before.points.size(); ++i) {
     const Vec2& q = before.points[i];
     const double age = now.stamp - (i < before.seen.size() ? before.seen[i] : before.stamp);
-    if (!(age <= p.memory_time) || (q - at).norm() > p.memory_range) continue;
     const Vec2 v = q - at;
-    if (in_view.surelyInside(Vec2(cy * v.x() + sy * v.y(), cy * v.y() - sy * v.x()))) continue;
-    const double bearing = wrapToPi(std::atan2(q.y() - at.y(), q.x() - at.x()) - L.yaw);
-    if (bearing >= fov_min && bearing <= fov_max) continue;  // in view: the new scan has it
+    if (!(age <= p.memory_time) || too_far(v)) continue;
+    const Vec2 in_laser(cy * v.x() + sy * v.y(), cy * v.y() - sy * v.x());
+    if (in_view.surelyInside(in_laser)) continue;
+    if (!out_of_view.surelyOutside(in_laser)) {
+      const double bearing = wrapToPi(std::atan2(q.y() - at.y(), q.x() - at.x()) - L.yaw);
+      if (bearing >= fov_min && bearing <= fov_max) continue;  // in view: the new scan has it
+    }
     const std::size_t oc = before.cluster[i], os = before.segment[i];
     if (oc < before.clusters.size() && before.clusters[oc].moving) continue;  // it has moved on
     if (oc < clu_map.size() && clu_map[oc] == static_cast<std::size_t>(-1)) {
