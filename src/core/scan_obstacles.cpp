@@ -11,13 +11,24 @@ void ScanObstacles::addPose(double stamp, const Pose2& base, double u, double om
 
 void ScanObstacles::addScan(double stamp, const std::vector<Vec2>& points_laser, double angle_min,
                             double angle_max, double angle_increment, const Pose2& laser_in_base) {
+  setPending(stamp, angle_min, angle_max, angle_increment, laser_in_base);
+  pending_points_ = points_laser;
+}
+
+void ScanObstacles::addScan(double stamp, std::vector<Vec2>&& points_laser, double angle_min,
+                            double angle_max, double angle_increment, const Pose2& laser_in_base) {
+  setPending(stamp, angle_min, angle_max, angle_increment, laser_in_base);
+  pending_points_.swap(points_laser);  // the caller gets the old buffer back: no copy
+}
+
+void ScanObstacles::setPending(double stamp, double angle_min, double angle_max,
+                               double angle_increment, const Pose2& laser_in_base) {
   pending_ = true;
   fov_min_ = std::min(angle_min, angle_max);
   fov_max_ = std::max(angle_min, angle_max);
   pending_stamp_ = stamp;
   pending_increment_ = angle_increment;
   pending_mount_ = laser_in_base;
-  pending_points_ = points_laser;
 }
 
 bool ScanObstacles::update() {
@@ -29,10 +40,9 @@ bool ScanObstacles::update() {
     return false;
   }
   std::swap(previous_, current_);
+  current_.stamp = pending_stamp_;  // (extractObstacles stamps every return `seen` with it)
   extractObstacles(pending_points_, pending_increment_, base.compose(pending_mount_), params_,
                    current_, fov_min_, fov_max_, &work_);
-  current_.stamp = pending_stamp_;
-  current_.seen.assign(current_.points.size(), pending_stamp_);
   tracker_.update(current_);
   if (have_current_) rememberObstacles(previous_, fov_min_, fov_max_, params_, current_, &work_);
   pending_ = false;

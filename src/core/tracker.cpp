@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <utility>
 
 namespace pioneer_tracking {
 
@@ -404,25 +406,35 @@ Reject TrackerCore::onScan(const ScanInput& scan, const Pose2& laser_in_base) {
   scan_gap_ = have_scan_ ? scan.stamp - last_scan_stamp_ : 0.0;
   have_scan_ = true;
   last_scan_stamp_ = scan.stamp;
-  // Placed in odom at the next odometry, with the pose at the scan's own stamp.
-  obstacles_.addScan(scan.stamp, scratch_, scan.angle_min, scan.angle_max, scan.angle_increment,
-                     laser_in_base);
   // The stop zone: ahead of the footprint's front edge, as wide as the footprint plus margins.
   double front = -1e9, half_width = 0.0;
   for (const auto& p : geometry_.footprint.points) {
     front = std::max(front, p.x());
     half_width = std::max(half_width, std::abs(p.y()));
   }
+  const double x_lo = front - 1e-9, x_hi = front + params_.stop_distance;
+  const double y_hi = half_width + params_.stop_margin;
+  // No point of the zone (a box) lies further from the laser than its furthest corner: a return
+  // beyond that (plus 1 µm, far above the rounding of the transform) is surely outside it.
+  const Vec2 at = laser_in_base.position();
+  double reach = 0.0;
+  for (const double cx : {x_lo, x_hi})
+    for (const double cy : {-y_hi, y_hi}) reach = std::max(reach, (Vec2(cx, cy) - at).norm());
+  const double reach2 = (reach + 1e-6) * (reach + 1e-6);
   obstacle_ahead_ = false;
   const PoseTransform mount(laser_in_base);
   for (const auto& pl : scratch_) {
+    if (!(pl.squaredNorm() <= reach2)) continue;
     const Vec2 p = mount.apply(pl);
-    if (p.x() >= front - 1e-9 && p.x() <= front + params_.stop_distance &&
-        std::abs(p.y()) <= half_width + params_.stop_margin) {
+    if (p.x() >= x_lo && p.x() <= x_hi && std::abs(p.y()) <= y_hi) {
       obstacle_ahead_ = true;
       break;
     }
   }
+  // Placed in odom at the next odometry, with the pose at the scan's own stamp (the points' buffer
+  // handed over, the old one taken back for the next scan).
+  obstacles_.addScan(scan.stamp, std::move(scratch_), scan.angle_min, scan.angle_max,
+                     scan.angle_increment, laser_in_base);
   return Reject::kNone;
 }
 

@@ -28,6 +28,11 @@ class ScanObstacles {
   /// A validated scan (points in the laser frame, beam order) and the laser in base_link.
   void addScan(double stamp, const std::vector<Vec2>& points_laser, double angle_min,
                double angle_max, double angle_increment, const Pose2& laser_in_base);
+  /// The same, taking the points' buffer: `points_laser` is left with an old buffer of the class
+  /// (contents unspecified, capacity kept), so a caller that refills it every scan allocates
+  /// nothing.
+  void addScan(double stamp, std::vector<Vec2>&& points_laser, double angle_min, double angle_max,
+               double angle_increment, const Pose2& laser_in_base);
   /// Turns the pending scan into obstacles when the pose at its stamp is known, with the returns
   /// remembered from before that are now outside the field of view (rememberObstacles); true
   /// when current() changed. A scan older than the pose history is dropped.
@@ -37,6 +42,9 @@ class ScanObstacles {
   void reset();
 
  private:
+  void setPending(double stamp, double angle_min, double angle_max, double angle_increment,
+                  const Pose2& laser_in_base);
+
   ObstacleParams params_;
   ObstacleTracker tracker_;
   PoseHistory history_;
