@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <tuple>
+#include <utility>
 
 namespace pioneer_tracking {
 
@@ -48,7 +49,7 @@ void ObstacleTracker::reset() {
 
 namespace {
 // Least-squares slope of the centre over the history (zero with fewer than 2 samples).
-Vec2 slope(const std::deque<std::pair<double, Vec2>>& h) {
+Vec2 slope(const std::vector<std::pair<double, Vec2>>& h) {
   if (h.size() < 2) return Vec2::Zero();
   double tm = 0.0;
   Vec2 pm = Vec2::Zero();
@@ -150,14 +151,16 @@ void ObstacleTracker::updateTrack(ObstacleTrack& tr, const ObstacleSet& set, std
   const double now = set.stamp;
   const Vec2& centre = set.clusters[c].centre;
   tr.history.emplace_back(now, centre);
-  while (tr.history.size() > 2 && tr.history.front().first < now - params_.window - 1e-9)
-    tr.history.pop_front();
+  std::size_t old = 0;  // entries older than the window (keeping at least two)
+  while (tr.history.size() - old > 2 && tr.history[old].first < now - params_.window - 1e-9) ++old;
+  tr.history.erase(tr.history.begin(), tr.history.begin() + static_cast<long>(old));
   // A cluster whose size jumps (a piece of a wall sliding into view, a box showing another
   // face) moves its centre without moving: its velocity is not trusted until the size settles.
   const double radius = set.clusters[c].radius;
   if (tr.hits > 0 && std::abs(radius - tr.radius) > params_.size_jump) {
     tr.history.clear();
     tr.history.emplace_back(now, centre);
+    for (auto& shape : tr.shapes) spare_shapes_.push_back(std::move(shape.second));
     tr.shapes.clear();
     tr.hits = 0;
     tr.moving = false;
@@ -184,11 +187,17 @@ void ObstacleTracker::updateTrack(ObstacleTrack& tr, const ObstacleSet& set, std
 
 void ObstacleTracker::updateDisplacement(ObstacleTrack& tr, const ObstacleSet& set, std::size_t c) {
   // The surface test: the first quartile of the distances from each return now to the nearest
-  // return of the oldest shape in the window.
+  // return of the oldest shape in the window. (Quartile of the squared distances, then one square
+  // root: sqrt is correctly rounded, hence monotone, so it is the same value.)
   const double now = set.stamp;
   const ObstacleCluster& cl = set.clusters[c];
-  std::vector<Vec2> pts(set.points.begin() + static_cast<long>(cl.begin),
-                        set.points.begin() + static_cast<long>(cl.end));
+  std::vector<Vec2> pts;
+  if (!spare_shapes_.empty()) {  // a buffer of a shape that left its window: no allocation
+    pts = std::move(spare_shapes_.back());
+    spare_shapes_.pop_back();
+  }
+  pts.assign(set.points.begin() + static_cast<long>(cl.begin),
+             set.points.begin() + static_cast<long>(cl.end));
   tr.displaced = 0.0;
   if (!tr.shapes.empty()) {
     const std::vector<Vec2>& old = tr.shapes.front().second;
@@ -197,14 +206,18 @@ void ObstacleTracker::updateDisplacement(ObstacleTrack& tr, const ObstacleSet& s
     for (const Vec2& q : pts) {
       double m = kInf;
       for (const Vec2& o : old) m = std::min(m, (q - o).squaredNorm());
-      near.push_back(std::sqrt(m));
+      near.push_back(m);
     }
     std::nth_element(near.begin(), near.begin() + static_cast<long>(near.size() / 4), near.end());
-    tr.displaced = near[near.size() / 4];
+    tr.displaced = std::sqrt(near[near.size() / 4]);
   }
   tr.shapes.emplace_back(now, std::move(pts));
-  while (tr.shapes.size() > 2 && tr.shapes.front().first < now - params_.window - 1e-9)
-    tr.shapes.pop_front();
+  std::size_t gone = 0;  // shapes older than the window (keeping at least two)
+  while (tr.shapes.size() - gone > 2 && tr.shapes[gone].first < now - params_.window - 1e-9) {
+    spare_shapes_.push_back(std::move(tr.shapes[gone].second));
+    ++gone;
+  }
+  tr.shapes.erase(tr.shapes.begin(), tr.shapes.begin() + static_cast<long>(gone));
 }
 
 }  // namespace pioneer_tracking

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstddef>
-#include <deque>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -38,11 +37,12 @@ struct ObstacleTrack {
   Vec2 position = Vec2::Zero();  ///< latest centre [m], odom frame
   Vec2 velocity = Vec2::Zero();  ///< eq. (20), smoothed [m/s]
   bool moving = false;
-  int hits = 0;                                 ///< scans associated (since its size last jumped)
-  double radius = 0.0;                          ///< its cluster's radius at the last scan [m]
-  double last_seen = 0.0;                       ///< [s]
-  std::deque<std::pair<double, Vec2>> history;  ///< (stamp, centre) over the window
-  std::deque<std::pair<double, std::vector<Vec2>>> shapes;  ///< (stamp, returns) over the window
+  int hits = 0;            ///< scans associated (since its size last jumped)
+  double radius = 0.0;     ///< its cluster's radius at the last scan [m]
+  double last_seen = 0.0;  ///< [s]
+  /// (stamp, centre) over the window, oldest first (a few entries: a vector, erased at the front)
+  std::vector<std::pair<double, Vec2>> history;
+  std::vector<std::pair<double, std::vector<Vec2>>> shapes;  ///< (stamp, returns) over the window
   double displaced = 0.0;  ///< how far its surface moved over the window [m] (see .cpp)
   double speed() const { return velocity.norm(); }
   double heading() const;  ///< atan2 of the velocity, eq. (20) [rad]
@@ -98,6 +98,7 @@ class ObstacleTracker {
   std::vector<int> track_of_;
   std::vector<bool> track_used_;
   std::vector<double> near_;
+  std::vector<std::vector<Vec2>> spare_shapes_;  ///< buffers of shapes that left a window, reused
 };
 
 }  // namespace pioneer_tracking
