@@ -67,6 +67,22 @@ Vec2 slope(const std::vector<std::pair<double, Vec2>>& h) {
   }
   return stt > 1e-12 ? Vec2(stp / stt) : Vec2::Zero();
 }
+// The smallest squared distance from q to the points of `old` (kInf when there are none). Four
+// running minima, combined at the end: a minimum is exact, so the order does not change it.
+double nearestSquared(const Vec2& q, const std::vector<Vec2>& old) {
+  double m0 = kInf, m1 = kInf, m2 = kInf, m3 = kInf;
+  const std::size_t n = old.size();
+  const Vec2* o = old.data();
+  std::size_t k = 0;
+  for (; k + 4 <= n; k += 4) {
+    m0 = std::min(m0, (q - o[k]).squaredNorm());
+    m1 = std::min(m1, (q - o[k + 1]).squaredNorm());
+    m2 = std::min(m2, (q - o[k + 2]).squaredNorm());
+    m3 = std::min(m3, (q - o[k + 3]).squaredNorm());
+  }
+  for (; k < n; ++k) m0 = std::min(m0, (q - o[k]).squaredNorm());
+  return std::min(std::min(m0, m1), std::min(m2, m3));
+}
 }  // namespace
 
 void ObstacleTracker::update(ObstacleSet& set) {
@@ -203,11 +219,7 @@ void ObstacleTracker::updateDisplacement(ObstacleTrack& tr, const ObstacleSet& s
     const std::vector<Vec2>& old = tr.shapes.front().second;
     std::vector<double>& near = near_;
     near.clear();
-    for (const Vec2& q : pts) {
-      double m = kInf;
-      for (const Vec2& o : old) m = std::min(m, (q - o).squaredNorm());
-      near.push_back(m);
-    }
+    for (const Vec2& q : pts) near.push_back(nearestSquared(q, old));
     std::nth_element(near.begin(), near.begin() + static_cast<long>(near.size() / 4), near.end());
     tr.displaced = std::sqrt(near[near.size() / 4]);
   }

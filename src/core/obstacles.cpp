@@ -50,6 +50,72 @@ void ObstacleSet::push(const Vec2& p, std::size_t seg, std::size_t clu, double w
 
 namespace {
 
+// The return of (i, j) furthest from the line through returns i and j, as the first of a loop
+// over them keeping the strictly larger distance would find it: `worst` its distance (−1 when
+// there is none), `at` its index (i when there is none). `tol`: where the distance exceeds it (a
+// split), `at` is exact; elsewhere only `worst` is used.
+void furthestFromChord(const ObstacleSet& s, std::size_t i, std::size_t j, double tol,
+                       double& worst, std::size_t& at) {
+  worst = -1.0;
+  at = i;
+  // The distance of each return to the line through returns i and j (the chord's length once).
+  const Vec2 a = s.points[i];
+  const Vec2 d = s.points[j] - a;
+  const double n = d.norm();
+  if (n < 1e-12) {
+    for (std::size_t k = i + 1; k < j; ++k) {
+      const double e = (s.points[k] - a).norm();
+      if (e > worst) {
+        worst = e;
+        at = k;
+      }
+    }
+  } else {
+    // The distance is |d × (p − a)| / n. Division by n is monotone (correctly rounded), so the
+    // largest distance is the largest cross product over n: one division, not one per return.
+    const auto cross = [&](std::size_t k) {
+      const Vec2& p = s.points[k];
+      return std::abs(d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()));
+    };
+    // Two running maxima (even and odd returns, each keeping its first index), then the larger,
+    // the earlier on a tie: the first return of the largest cross product, as one loop finds it.
+    double top = -1.0, top1 = -1.0;
+    std::size_t at1 = i, k = i + 1;
+    for (; k + 1 < j; k += 2) {
+      const double c0 = cross(k), c1 = cross(k + 1);
+      if (c0 > top) {
+        top = c0;
+        at = k;
+      }
+      if (c1 > top1) {
+        top1 = c1;
+        at1 = k + 1;
+      }
+    }
+    if (k < j && cross(k) > top) {
+      top = cross(k);
+      at = k;
+    }
+    if (top1 > top || (top1 == top && at1 < at)) {
+      top = top1;
+      at = at1;
+    }
+    if (top >= 0.0) worst = top / n;
+    // Where it splits, at the first return of the largest distance as divided: an earlier cross
+    // product a few ulp below the largest may round to the same distance (then it is that one).
+    if (worst > tol) {
+      const double near = top * (1.0 - 1e-15);
+      for (std::size_t e = i + 1; e < at; ++e) {
+        const double c = cross(e);
+        if (c >= near && c / n == worst) {
+          at = e;
+          break;
+        }
+      }
+    }
+  }
+}
+
 // Iterative end-point fit of returns [first, last]: the return furthest from the chord splits the
 // range while it lies further than `tol`. An explicit stack (the caller's buffers), no recursion.
 void fitSegments(ObstacleSet& s, std::size_t first, std::size_t last, double tol,
@@ -64,28 +130,7 @@ void fitSegments(ObstacleSet& s, std::size_t first, std::size_t last, double tol
     todo.pop_back();
     double worst = -1.0;
     std::size_t at = i;
-    // The distance of each return to the line through returns i and j (the chord's length once).
-    const Vec2 a = s.points[i];
-    const Vec2 d = s.points[j] - a;
-    const double n = d.norm();
-    if (n < 1e-12) {
-      for (std::size_t k = i + 1; k < j; ++k) {
-        const double e = (s.points[k] - a).norm();
-        if (e > worst) {
-          worst = e;
-          at = k;
-        }
-      }
-    } else {
-      for (std::size_t k = i + 1; k < j; ++k) {
-        const Vec2& p = s.points[k];
-        const double e = std::abs(d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x())) / n;
-        if (e > worst) {
-          worst = e;
-          at = k;
-        }
-      }
-    }
+    furthestFromChord(s, i, j, tol, worst, at);
     if (worst > tol && at > i && at < j) {
       todo.push_back({at, j});  // the later piece is processed second: beam order kept
       todo.push_back({i, at});
@@ -176,6 +221,8 @@ struct NormAbove {
         above2(radius * radius * (1.0 + 1e-12)) {
     if (!(r >= 0.0 && above2 < kInf)) below2 = -1.0, above2 = kInf;  // always the exact test
   }
+  /// Certainly not above r (false: not sure, or NaN).
+  bool surelyWithin(const Vec2& v) const { return v.squaredNorm() < below2; }
   bool operator()(const Vec2& v) const {
     const double d2 = v.squaredNorm();
     if (d2 < below2) return false;
@@ -227,7 +274,7 @@ bool isCut(const ObstacleSet& out, const std::vector<Vec2>& points_laser, const 
 // The cluster of kept returns [begin, k): its segments, centre, radius, wall and truncated flags
 // (truncated: a return at the field of view's edge, bearings outside (lo, hi)), appended to out.
 void closeCluster(ObstacleSet& out, const std::vector<Vec2>& points_laser, ObstacleWork& work,
-                  std::size_t begin, std::size_t k, double lo, double hi,
+                  std::size_t begin, std::size_t k, const Vec2& sum, double lo, double hi,
                   const BearingWindow& inside, const ObstacleParams& p) {
   ObstacleCluster c;
   c.begin = begin;
@@ -235,18 +282,23 @@ void closeCluster(ObstacleSet& out, const std::vector<Vec2>& points_laser, Obsta
   c.seg_begin = out.segments.size();
   fitSegments(out, begin, k - 1, p.split_distance, work);
   c.seg_end = out.segments.size();
-  Vec2 sum = Vec2::Zero();
-  for (std::size_t i = begin; i < k; ++i) sum += out.points[i];
   c.centre = sum / static_cast<double>(k - begin);
   // The largest distance from the centre: one square root of the largest squared distance (sqrt
-  // is correctly rounded, hence monotone: the same value as the largest of the distances).
-  double radius2 = 0.0;
+  // is correctly rounded, hence monotone: the same value as the largest of the distances), two
+  // running maxima (a maximum is exact in any order).
+  double radius2 = 0.0, radius2_odd = 0.0;
   const std::size_t index = out.clusters.size();
-  for (std::size_t i = begin; i < k; ++i) {
-    radius2 = std::max(radius2, (out.points[i] - c.centre).squaredNorm());
-    out.cluster[i] = index;
+  std::size_t r = begin;
+  for (; r + 1 < k; r += 2) {
+    radius2 = std::max(radius2, (out.points[r] - c.centre).squaredNorm());
+    radius2_odd = std::max(radius2_odd, (out.points[r + 1] - c.centre).squaredNorm());
+    out.cluster[r] = out.cluster[r + 1] = index;
   }
-  c.radius = std::sqrt(radius2);
+  if (r < k) {
+    radius2 = std::max(radius2, (out.points[r] - c.centre).squaredNorm());
+    out.cluster[r] = index;
+  }
+  c.radius = std::sqrt(std::max(radius2, radius2_odd));
   for (std::size_t s = c.seg_begin; s < c.seg_end; ++s)
     c.wall = c.wall || out.segments[s].length() >= p.wall_length;
   for (std::size_t i = begin; i < k && !c.truncated; ++i) {
@@ -255,6 +307,60 @@ void closeCluster(ObstacleSet& out, const std::vector<Vec2>& points_laser, Obsta
     c.truncated = b <= lo || b >= hi;
   }
   out.clusters.push_back(c);
+}
+
+// The returns of `before` that rememberObstacles must look at, in order, into `out`: measured at
+// most memory_time before `now` and within memory_range of the laser at L, and not surely inside
+// the field of view `in_view` (in the laser's frame, a rotation by −yaw with rounding ~1e-16 m,
+// clearly within it: see BearingWindow). A loop that writes nothing else, over every return.
+void memoryCandidates(const ObstacleSet& before, double now, const Pose2& L,
+                      const BearingWindow& in_view, const ObstacleParams& p,
+                      std::vector<std::size_t>& out) {
+  out.clear();
+  const Vec2 at = L.position();
+  const NormAbove too_far(p.memory_range);
+  const double cy = std::cos(L.yaw), sy = std::sin(L.yaw);
+  const std::size_t n = before.points.size(), n_seen = before.seen.size();
+  const Vec2* points = before.points.data();
+  const double* seen = before.seen.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double age = now - (i < n_seen ? seen[i] : before.stamp);
+    const Vec2 v = points[i] - at;
+    if (!(age <= p.memory_time) || too_far(v)) continue;
+    if (in_view.surelyInside(Vec2(cy * v.x() + sy * v.y(), cy * v.y() - sy * v.x()))) continue;
+    out.push_back(i);
+  }
+}
+
+// Centres and radii of the clusters of `now` from `first_cluster` on, remembered returns from
+// `first_point` on (rememberObstacles): sums over their returns in index order.
+void finishRemembered(ObstacleSet& now, std::size_t first_point, std::size_t first_cluster,
+                      ObstacleWork& work) {
+  // Centres and radii of the remembered clusters: sums over their returns in index order.
+  const std::size_t count = now.clusters.size() - first_cluster;
+  if (count == 0) return;
+  std::vector<Vec2>& sums = work.sums;
+  std::vector<std::size_t>& sizes = work.sizes;
+  sums.assign(count, Vec2::Zero());
+  sizes.assign(count, 0);
+  for (std::size_t i = first_point; i < now.points.size(); ++i) {
+    sums[now.cluster[i] - first_cluster] += now.points[i];
+    ++sizes[now.cluster[i] - first_cluster];
+  }
+  for (std::size_t k = 0; k < count; ++k)
+    now.clusters[first_cluster + k].centre =
+        sums[k] / static_cast<double>(std::max<std::size_t>(sizes[k], 1));
+  // Radii: the root of the largest squared distance (sqrt is monotone: the largest distance).
+  std::vector<double>& radius2 = work.radius2;
+  radius2.assign(count, 0.0);
+  for (std::size_t i = first_point; i < now.points.size(); ++i) {
+    const std::size_t k = now.cluster[i] - first_cluster;
+    radius2[k] =
+        std::max(radius2[k], (now.points[i] - now.clusters[now.cluster[i]].centre).squaredNorm());
+  }
+  for (std::size_t k = 0; k < count; ++k)
+    now.clusters[first_cluster + k].radius =
+        std::max(now.clusters[first_cluster + k].radius, std::sqrt(radius2[k]));
 }
 
 }  // namespace
@@ -278,7 +384,8 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
   std::size_t kept = 0;
   for (std::size_t i = 0; i < points_laser.size(); ++i) {
     const Vec2& pl = points_laser[i];
-    if (!pl.allFinite() || too_far(pl)) continue;
+    // (A squared norm surely below max_range² is finite: the usual return needs no more tests.)
+    if (!too_far.surelyWithin(pl) && (!pl.allFinite() || too_far(pl))) continue;
     out.points[kept] = to_odom.apply(pl);
     source[kept] = i;
     ++kept;
@@ -294,10 +401,13 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
   out.seen.assign(n, out.stamp);
   const NormAbove near_gap(p.cluster_gap);
   std::size_t begin = 0;
+  Vec2 sum = Vec2::Zero();  // of the cluster's returns so far, in order
   for (std::size_t k = 1; k <= n; ++k) {
+    sum += out.points[k - 1];
     if (k != n && !isCut(out, points_laser, work, begin, k, inc, p, near_gap)) continue;
-    closeCluster(out, points_laser, work, begin, k, lo, hi, inside, p);
+    closeCluster(out, points_laser, work, begin, k, sum, lo, hi, inside, p);
     begin = k;
+    sum = Vec2::Zero();
   }
 }
 
@@ -309,27 +419,22 @@ void rememberObstacles(const ObstacleSet& before, double fov_min, double fov_max
   // The remembered returns and clusters are appended after the scan's own (whose cluster indices
   // all lie below `first_cluster`, as extractObstacles makes them).
   const std::size_t first_point = now.points.size(), first_cluster = now.clusters.size();
-  // A return surely inside the field of view needs no atan2 (see BearingWindow): in the laser's
-  // frame (rotation by −yaw, rounding ~1e-16 m) it lies clearly within [fov_min, fov_max].
-  const BearingWindow in_view(fov_min, fov_max);
+  // A return surely inside the field of view needs no atan2 (memoryCandidates drops it), and
   // And a return surely outside it needs none either (OutsideWindow): most remembered ones.
   const OutsideWindow out_of_view(fov_min, fov_max);
-  const NormAbove too_far(p.memory_range);
   const double cy = std::cos(L.yaw), sy = std::sin(L.yaw);
   // Old cluster/segment index -> new one (only those with a remembered return).
   ObstacleWork local;
   ObstacleWork& work = work_buffers ? *work_buffers : local;
+  memoryCandidates(before, now.stamp, L, BearingWindow(fov_min, fov_max), p, work.candidates);
   std::vector<std::size_t>& seg_map = work.seg_map;
   std::vector<std::size_t>& clu_map = work.clu_map;
   seg_map.assign(before.segments.size(), static_cast<std::size_t>(-1));
   clu_map.assign(before.clusters.size(), static_cast<std::size_t>(-1));
-  for (std::size_t i = 0; i < before.points.size(); ++i) {
+  for (const std::size_t i : work.candidates) {
     const Vec2& q = before.points[i];
-    const double age = now.stamp - (i < before.seen.size() ? before.seen[i] : before.stamp);
     const Vec2 v = q - at;
-    if (!(age <= p.memory_time) || too_far(v)) continue;
     const Vec2 in_laser(cy * v.x() + sy * v.y(), cy * v.y() - sy * v.x());
-    if (in_view.surelyInside(in_laser)) continue;
     if (!out_of_view.surelyOutside(in_laser)) {
       const double bearing = wrapToPi(std::atan2(q.y() - at.y(), q.x() - at.x()) - L.yaw);
       if (bearing >= fov_min && bearing <= fov_max) continue;  // in view: the new scan has it
@@ -361,24 +466,7 @@ void rememberObstacles(const ObstacleSet& before, double fov_min, double fov_max
     c.end = now.points.size();
     c.seg_end = std::max(c.seg_end, ns + 1);
   }
-  // Centres and radii of the remembered clusters: sums over their returns in index order.
-  const std::size_t count = now.clusters.size() - first_cluster;
-  if (count == 0) return;
-  std::vector<Vec2>& sums = work.sums;
-  std::vector<std::size_t>& sizes = work.sizes;
-  sums.assign(count, Vec2::Zero());
-  sizes.assign(count, 0);
-  for (std::size_t i = first_point; i < now.points.size(); ++i) {
-    sums[now.cluster[i] - first_cluster] += now.points[i];
-    ++sizes[now.cluster[i] - first_cluster];
-  }
-  for (std::size_t k = 0; k < count; ++k)
-    now.clusters[first_cluster + k].centre =
-        sums[k] / static_cast<double>(std::max<std::size_t>(sizes[k], 1));
-  for (std::size_t i = first_point; i < now.points.size(); ++i) {
-    ObstacleCluster& c = now.clusters[now.cluster[i]];
-    c.radius = std::max(c.radius, (now.points[i] - c.centre).norm());
-  }
+  finishRemembered(now, first_point, first_cluster, work);
 }
 
 void PoseHistory::add(double stamp, const Pose2& pose, double u, double omega) {

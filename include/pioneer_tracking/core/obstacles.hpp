@@ -76,9 +76,10 @@ struct ObstacleSet {
 /// scan (ScanObstacles): kept from call to call, nothing is allocated per scan. Optional: the
 /// results never depend on it.
 struct ObstacleWork {
+  std::vector<double> radius2;  ///< rememberObstacles: the remembered clusters' squared radii
   std::vector<std::size_t> source;
   std::vector<std::pair<std::size_t, std::size_t>> todo, done;
-  std::vector<std::size_t> seg_map, clu_map, sizes;
+  std::vector<std::size_t> seg_map, clu_map, sizes, candidates;
   std::vector<Vec2> sums;
 };
 
