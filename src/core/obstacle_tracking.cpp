@@ -43,6 +43,7 @@ ObstacleTracker::ObstacleTracker(const TrackingParams& params) : params_(params)
 }
 
 void ObstacleTracker::reset() {
+  for (ObstacleTrack& tr : tracks_) spare_tracks_.push_back(std::move(tr));
   tracks_.clear();
   next_id_ = 1;
 }
@@ -104,11 +105,31 @@ void ObstacleTracker::update(ObstacleSet& set) {
     out.moving = tr.moving;
     out.velocity = tr.moving ? tr.velocity : Vec2::Zero();
   }
-  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
-                               [&](const ObstacleTrack& tr) {
-                                 return now - tr.last_seen > params_.lost_time + 1e-9;
-                               }),
-                tracks_.end());
+  // Tracks not seen for lost_time are dropped (the others keep their order); their buffers are
+  // kept for the tracks born later (newTrack).
+  std::size_t kept = 0;
+  for (std::size_t t = 0; t < tracks_.size(); ++t) {
+    if (now - tracks_[t].last_seen > params_.lost_time + 1e-9) {
+      spare_tracks_.push_back(std::move(tracks_[t]));
+    } else {
+      if (kept != t) tracks_[kept] = std::move(tracks_[t]);
+      ++kept;
+    }
+  }
+  tracks_.resize(kept);
+}
+
+ObstacleTrack ObstacleTracker::newTrack() {
+  ObstacleTrack tr;
+  if (spare_tracks_.empty()) return tr;
+  ObstacleTrack& old = spare_tracks_.back();
+  for (auto& shape : old.shapes) spare_shapes_.push_back(std::move(shape.second));
+  old.shapes.clear();
+  old.history.clear();
+  tr.history = std::move(old.history);  // (empty, with its capacity)
+  tr.shapes = std::move(old.shapes);
+  spare_tracks_.pop_back();
+  return tr;
 }
 
 void ObstacleTracker::selectCandidates(const ObstacleSet& set) {
@@ -153,12 +174,12 @@ void ObstacleTracker::associate(const ObstacleSet& set) {
   }
   for (std::size_t c : cand) {
     if (track_of[c] >= 0) continue;
-    ObstacleTrack tr;
+    ObstacleTrack tr = newTrack();
     tr.id = next_id_++;
     tr.position = set.clusters[c].centre;
     tr.last_seen = now;
     track_of[c] = static_cast<int>(tracks_.size());
-    tracks_.push_back(tr);
+    tracks_.push_back(std::move(tr));
     track_used.push_back(false);  // updated below like the others
   }
 }

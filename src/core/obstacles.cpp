@@ -144,8 +144,9 @@ void fitSegments(ObstacleSet& s, std::size_t first, std::size_t last, double tol
     seg.last = j;
     seg.a = s.points[i];
     seg.b = s.points[j];
-    // A return shared by two pieces (the split point) belongs to the first.
-    const bool shared = i > first && s.segment[i] != static_cast<std::size_t>(-1);
+    // A return shared by two pieces (the split point) belongs to the first. (The pieces come in
+    // beam order, so every piece but the first starts at the previous one's end, written already.)
+    const bool shared = i > first;
     std::fill(s.segment.begin() + static_cast<long>(shared ? i + 1 : i),
               s.segment.begin() + static_cast<long>(j + 1), s.segments.size());
     s.segments.push_back(seg);
@@ -176,6 +177,41 @@ struct BearingWindow {
     if (!usable) return false;
     const double tol = 1e-12 * (std::abs(p.x()) + std::abs(p.y()));
     return tol > 0.0 && ca * p.y() - sa * p.x() > tol && p.x() * sb - p.y() * cb > tol;
+  }
+  /// Whether surelyInside holds for every point within `rho` of `c`: both cross products of c
+  /// exceed rho (a unit ray's cross product changes by at most the distance) plus the points'
+  /// tolerances and roundings, with room to spare.
+  bool surelyInsideDisk(const Vec2& c, double rho) const {
+    if (!usable || !(rho >= 0.0)) return false;
+    const double slack =
+        rho * (1.0 + 1e-9) + 2e-12 * (std::abs(c.x()) + std::abs(c.y()) + 2.0 * rho) + 1e-9;
+    return ca * c.y() - sa * c.x() > slack && c.x() * sb - c.y() * cb > slack;
+  }
+};
+
+// The truncated test of a cluster (a return with a bearing outside (lo, hi)), with the laser's
+// pose in odom to bring a cluster's centre into the laser's frame: a cluster whose disk (centre,
+// radius, both from its returns in odom) lies surely inside needs no test per return. The margin
+// on the radius (1 nm plus 1e-12 of the coordinates) covers the rounding of the returns' transform
+// to odom, of their mean and of this transform back, all below 1e-13 of the coordinates.
+struct EdgeTest {
+  double lo, hi;
+  BearingWindow inside;
+  double x, y, c, s;
+  EdgeTest(double lo_, double hi_, const Pose2& laser)
+      : lo(lo_),
+        hi(hi_),
+        inside(lo_, hi_),
+        x(laser.x),
+        y(laser.y),
+        c(std::cos(laser.yaw)),
+        s(std::sin(laser.yaw)) {}
+  bool clusterInside(const Vec2& centre, double radius) const {
+    const double dx = centre.x() - x, dy = centre.y() - y;
+    const Vec2 in_laser(c * dx + s * dy, c * dy - s * dx);
+    const double scale =
+        std::abs(x) + std::abs(y) + std::abs(in_laser.x()) + std::abs(in_laser.y()) + radius;
+    return std::isfinite(scale) && inside.surelyInsideDisk(in_laser, radius + 1e-9 + 1e-12 * scale);
   }
 };
 
@@ -274,8 +310,8 @@ bool isCut(const ObstacleSet& out, const std::vector<Vec2>& points_laser, const 
 // The cluster of kept returns [begin, k): its segments, centre, radius, wall and truncated flags
 // (truncated: a return at the field of view's edge, bearings outside (lo, hi)), appended to out.
 void closeCluster(ObstacleSet& out, const std::vector<Vec2>& points_laser, ObstacleWork& work,
-                  std::size_t begin, std::size_t k, const Vec2& sum, double lo, double hi,
-                  const BearingWindow& inside, const ObstacleParams& p) {
+                  std::size_t begin, std::size_t k, const Vec2& sum, const EdgeTest& edge,
+                  const ObstacleParams& p) {
   ObstacleCluster c;
   c.begin = begin;
   c.end = k;
@@ -301,10 +337,14 @@ void closeCluster(ObstacleSet& out, const std::vector<Vec2>& points_laser, Obsta
   c.radius = std::sqrt(std::max(radius2, radius2_odd));
   for (std::size_t s = c.seg_begin; s < c.seg_end; ++s)
     c.wall = c.wall || out.segments[s].length() >= p.wall_length;
+  if (edge.clusterInside(c.centre, c.radius)) {
+    out.clusters.push_back(c);  // (not truncated: every return surely inside)
+    return;
+  }
   for (std::size_t i = begin; i < k && !c.truncated; ++i) {
-    if (inside.surelyInside(points_laser[work.source[i]])) continue;
+    if (edge.inside.surelyInside(points_laser[work.source[i]])) continue;
     const double b = bearingOf(points_laser, work, i);
-    c.truncated = b <= lo || b >= hi;
+    c.truncated = b <= edge.lo || b >= edge.hi;
   }
   out.clusters.push_back(c);
 }
@@ -368,7 +408,9 @@ void finishRemembered(ObstacleSet& now, std::size_t first_point, std::size_t fir
 void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increment,
                       const Pose2& laser_in_odom, const ObstacleParams& p, ObstacleSet& out,
                       double fov_min, double fov_max, ObstacleWork* work_buffers) {
-  out.clear();
+  out.points.clear();
+  out.segments.clear();
+  out.clusters.clear();
   out.laser_pose = laser_in_odom;
   const double inc = std::isfinite(angle_increment) ? std::abs(angle_increment) : 0.0;
   out.points.reserve(points_laser.size());
@@ -392,12 +434,12 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
   }
   out.points.resize(kept);
   source.resize(kept);
-  const double edge = 2.0 * inc + 1e-9;
-  const double lo = fov_min + edge, hi = fov_max - edge;
-  const BearingWindow inside(lo, hi);
+  const double margin = 2.0 * inc + 1e-9;
+  const EdgeTest edge(fov_min + margin, fov_max - margin, laser_in_odom);
   const std::size_t n = out.points.size();
-  out.segment.assign(n, static_cast<std::size_t>(-1));
-  out.cluster.assign(n, 0);
+  // Every return's segment and cluster are written below (fitSegments, closeCluster): resized only.
+  out.segment.resize(n);
+  out.cluster.resize(n);
   out.seen.assign(n, out.stamp);
   const NormAbove near_gap(p.cluster_gap);
   std::size_t begin = 0;
@@ -405,7 +447,7 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
   for (std::size_t k = 1; k <= n; ++k) {
     sum += out.points[k - 1];
     if (k != n && !isCut(out, points_laser, work, begin, k, inc, p, near_gap)) continue;
-    closeCluster(out, points_laser, work, begin, k, sum, lo, hi, inside, p);
+    closeCluster(out, points_laser, work, begin, k, sum, edge, p);
     begin = k;
     sum = Vec2::Zero();
   }

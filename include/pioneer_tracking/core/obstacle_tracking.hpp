@@ -88,6 +88,8 @@ class ObstacleTracker {
   void updateTrack(ObstacleTrack& tr, const ObstacleSet& set, std::size_t c);
   /// The surface test: tr.displaced from the returns of the oldest shape in the window.
   void updateDisplacement(ObstacleTrack& tr, const ObstacleSet& set, std::size_t c);
+  /// A new track as default-constructed, with the buffers of a dropped one when there is one.
+  ObstacleTrack newTrack();
 
   TrackingParams params_;
   std::vector<ObstacleTrack> tracks_;
@@ -99,6 +101,7 @@ class ObstacleTracker {
   std::vector<bool> track_used_;
   std::vector<double> near_;
   std::vector<std::vector<Vec2>> spare_shapes_;  ///< buffers of shapes that left a window, reused
+  std::vector<ObstacleTrack> spare_tracks_;      ///< dropped tracks, their buffers reused
 };
 
 }  // namespace pioneer_tracking
