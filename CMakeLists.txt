@@ -223,8 +223,8 @@ install(DIRECTORY include/${PROJECT_NAME}/
 # clang-formatted. scripts/test.sh runs them all and counts the result files.
 if(CATKIN_ENABLE_TESTING)
   foreach(name parameters dynamic_model trajectory controller metrics closed_loop geometry laser
-               world sim_robot tracker force_field obstacle_tracking identification calibration baselines
-               local_planners nmpc)
+               world sim_robot tracker force_field obstacles obstacle_tracking identification calibration
+               baselines local_planners nmpc)
     catkin_add_gtest(test_${name} test/core/test_${name}.cpp)
     target_link_libraries(test_${name} ${PROJECT_NAME}_sim GTest::gtest_main)
     strict_warnings(test_${name})
