@@ -443,11 +443,13 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
   out.seen.assign(n, out.stamp);
   const NormAbove near_gap(p.cluster_gap);
   std::size_t begin = 0;
-  Vec2 sum = Vec2::Zero();  // of the cluster's returns so far, in order
+  // The cluster's sum so far, in order, kept in registers: only a copy's address is passed on.
+  Vec2 sum = Vec2::Zero();
   for (std::size_t k = 1; k <= n; ++k) {
     sum += out.points[k - 1];
     if (k != n && !isCut(out, points_laser, work, begin, k, inc, p, near_gap)) continue;
-    closeCluster(out, points_laser, work, begin, k, sum, edge, p);
+    const Vec2 total = sum;
+    closeCluster(out, points_laser, work, begin, k, total, edge, p);
     begin = k;
     sum = Vec2::Zero();
   }
