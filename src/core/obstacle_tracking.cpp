@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <tuple>
+#include <utility>
 
 namespace pioneer_tracking {
 
@@ -42,13 +43,14 @@ ObstacleTracker::ObstacleTracker(const TrackingParams& params) : params_(params)
 }
 
 void ObstacleTracker::reset() {
+  for (ObstacleTrack& tr : tracks_) spare_tracks_.push_back(std::move(tr));
   tracks_.clear();
   next_id_ = 1;
 }
 
 namespace {
 // Least-squares slope of the centre over the history (zero with fewer than 2 samples).
-Vec2 slope(const std::deque<std::pair<double, Vec2>>& h) {
+Vec2 slope(const std::vector<std::pair<double, Vec2>>& h) {
   if (h.size() < 2) return Vec2::Zero();
   double tm = 0.0;
   Vec2 pm = Vec2::Zero();
@@ -65,6 +67,22 @@ Vec2 slope(const std::deque<std::pair<double, Vec2>>& h) {
     stp += (t - tm) * (p - pm);
   }
   return stt > 1e-12 ? Vec2(stp / stt) : Vec2::Zero();
+}
+// The smallest squared distance from q to the points of `old` (kInf when there are none). Four
+// running minima, combined at the end: a minimum is exact, so the order does not change it.
+double nearestSquared(const Vec2& q, const std::vector<Vec2>& old) {
+  double m0 = kInf, m1 = kInf, m2 = kInf, m3 = kInf;
+  const std::size_t n = old.size();
+  const Vec2* o = old.data();
+  std::size_t k = 0;
+  for (; k + 4 <= n; k += 4) {
+    m0 = std::min(m0, (q - o[k]).squaredNorm());
+    m1 = std::min(m1, (q - o[k + 1]).squaredNorm());
+    m2 = std::min(m2, (q - o[k + 2]).squaredNorm());
+    m3 = std::min(m3, (q - o[k + 3]).squaredNorm());
+  }
+  for (; k < n; ++k) m0 = std::min(m0, (q - o[k]).squaredNorm());
+  return std::min(std::min(m0, m1), std::min(m2, m3));
 }
 }  // namespace
 
@@ -87,11 +105,31 @@ void ObstacleTracker::update(ObstacleSet& set) {
     out.moving = tr.moving;
     out.velocity = tr.moving ? tr.velocity : Vec2::Zero();
   }
-  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
-                               [&](const ObstacleTrack& tr) {
-                                 return now - tr.last_seen > params_.lost_time + 1e-9;
-                               }),
-                tracks_.end());
+  // Tracks not seen for lost_time are dropped (the others keep their order); their buffers are
+  // kept for the tracks born later (newTrack).
+  std::size_t kept = 0;
+  for (std::size_t t = 0; t < tracks_.size(); ++t) {
+    if (now - tracks_[t].last_seen > params_.lost_time + 1e-9) {
+      spare_tracks_.push_back(std::move(tracks_[t]));
+    } else {
+      if (kept != t) tracks_[kept] = std::move(tracks_[t]);
+      ++kept;
+    }
+  }
+  tracks_.resize(kept);
+}
+
+ObstacleTrack ObstacleTracker::newTrack() {
+  ObstacleTrack tr;
+  if (spare_tracks_.empty()) return tr;
+  ObstacleTrack& old = spare_tracks_.back();
+  for (auto& shape : old.shapes) spare_shapes_.push_back(std::move(shape.second));
+  old.shapes.clear();
+  old.history.clear();
+  tr.history = std::move(old.history);  // (empty, with its capacity)
+  tr.shapes = std::move(old.shapes);
+  spare_tracks_.pop_back();
+  return tr;
 }
 
 void ObstacleTracker::selectCandidates(const ObstacleSet& set) {
@@ -136,12 +174,12 @@ void ObstacleTracker::associate(const ObstacleSet& set) {
   }
   for (std::size_t c : cand) {
     if (track_of[c] >= 0) continue;
-    ObstacleTrack tr;
+    ObstacleTrack tr = newTrack();
     tr.id = next_id_++;
     tr.position = set.clusters[c].centre;
     tr.last_seen = now;
     track_of[c] = static_cast<int>(tracks_.size());
-    tracks_.push_back(tr);
+    tracks_.push_back(std::move(tr));
     track_used.push_back(false);  // updated below like the others
   }
 }
@@ -150,14 +188,16 @@ void ObstacleTracker::updateTrack(ObstacleTrack& tr, const ObstacleSet& set, std
   const double now = set.stamp;
   const Vec2& centre = set.clusters[c].centre;
   tr.history.emplace_back(now, centre);
-  while (tr.history.size() > 2 && tr.history.front().first < now - params_.window - 1e-9)
-    tr.history.pop_front();
+  std::size_t old = 0;  // entries older than the window (keeping at least two)
+  while (tr.history.size() - old > 2 && tr.history[old].first < now - params_.window - 1e-9) ++old;
+  tr.history.erase(tr.history.begin(), tr.history.begin() + static_cast<long>(old));
   // A cluster whose size jumps (a piece of a wall sliding into view, a box showing another
   // face) moves its centre without moving: its velocity is not trusted until the size settles.
   const double radius = set.clusters[c].radius;
   if (tr.hits > 0 && std::abs(radius - tr.radius) > params_.size_jump) {
     tr.history.clear();
     tr.history.emplace_back(now, centre);
+    for (auto& shape : tr.shapes) spare_shapes_.push_back(std::move(shape.second));
     tr.shapes.clear();
     tr.hits = 0;
     tr.moving = false;
@@ -184,27 +224,33 @@ void ObstacleTracker::updateTrack(ObstacleTrack& tr, const ObstacleSet& set, std
 
 void ObstacleTracker::updateDisplacement(ObstacleTrack& tr, const ObstacleSet& set, std::size_t c) {
   // The surface test: the first quartile of the distances from each return now to the nearest
-  // return of the oldest shape in the window.
+  // return of the oldest shape in the window. (Quartile of the squared distances, then one square
+  // root: sqrt is correctly rounded, hence monotone, so it is the same value.)
   const double now = set.stamp;
   const ObstacleCluster& cl = set.clusters[c];
-  std::vector<Vec2> pts(set.points.begin() + static_cast<long>(cl.begin),
-                        set.points.begin() + static_cast<long>(cl.end));
+  std::vector<Vec2> pts;
+  if (!spare_shapes_.empty()) {  // a buffer of a shape that left its window: no allocation
+    pts = std::move(spare_shapes_.back());
+    spare_shapes_.pop_back();
+  }
+  pts.assign(set.points.begin() + static_cast<long>(cl.begin),
+             set.points.begin() + static_cast<long>(cl.end));
   tr.displaced = 0.0;
   if (!tr.shapes.empty()) {
     const std::vector<Vec2>& old = tr.shapes.front().second;
     std::vector<double>& near = near_;
     near.clear();
-    for (const Vec2& q : pts) {
-      double m = kInf;
-      for (const Vec2& o : old) m = std::min(m, (q - o).squaredNorm());
-      near.push_back(std::sqrt(m));
-    }
+    for (const Vec2& q : pts) near.push_back(nearestSquared(q, old));
     std::nth_element(near.begin(), near.begin() + static_cast<long>(near.size() / 4), near.end());
-    tr.displaced = near[near.size() / 4];
+    tr.displaced = std::sqrt(near[near.size() / 4]);
   }
   tr.shapes.emplace_back(now, std::move(pts));
-  while (tr.shapes.size() > 2 && tr.shapes.front().first < now - params_.window - 1e-9)
-    tr.shapes.pop_front();
+  std::size_t gone = 0;  // shapes older than the window (keeping at least two)
+  while (tr.shapes.size() - gone > 2 && tr.shapes[gone].first < now - params_.window - 1e-9) {
+    spare_shapes_.push_back(std::move(tr.shapes[gone].second));
+    ++gone;
+  }
+  tr.shapes.erase(tr.shapes.begin(), tr.shapes.begin() + static_cast<long>(gone));
 }
 
 }  // namespace pioneer_tracking

@@ -50,6 +50,72 @@ void ObstacleSet::push(const Vec2& p, std::size_t seg, std::size_t clu, double w
 
 namespace {
 
+// The return of (i, j) furthest from the line through returns i and j, as the first of a loop
+// over them keeping the strictly larger distance would find it: `worst` its distance (−1 when
+// there is none), `at` its index (i when there is none). `tol`: where the distance exceeds it (a
+// split), `at` is exact; elsewhere only `worst` is used.
+void furthestFromChord(const ObstacleSet& s, std::size_t i, std::size_t j, double tol,
+                       double& worst, std::size_t& at) {
+  worst = -1.0;
+  at = i;
+  // The distance of each return to the line through returns i and j (the chord's length once).
+  const Vec2 a = s.points[i];
+  const Vec2 d = s.points[j] - a;
+  const double n = d.norm();
+  if (n < 1e-12) {
+    for (std::size_t k = i + 1; k < j; ++k) {
+      const double e = (s.points[k] - a).norm();
+      if (e > worst) {
+        worst = e;
+        at = k;
+      }
+    }
+  } else {
+    // The distance is |d × (p − a)| / n. Division by n is monotone (correctly rounded), so the
+    // largest distance is the largest cross product over n: one division, not one per return.
+    const auto cross = [&](std::size_t k) {
+      const Vec2& p = s.points[k];
+      return std::abs(d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()));
+    };
+    // Two running maxima (even and odd returns, each keeping its first index), then the larger,
+    // the earlier on a tie: the first return of the largest cross product, as one loop finds it.
+    double top = -1.0, top1 = -1.0;
+    std::size_t at1 = i, k = i + 1;
+    for (; k + 1 < j; k += 2) {
+      const double c0 = cross(k), c1 = cross(k + 1);
+      if (c0 > top) {
+        top = c0;
+        at = k;
+      }
+      if (c1 > top1) {
+        top1 = c1;
+        at1 = k + 1;
+      }
+    }
+    if (k < j && cross(k) > top) {
+      top = cross(k);
+      at = k;
+    }
+    if (top1 > top || (top1 == top && at1 < at)) {
+      top = top1;
+      at = at1;
+    }
+    if (top >= 0.0) worst = top / n;
+    // Where it splits, at the first return of the largest distance as divided: an earlier cross
+    // product a few ulp below the largest may round to the same distance (then it is that one).
+    if (worst > tol) {
+      const double near = top * (1.0 - 1e-15);
+      for (std::size_t e = i + 1; e < at; ++e) {
+        const double c = cross(e);
+        if (c >= near && c / n == worst) {
+          at = e;
+          break;
+        }
+      }
+    }
+  }
+}
+
 // Iterative end-point fit of returns [first, last]: the return furthest from the chord splits the
 // range while it lies further than `tol`. An explicit stack (the caller's buffers), no recursion.
 void fitSegments(ObstacleSet& s, std::size_t first, std::size_t last, double tol,
@@ -64,19 +130,7 @@ void fitSegments(ObstacleSet& s, std::size_t first, std::size_t last, double tol
     todo.pop_back();
     double worst = -1.0;
     std::size_t at = i;
-    // The distance of each return to the line through returns i and j (the chord's length once).
-    const Vec2 a = s.points[i];
-    const Vec2 d = s.points[j] - a;
-    const double n = d.norm();
-    for (std::size_t k = i + 1; k < j; ++k) {
-      const Vec2& p = s.points[k];
-      const double e = n < 1e-12 ? (p - a).norm()
-                                 : std::abs(d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x())) / n;
-      if (e > worst) {
-        worst = e;
-        at = k;
-      }
-    }
+    furthestFromChord(s, i, j, tol, worst, at);
     if (worst > tol && at > i && at < j) {
       todo.push_back({at, j});  // the later piece is processed second: beam order kept
       todo.push_back({i, at});
@@ -90,11 +144,11 @@ void fitSegments(ObstacleSet& s, std::size_t first, std::size_t last, double tol
     seg.last = j;
     seg.a = s.points[i];
     seg.b = s.points[j];
-    // A return shared by two pieces (the split point) belongs to the first.
-    for (std::size_t k = i; k <= j; ++k) {
-      if (k == i && k > first && s.segment[k] != static_cast<std::size_t>(-1)) continue;
-      s.segment[k] = s.segments.size();
-    }
+    // A return shared by two pieces (the split point) belongs to the first. (The pieces come in
+    // beam order, so every piece but the first starts at the previous one's end, written already.)
+    const bool shared = i > first;
+    std::fill(s.segment.begin() + static_cast<long>(shared ? i + 1 : i),
+              s.segment.begin() + static_cast<long>(j + 1), s.segments.size());
     s.segments.push_back(seg);
   }
 }
@@ -124,6 +178,93 @@ struct BearingWindow {
     const double tol = 1e-12 * (std::abs(p.x()) + std::abs(p.y()));
     return tol > 0.0 && ca * p.y() - sa * p.x() > tol && p.x() * sb - p.y() * cb > tol;
   }
+  /// Whether surelyInside holds for every point within `rho` of `c`: both cross products of c
+  /// exceed rho (a unit ray's cross product changes by at most the distance) plus the points'
+  /// tolerances and roundings, with room to spare.
+  bool surelyInsideDisk(const Vec2& c, double rho) const {
+    if (!usable || !(rho >= 0.0)) return false;
+    const double slack =
+        rho * (1.0 + 1e-9) + 2e-12 * (std::abs(c.x()) + std::abs(c.y()) + 2.0 * rho) + 1e-9;
+    return ca * c.y() - sa * c.x() > slack && c.x() * sb - c.y() * cb > slack;
+  }
+};
+
+// The truncated test of a cluster (a return with a bearing outside (lo, hi)), with the laser's
+// pose in odom to bring a cluster's centre into the laser's frame: a cluster whose disk (centre,
+// radius, both from its returns in odom) lies surely inside needs no test per return. The margin
+// on the radius (1 nm plus 1e-12 of the coordinates) covers the rounding of the returns' transform
+// to odom, of their mean and of this transform back, all below 1e-13 of the coordinates.
+struct EdgeTest {
+  double lo, hi;
+  BearingWindow inside;
+  double x, y, c, s;
+  EdgeTest(double lo_, double hi_, const Pose2& laser)
+      : lo(lo_),
+        hi(hi_),
+        inside(lo_, hi_),
+        x(laser.x),
+        y(laser.y),
+        c(std::cos(laser.yaw)),
+        s(std::sin(laser.yaw)) {}
+  bool clusterInside(const Vec2& centre, double radius) const {
+    const double dx = centre.x() - x, dy = centre.y() - y;
+    const Vec2 in_laser(c * dx + s * dy, c * dy - s * dx);
+    const double scale =
+        std::abs(x) + std::abs(y) + std::abs(in_laser.x()) + std::abs(in_laser.y()) + radius;
+    return std::isfinite(scale) && inside.surelyInsideDisk(in_laser, radius + 1e-9 + 1e-12 * scale);
+  }
+};
+
+// The opposite certainty: a point of the laser frame lies, beyond doubt, outside the bearings
+// [lo, hi] (then atan2 of it, and of the same vector in odom less the yaw, wrapped, is outside
+// too). The window is widened by the same 1e-6 rad margin and must stay inside (−π, π), and not
+// within the margin of π wide: narrower than π it is the intersection of the two half-planes of
+// its bounding rays, so outside one of them is outside it; wider, it is their union, so the point
+// must be outside both. Anything else is "not sure".
+struct OutsideWindow {
+  bool usable = false, wide = false;
+  double ca = 0.0, sa = 0.0, cb = 0.0, sb = 0.0;
+  OutsideWindow(double lo, double hi) {
+    const double m = 1e-6;
+    const double a = lo - m, b = hi + m;
+    usable = std::isfinite(a) && std::isfinite(b) && a > -M_PI && b < M_PI && a < b &&
+             std::abs(b - a - M_PI) > m;
+    if (!usable) return;
+    wide = b - a > M_PI;
+    ca = std::cos(a);
+    sa = std::sin(a);
+    cb = std::cos(b);
+    sb = std::sin(b);
+  }
+  bool surelyOutside(const Vec2& p) const {
+    if (!usable) return false;
+    const double tol = 1e-12 * (std::abs(p.x()) + std::abs(p.y()));
+    if (!(tol > 0.0)) return false;
+    const bool before_a = ca * p.y() - sa * p.x() < -tol;  // clockwise of the ray at a
+    const bool after_b = p.x() * sb - p.y() * cb < -tol;   // counter-clockwise of the ray at b
+    return wide ? before_a && after_b : before_a || after_b;
+  }
+};
+
+// Whether |v| > r exactly as `v.norm() > r` decides it, the square root taken only where the
+// squared norm lies within a relative 1e-12 of r² (elsewhere the answer is certain: sqrt is
+// correctly rounded, and that margin is far above the rounding of r² and of the bounds).
+struct NormAbove {
+  double r, below2, above2;
+  explicit NormAbove(double radius)
+      : r(radius),
+        below2(radius * radius * (1.0 - 1e-12)),
+        above2(radius * radius * (1.0 + 1e-12)) {
+    if (!(r >= 0.0 && above2 < kInf)) below2 = -1.0, above2 = kInf;  // always the exact test
+  }
+  /// Certainly not above r (false: not sure, or NaN).
+  bool surelyWithin(const Vec2& v) const { return v.squaredNorm() < below2; }
+  bool operator()(const Vec2& v) const {
+    const double d2 = v.squaredNorm();
+    if (d2 < below2) return false;
+    if (d2 > above2) return true;
+    return std::sqrt(d2) > r;
+  }
 };
 
 // The bearing of kept return k (atan2 of its point in the laser frame).
@@ -133,11 +274,17 @@ double bearingOf(const std::vector<Vec2>& points_laser, const ObstacleWork& work
 }
 
 // Whether a cluster ends between kept returns k − 1 and k (k < n); `begin` is the cluster's first.
+// `near_gap`: a step surely not above cluster_gap (the usual case), which is never a cut.
 bool isCut(const ObstacleSet& out, const std::vector<Vec2>& points_laser, const ObstacleWork& work,
-           std::size_t begin, std::size_t k, double inc, const ObstacleParams& p) {
-  const std::vector<double>& range = work.range;
-  const double gap = std::max(p.cluster_gap, p.gap_beams * inc * std::max(range[k], range[k - 1]));
-  const double step = (out.points[k] - out.points[k - 1]).norm();
+           std::size_t begin, std::size_t k, double inc, const ObstacleParams& p,
+           const NormAbove& near_gap) {
+  const Vec2 jump = out.points[k] - out.points[k - 1];
+  if (!near_gap(jump)) return false;  // step ≤ cluster_gap ≤ gap
+  // The ranges of the two returns (norms in the laser frame) only where a cut is possible.
+  const double range_k = points_laser[work.source[k]].norm();
+  const double range_km1 = points_laser[work.source[k - 1]].norm();
+  const double gap = std::max(p.cluster_gap, p.gap_beams * inc * std::max(range_k, range_km1));
+  const double step = jump.norm();
   bool cut = step > gap;
   // A wall seen at grazing incidence: its returns are further apart than the gap, but each
   // comes from the next beam and continues the straight run of the two before it (within
@@ -163,29 +310,97 @@ bool isCut(const ObstacleSet& out, const std::vector<Vec2>& points_laser, const 
 // The cluster of kept returns [begin, k): its segments, centre, radius, wall and truncated flags
 // (truncated: a return at the field of view's edge, bearings outside (lo, hi)), appended to out.
 void closeCluster(ObstacleSet& out, const std::vector<Vec2>& points_laser, ObstacleWork& work,
-                  std::size_t begin, std::size_t k, double lo, double hi,
-                  const BearingWindow& inside, const ObstacleParams& p) {
+                  std::size_t begin, std::size_t k, const Vec2& sum, const EdgeTest& edge,
+                  const ObstacleParams& p) {
   ObstacleCluster c;
   c.begin = begin;
   c.end = k;
   c.seg_begin = out.segments.size();
   fitSegments(out, begin, k - 1, p.split_distance, work);
   c.seg_end = out.segments.size();
-  Vec2 sum = Vec2::Zero();
-  for (std::size_t i = begin; i < k; ++i) sum += out.points[i];
   c.centre = sum / static_cast<double>(k - begin);
-  for (std::size_t i = begin; i < k; ++i) {
-    c.radius = std::max(c.radius, (out.points[i] - c.centre).norm());
-    out.cluster[i] = out.clusters.size();
+  // The largest distance from the centre: one square root of the largest squared distance (sqrt
+  // is correctly rounded, hence monotone: the same value as the largest of the distances), two
+  // running maxima (a maximum is exact in any order).
+  double radius2 = 0.0, radius2_odd = 0.0;
+  const std::size_t index = out.clusters.size();
+  std::size_t r = begin;
+  for (; r + 1 < k; r += 2) {
+    radius2 = std::max(radius2, (out.points[r] - c.centre).squaredNorm());
+    radius2_odd = std::max(radius2_odd, (out.points[r + 1] - c.centre).squaredNorm());
+    out.cluster[r] = out.cluster[r + 1] = index;
   }
+  if (r < k) {
+    radius2 = std::max(radius2, (out.points[r] - c.centre).squaredNorm());
+    out.cluster[r] = index;
+  }
+  c.radius = std::sqrt(std::max(radius2, radius2_odd));
   for (std::size_t s = c.seg_begin; s < c.seg_end; ++s)
     c.wall = c.wall || out.segments[s].length() >= p.wall_length;
+  if (edge.clusterInside(c.centre, c.radius)) {
+    out.clusters.push_back(c);  // (not truncated: every return surely inside)
+    return;
+  }
   for (std::size_t i = begin; i < k && !c.truncated; ++i) {
-    if (inside.surelyInside(points_laser[work.source[i]])) continue;
+    if (edge.inside.surelyInside(points_laser[work.source[i]])) continue;
     const double b = bearingOf(points_laser, work, i);
-    c.truncated = b <= lo || b >= hi;
+    c.truncated = b <= edge.lo || b >= edge.hi;
   }
   out.clusters.push_back(c);
+}
+
+// The returns of `before` that rememberObstacles must look at, in order, into `out`: measured at
+// most memory_time before `now` and within memory_range of the laser at L, and not surely inside
+// the field of view `in_view` (in the laser's frame, a rotation by −yaw with rounding ~1e-16 m,
+// clearly within it: see BearingWindow). A loop that writes nothing else, over every return.
+void memoryCandidates(const ObstacleSet& before, double now, const Pose2& L,
+                      const BearingWindow& in_view, const ObstacleParams& p,
+                      std::vector<std::size_t>& out) {
+  out.clear();
+  const Vec2 at = L.position();
+  const NormAbove too_far(p.memory_range);
+  const double cy = std::cos(L.yaw), sy = std::sin(L.yaw);
+  const std::size_t n = before.points.size(), n_seen = before.seen.size();
+  const Vec2* points = before.points.data();
+  const double* seen = before.seen.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double age = now - (i < n_seen ? seen[i] : before.stamp);
+    const Vec2 v = points[i] - at;
+    if (!(age <= p.memory_time) || too_far(v)) continue;
+    if (in_view.surelyInside(Vec2(cy * v.x() + sy * v.y(), cy * v.y() - sy * v.x()))) continue;
+    out.push_back(i);
+  }
+}
+
+// Centres and radii of the clusters of `now` from `first_cluster` on, remembered returns from
+// `first_point` on (rememberObstacles): sums over their returns in index order.
+void finishRemembered(ObstacleSet& now, std::size_t first_point, std::size_t first_cluster,
+                      ObstacleWork& work) {
+  // Centres and radii of the remembered clusters: sums over their returns in index order.
+  const std::size_t count = now.clusters.size() - first_cluster;
+  if (count == 0) return;
+  std::vector<Vec2>& sums = work.sums;
+  std::vector<std::size_t>& sizes = work.sizes;
+  sums.assign(count, Vec2::Zero());
+  sizes.assign(count, 0);
+  for (std::size_t i = first_point; i < now.points.size(); ++i) {
+    sums[now.cluster[i] - first_cluster] += now.points[i];
+    ++sizes[now.cluster[i] - first_cluster];
+  }
+  for (std::size_t k = 0; k < count; ++k)
+    now.clusters[first_cluster + k].centre =
+        sums[k] / static_cast<double>(std::max<std::size_t>(sizes[k], 1));
+  // Radii: the root of the largest squared distance (sqrt is monotone: the largest distance).
+  std::vector<double>& radius2 = work.radius2;
+  radius2.assign(count, 0.0);
+  for (std::size_t i = first_point; i < now.points.size(); ++i) {
+    const std::size_t k = now.cluster[i] - first_cluster;
+    radius2[k] =
+        std::max(radius2[k], (now.points[i] - now.clusters[now.cluster[i]].centre).squaredNorm());
+  }
+  for (std::size_t k = 0; k < count; ++k)
+    now.clusters[first_cluster + k].radius =
+        std::max(now.clusters[first_cluster + k].radius, std::sqrt(radius2[k]));
 }
 
 }  // namespace
@@ -193,39 +408,50 @@ void closeCluster(ObstacleSet& out, const std::vector<Vec2>& points_laser, Obsta
 void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increment,
                       const Pose2& laser_in_odom, const ObstacleParams& p, ObstacleSet& out,
                       double fov_min, double fov_max, ObstacleWork* work_buffers) {
-  out.clear();
+  out.points.clear();
+  out.segments.clear();
+  out.clusters.clear();
   out.laser_pose = laser_in_odom;
   const double inc = std::isfinite(angle_increment) ? std::abs(angle_increment) : 0.0;
   out.points.reserve(points_laser.size());
-  // Per kept return: its range and its index in points_laser (its bearing, atan2 of it, is
-  // computed only where a test needs it). Kept between calls: no allocation per scan.
+  // Per kept return: its index in points_laser (its range and bearing, the norm and atan2 of it,
+  // are computed only where a test needs them). Kept between calls: no allocation per scan.
   ObstacleWork local;
   ObstacleWork& work = work_buffers ? *work_buffers : local;
-  std::vector<double>& range = work.range;
   std::vector<std::size_t>& source = work.source;
-  range.clear();
-  source.clear();
+  source.resize(points_laser.size());
+  out.points.resize(points_laser.size());
   const PoseTransform to_odom(laser_in_odom);
+  const NormAbove too_far(p.max_range);
+  std::size_t kept = 0;
   for (std::size_t i = 0; i < points_laser.size(); ++i) {
     const Vec2& pl = points_laser[i];
-    const double r = pl.norm();
-    if (!pl.allFinite() || r > p.max_range) continue;
-    out.points.push_back(to_odom.apply(pl));
-    range.push_back(r);
-    source.push_back(i);
+    // (A squared norm surely below max_range² is finite: the usual return needs no more tests.)
+    if (!too_far.surelyWithin(pl) && (!pl.allFinite() || too_far(pl))) continue;
+    out.points[kept] = to_odom.apply(pl);
+    source[kept] = i;
+    ++kept;
   }
-  const double edge = 2.0 * inc + 1e-9;
-  const double lo = fov_min + edge, hi = fov_max - edge;
-  const BearingWindow inside(lo, hi);
+  out.points.resize(kept);
+  source.resize(kept);
+  const double margin = 2.0 * inc + 1e-9;
+  const EdgeTest edge(fov_min + margin, fov_max - margin, laser_in_odom);
   const std::size_t n = out.points.size();
-  out.segment.assign(n, static_cast<std::size_t>(-1));
-  out.cluster.assign(n, 0);
+  // Every return's segment and cluster are written below (fitSegments, closeCluster): resized only.
+  out.segment.resize(n);
+  out.cluster.resize(n);
   out.seen.assign(n, out.stamp);
+  const NormAbove near_gap(p.cluster_gap);
   std::size_t begin = 0;
+  // The cluster's sum so far, in order, kept in registers: only a copy's address is passed on.
+  Vec2 sum = Vec2::Zero();
   for (std::size_t k = 1; k <= n; ++k) {
-    if (k != n && !isCut(out, points_laser, work, begin, k, inc, p)) continue;
-    closeCluster(out, points_laser, work, begin, k, lo, hi, inside, p);
+    sum += out.points[k - 1];
+    if (k != n && !isCut(out, points_laser, work, begin, k, inc, p, near_gap)) continue;
+    const Vec2 total = sum;
+    closeCluster(out, points_laser, work, begin, k, total, edge, p);
     begin = k;
+    sum = Vec2::Zero();
   }
 }
 
@@ -237,25 +463,26 @@ void rememberObstacles(const ObstacleSet& before, double fov_min, double fov_max
   // The remembered returns and clusters are appended after the scan's own (whose cluster indices
   // all lie below `first_cluster`, as extractObstacles makes them).
   const std::size_t first_point = now.points.size(), first_cluster = now.clusters.size();
-  // A return surely inside the field of view needs no atan2 (see BearingWindow): in the laser's
-  // frame (rotation by −yaw, rounding ~1e-16 m) it lies clearly within [fov_min, fov_max].
-  const BearingWindow in_view(fov_min, fov_max);
+  // A return surely inside the field of view needs no atan2 (memoryCandidates drops it), and
+  // And a return surely outside it needs none either (OutsideWindow): most remembered ones.
+  const OutsideWindow out_of_view(fov_min, fov_max);
   const double cy = std::cos(L.yaw), sy = std::sin(L.yaw);
   // Old cluster/segment index -> new one (only those with a remembered return).
   ObstacleWork local;
   ObstacleWork& work = work_buffers ? *work_buffers : local;
+  memoryCandidates(before, now.stamp, L, BearingWindow(fov_min, fov_max), p, work.candidates);
   std::vector<std::size_t>& seg_map = work.seg_map;
   std::vector<std::size_t>& clu_map = work.clu_map;
   seg_map.assign(before.segments.size(), static_cast<std::size_t>(-1));
   clu_map.assign(before.clusters.size(), static_cast<std::size_t>(-1));
-  for (std::size_t i = 0; i < before.points.size(); ++i) {
+  for (const std::size_t i : work.candidates) {
     const Vec2& q = before.points[i];
-    const double age = now.stamp - (i < before.seen.size() ? before.seen[i] : before.stamp);
-    if (!(age <= p.memory_time) || (q - at).norm() > p.memory_range) continue;
     const Vec2 v = q - at;
-    if (in_view.surelyInside(Vec2(cy * v.x() + sy * v.y(), cy * v.y() - sy * v.x()))) continue;
-    const double bearing = wrapToPi(std::atan2(q.y() - at.y(), q.x() - at.x()) - L.yaw);
-    if (bearing >= fov_min && bearing <= fov_max) continue;  // in view: the new scan has it
+    const Vec2 in_laser(cy * v.x() + sy * v.y(), cy * v.y() - sy * v.x());
+    if (!out_of_view.surelyOutside(in_laser)) {
+      const double bearing = wrapToPi(std::atan2(q.y() - at.y(), q.x() - at.x()) - L.yaw);
+      if (bearing >= fov_min && bearing <= fov_max) continue;  // in view: the new scan has it
+    }
     const std::size_t oc = before.cluster[i], os = before.segment[i];
     if (oc < before.clusters.size() && before.clusters[oc].moving) continue;  // it has moved on
     if (oc < clu_map.size() && clu_map[oc] == static_cast<std::size_t>(-1)) {
@@ -283,24 +510,7 @@ void rememberObstacles(const ObstacleSet& before, double fov_min, double fov_max
     c.end = now.points.size();
     c.seg_end = std::max(c.seg_end, ns + 1);
   }
-  // Centres and radii of the remembered clusters: sums over their returns in index order.
-  const std::size_t count = now.clusters.size() - first_cluster;
-  if (count == 0) return;
-  std::vector<Vec2>& sums = work.sums;
-  std::vector<std::size_t>& sizes = work.sizes;
-  sums.assign(count, Vec2::Zero());
-  sizes.assign(count, 0);
-  for (std::size_t i = first_point; i < now.points.size(); ++i) {
-    sums[now.cluster[i] - first_cluster] += now.points[i];
-    ++sizes[now.cluster[i] - first_cluster];
-  }
-  for (std::size_t k = 0; k < count; ++k)
-    now.clusters[first_cluster + k].centre =
-        sums[k] / static_cast<double>(std::max<std::size_t>(sizes[k], 1));
-  for (std::size_t i = first_point; i < now.points.size(); ++i) {
-    ObstacleCluster& c = now.clusters[now.cluster[i]];
-    c.radius = std::max(c.radius, (now.points[i] - c.centre).norm());
-  }
+  finishRemembered(now, first_point, first_cluster, work);
 }
 
 void PoseHistory::add(double stamp, const Pose2& pose, double u, double omega) {
