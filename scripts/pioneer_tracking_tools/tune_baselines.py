@@ -40,7 +40,8 @@ GRIDS = {
     # The project's default law (mid_heading, predict_step, exact_inverse, estimate_latency).
     "linear_algebra": [("k_x", [0.8, 0.85, 0.88, 0.9, 0.92, 0.95]),
                        ("k_y", [0.8, 0.85, 0.88, 0.9, 0.92, 0.95]),
-                       ("k_psi", [0.0, 0.1, 0.3, 0.5])],
+                       ("k_psi", [0.0, 0.1, 0.3, 0.5]),
+                       ("offset_gain", [0.01, 0.02, 0.03, 0.05, 0.1])],
     # Nonlinear MPC (nmpc.hpp): the horizon [samples] and the weights of its objective.
     # (NMPC is slow, several ms per sample: a coarse grid, one pass is what fits; the terminal
     # weight stays 1.)
@@ -60,7 +61,7 @@ PROFILES = {"kanayama": ["lab"], "pure_pursuit": ["lab"],
             "linear_algebra": ["lab", "lab+loaded", "lab_jitter+loaded"], "nmpc": ["lab"]}
 START = {"kanayama_k_x": 2.0, "kanayama_k_y": 16.0, "kanayama_k_theta": 8.0,
          "pursuit_lookahead": 0.8, "pursuit_k_v": 1.0,  # = the defaults before tuning
-         "k_x": 0.9, "k_y": 0.9, "k_psi": 0.0,
+         "k_x": 0.9, "k_y": 0.9, "k_psi": 0.0, "offset_gain": 0.05,
          "nmpc_horizon": 15, "nmpc_rate_weight": 1e-3}
 PENALTY_MM = 1000.0
 

@@ -22,6 +22,7 @@ ControllerParams ControllerParams::paperPreset() {
   p.estimate_latency = p.estimate_response = p.limit_cycle_guard = false;
   p.velocity_ramp = false;
   p.estimate_disturbance = false;
+  p.estimate_offset = false;
   return p;
 }
 
@@ -101,6 +102,14 @@ const ParamTable<ControllerParams>& ControllerParams::params() {
         makeParam("estimate_response", &P::estimate_response, Range{}, "",
                   "with estimate_latency: estimate how fast the robot answers too (theta1, "
                   "theta2 scaled 0.2x to 3.3x) and run the law on it"),
+        makeParam("estimate_offset", &P::estimate_offset, Range{}, "",
+                  "with estimate_latency: estimate the steady-state offset of each velocity "
+                  "row's response (the affine term of the response estimate) and compensate it "
+                  "in eq. (7) and the predictors; ignored with estimate_disturbance (false in the "
+                  "paper preset)"),
+        makeParam("offset_gain", &P::offset_gain, Range::openClosed(0.0, 1.0), "",
+                  "estimate_offset: the weight per sample with which the law's offset follows "
+                  "the observers' (smaller: slower, less noise)"),
         makeParam("estimate_disturbance", &P::estimate_disturbance, Range{}, "",
                   "estimate eq. (3)'s uncertainty delta online (Remark 1 sets it to 0) from the "
                   "miss of the predicted velocity, and compensate it: integral action against a "
@@ -264,7 +273,7 @@ void LinearAlgebraController::reset() {
   if (identifier_) identifier_->reset();
   latency_ = params_.latency;
   forgetResponse();
-  delta_ = Disturbance{};
+  delta_ = delta_law_ = Disturbance{};
   guard_.clear();
   degrade_level_ = 0;
 }
@@ -291,6 +300,43 @@ void LinearAlgebraController::updateDisturbance(const State& measured) {
   const double dw_max = 0.25 * params_.omega_max / th.theta2;
   delta_.du = std::clamp(delta_.du, -du_max, du_max);
   delta_.domega = std::clamp(delta_.domega, -dw_max, dw_max);
+}
+
+void LinearAlgebraController::updateLawDelta() {
+  if (params_.estimate_disturbance) {
+    delta_law_ = delta_;
+  } else if (params_.estimate_offset) {
+    // The observers' offsets follow every miss within ≈ 2 s; the law takes their slow mean
+    // (offset_gain per sample), so that noise and the transients of a turn are not compensated.
+    const Disturbance o = responseOffset();
+    delta_law_.du += params_.offset_gain * (o.du - delta_law_.du);
+    delta_law_.domega += params_.offset_gain * (o.domega - delta_law_.domega);
+  } else {
+    delta_law_ = Disturbance{};
+  }
+}
+
+Disturbance LinearAlgebraController::responseOffset() const {
+  Disturbance d;
+  if (!params_.estimate_offset || !params_.estimate_latency || !latency_decided_ ||
+      observe_u_.empty() || params_.kinematic_only)
+    return d;
+  // The observers' rows: v(k) = A v(k−1) + b (c + coupling) + offset, b = To φ(z)/θ: an offset
+  // held over a period is a δ of offset / (To φ(z)) (eq. 3's δ enters as θ δ beside c).
+  const double To = params_.period;
+  const std::size_t n =
+      std::min(observe_u_.size() - 1, static_cast<std::size_t>(std::lround(latency_ / To)));
+  const Theta th = scaledTheta();
+  const double zu = th.theta4 * To / th.theta1;
+  const double zw = (th.theta5 * prev_.u + th.theta6) * To / th.theta2;
+  d.du = observe_u_[n][static_cast<std::size_t>(scale_u_)].offset / (To * phi1(zu));
+  d.domega = observe_w_[n][static_cast<std::size_t>(scale_w_)].offset / (To * phi1(zw));
+  // Bounded like the δ observer: more than a quarter of the limits is a robot held or pushed.
+  const double du_max = 0.25 * params_.u_max / th.theta1;
+  const double dw_max = 0.25 * params_.omega_max / th.theta2;
+  d.du = std::clamp(d.du, -du_max, du_max);
+  d.domega = std::clamp(d.domega, -dw_max, dw_max);
+  return d;
 }
 
 std::vector<double> LinearAlgebraController::latencyEvidence() const {
@@ -457,7 +503,7 @@ State predictAhead(const ModelParams& model_params, const std::deque<Command>& s
 }
 
 State LinearAlgebraController::predict(const State& x) const {
-  return predictAhead(params_.model, sent_, x, latency_, params_.period, delta_);
+  return predictAhead(params_.model, sent_, x, latency_, params_.period, delta_law_);
 }
 
 void rememberSent(std::deque<Command>& sent, const Command& c, double longest, double To) {
@@ -512,6 +558,7 @@ ControllerOutput LinearAlgebraController::step(const State& measured, const Refe
   if (params_.estimate_disturbance && have_prev_ && !params_.kinematic_only &&
       (!params_.estimate_latency || latency_decided_))
     updateDisturbance(measured);
+  updateLawDelta();
   // The θ the law runs on: the configured one (with the response's scales), or the identifier's
   // while trusted; each trip of the limit-cycle guard halves θ1 and θ2 (less inverse dynamics).
   Theta in_use = params_.estimate_latency && params_.estimate_response ? scaledTheta() : prior_;
@@ -609,7 +656,7 @@ ControllerOutput LinearAlgebraController::law(const State& x, const State& from,
 
   // (A2) the desired velocities must be reachable; then (7) unless kinematic-only
   limitAndCompensate(p, th, uMin(), !p.kinematic_only && degrade_level_ < kGuardLevels, x, out,
-                     delta_);
+                     delta_law_);
 
   if (!out.command.isFinite() || !std::isfinite(out.psi_ez)) {  // cannot happen for finite input
     return ControllerOutput{};
@@ -633,7 +680,7 @@ ControllerOutput LinearAlgebraController::lawPredicted(const State& x, const Ref
   for (int pass = 0; pass < kPredictPasses; ++pass) {
     has_psi_ez_ = had;  // each pass starts from the same memory
     psi_ez_ = psi_ez;
-    next = model.rk4Step(x, guess, params_.period, kPredictSubsteps, delta_);
+    next = model.rk4Step(x, guess, params_.period, kPredictSubsteps, delta_law_);
     out = law(x, next, ref.next, ref.afterOrExtrapolated());
     if (!out.valid) break;
     guess = out.command;
@@ -665,7 +712,7 @@ ControllerOutput LinearAlgebraController::lawPredicted(const State& x, const Ref
   out.omega_d -= w * change.y();
   out.saturated_u = out.saturated_omega = false;
   limitAndCompensate(params_, th, uMin(), !params_.kinematic_only && degrade_level_ < kGuardLevels,
-                     x, out, delta_);
+                     x, out, delta_law_);
   if (!out.command.isFinite()) return ControllerOutput{};
   return out;
 }

@@ -624,3 +624,60 @@ TEST(LinearAlgebraController, PredictedStepDecaysAtKxWithoutOvershoot) {
     EXPECT_GT(late_theirs, 5e-5) << "k_x " << kx;
   }
 }
+
+// ---------------------------------------------------------------------------------------------
+// estimate_offset: the steady-state offset of each velocity row's response.
+
+namespace {
+// The paper's circle on the controller's own model with eq. (3)'s δ = (δu, δω) added (a plant
+// the scales of θ1, θ2 cannot express); returns the max error over the last 20 s of 60 and the
+// law's δ at the end.
+double circleWithDelta(bool estimate_offset, const Disturbance& delta, Disturbance* in_use) {
+  ControllerParams cp = ControllerParams::defaults();
+  cp.estimate_offset = estimate_offset;
+  LinearAlgebraController c(cp);
+  const DynamicModel plant(cp.model);
+  CircleSpec cs;
+  cs.duration = 60.0;
+  const TrajectoryPtr traj = makeCircle(cs);
+  State x{0.1, -0.05, 0.3, 0.0, 0.0};
+  double worst = 0.0;
+  for (int k = 0; k < 600; ++k) {
+    const double t = 0.1 * k;
+    if (t > 40.0) worst = std::max(worst, (traj->position(t) - x.position()).norm());
+    const ControllerOutput o = c.step(x, *traj, t);
+    x = plant.rk4Step(x, o.command, 0.1, 10, delta);
+  }
+  if (in_use) *in_use = c.disturbance();
+  return worst;
+}
+}  // namespace
+
+// A constant δ on both velocity rows is an offset of their one-period response of To φ(z) δ: the
+// law's estimate must come out as the δ put into the plant (an independent value), and
+// compensating it must take the circle's steady error from the offset's to below a millimetre.
+TEST(ResponseOffset, EstimatesAConstantDeltaAndRemovesItsError) {
+  const Disturbance delta{0.0, 0.0, 0.05, -0.1};  // [m/s², rad/s²]
+  Disturbance est;
+  const double with = circleWithDelta(true, delta, &est);
+  const double without = circleWithDelta(false, delta, nullptr);
+  EXPECT_NEAR(est.du, delta.du, 0.05 * std::abs(delta.du));
+  EXPECT_NEAR(est.domega, delta.domega, 0.05 * std::abs(delta.domega));
+  EXPECT_LT(with, 1e-3);
+  EXPECT_GT(without, 3e-3);  // the δ is worth millimetres without the option
+  RecordProperty("with_offset_mm", std::to_string(with * 1e3));
+  RecordProperty("without_offset_mm", std::to_string(without * 1e3));
+  RecordProperty("estimated_du", std::to_string(est.du));
+  RecordProperty("estimated_domega", std::to_string(est.domega));
+}
+
+// Without δ the offset stays at zero (nothing to compensate on the model's own plant), and the
+// paper preset never estimates it.
+TEST(ResponseOffset, ZeroOnTheModelsOwnPlantAndOffInThePaperPreset) {
+  Disturbance est;
+  circleWithDelta(true, Disturbance{}, &est);
+  EXPECT_NEAR(est.du, 0.0, 1e-3);
+  EXPECT_NEAR(est.domega, 0.0, 1e-3);
+  EXPECT_FALSE(ControllerParams::paperPreset().estimate_offset);
+  EXPECT_TRUE(ControllerParams::defaults().estimate_offset);
+}

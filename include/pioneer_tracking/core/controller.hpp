@@ -95,6 +95,17 @@ struct ControllerParams {
   /// moves to the best candidate when it explains the data clearly better than the scale in use
   /// (kScaleMargin).
   bool estimate_response = true;
+  /// With estimate_latency: the steady-state offset of each velocity row's response, the affine
+  /// term of the candidate in use (its observer's offset, which the latency's and the response's
+  /// estimators keep so that a gain error is not taken for dynamics), compensated in eq. (7) and
+  /// in the predictors as eq. (3)'s δ: what the scales of θ1, θ2 cannot express (the loaded
+  /// robot's θ3 ω², θ5 u ω mismatch, a driver turning at ωc where θ6 says ωc/θ6) at the
+  /// operating point. It is measured from the commands sent, compensation included, so it does
+  /// not fight the feedforward. Ignored with estimate_disturbance (the δ observer then does this).
+  bool estimate_offset = true;
+  /// estimate_offset: the law's offset follows the observers' by this weight per sample (a slow
+  /// mean of theirs, ≈ 3 s at 0.03; tuned like the gains on the seeds 1000-1009).
+  double offset_gain = 0.03;
   /// The safety net: when more than kGuardFraction of the commands of the last kGuardWindow
   /// samples were at a limit while the robot was on the path (within kGuardError), and the
   /// command swung meanwhile through more than kGuardSwing × u_max (a turn onto the path holds a
@@ -319,8 +330,9 @@ class LinearAlgebraController : public TrackingController {
   /// predictor of step()); `x` itself when that is 0.
   State predict(const State& x) const;
   double latencyInUse() const override { return latency_; }
-  /// The estimate of eq. (3)'s δ [m/s², rad/s²] (zero without estimate_disturbance).
-  const Disturbance& disturbance() const { return delta_; }
+  /// The δ of eq. (3) the law compensates [m/s², rad/s²]: the δ observer's estimate
+  /// (estimate_disturbance), or estimate_offset's offsets as a δ; zero without either.
+  const Disturbance& disturbance() const { return delta_law_; }
   /// The latency estimator's evidence: per candidate n = 0 … (whole samples), the discounted mean
   /// squared miss of the velocity predicted with the command sent n samples before each step,
   /// normalised by the smallest (1 for the best). Empty without estimate_latency.
@@ -399,6 +411,11 @@ class LinearAlgebraController : public TrackingController {
   double latency_excitation_ = 0.0;   ///< discounted squared change of the commands
   bool latency_decided_ = false;      ///< the estimator has adopted a candidate
   Disturbance delta_;                 ///< eq. (3)'s δ as estimated (du, domega only)
+  Disturbance delta_law_;  ///< the δ the law compensates: delta_, or estimate_offset's offsets
+  /// estimate_offset: the offsets of the candidate in use, as eq. (3)'s δ (bounded).
+  Disturbance responseOffset() const;
+  /// delta_law_ for this step: the δ observer's, estimate_offset's slow mean, or zero.
+  void updateLawDelta();
   /// One step of the δ observer (estimate_disturbance).
   void updateDisturbance(const State& measured);
   bool has_psi_ez_ = false;
