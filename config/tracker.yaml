@@ -107,6 +107,8 @@ controller:
   estimate_response: true
   # with estimate_latency: estimate the steady-state offset of each velocity row's response (the affine term of the response estimate) and compensate it in eq. (7) and the predictors; ignored with estimate_disturbance (false in the paper preset). bool
   estimate_offset: true
+  # estimate_offset: the offset of each velocity row affine in its own velocity (c0 + c1 v, recursive least squares): a steady-state gain error is compensated at every speed (false in the paper preset). bool
+  offset_slope: true
   # estimate_offset: the weight per sample with which the law's offset follows the observers' (smaller: slower, less noise). range (0, 1]
   offset_gain: 0.03
   # estimate eq. (3)'s uncertainty delta online (Remark 1 sets it to 0) from the miss of the predicted velocity, and compensate it: integral action against a plant that differs from theta (false in the paper preset). bool

@@ -8,7 +8,7 @@ Usage: bench_tracking.py [--runner PATH] [--seeds N] [--first-seed S] [--jobs N]
 Methods (all through the same runner, limits and plant): linear_algebra with the paper preset
 (the law as printed, reversing allowed as (A2) prints it) and with the project's default preset
 (the law with mid_heading, predict_step, exact_inverse, estimate_latency, estimate_response and
-estimate_offset); the default with each of those switched off in turn, with the latency told
+estimate_offset with offset_slope); the default with each of those switched off in turn, with the latency told
 instead of estimated, with online theta, with velocity_ramp and with the delta observer; the baselines: the paper's kinematic part only (kinematic_only),
 Kanayama et al. (1990), the same through the default's inverse dynamics (kanayama_dynamic) and
 through eq. (7) as printed, with the latency told to its Smith predictor, and pure pursuit
@@ -67,6 +67,8 @@ METHODS = [
                                            "controller.estimate_response=false"]),
     ("default without estimate_offset", ["--preset", "default", "--set",
                                          "controller.estimate_offset=false"]),
+    ("default without offset_slope", ["--preset", "default", "--set",
+                                      "controller.offset_slope=false"]),
     ("default, latency told instead of estimated",
      ["--preset", "default", "--set", "controller.estimate_latency=false", "--set",
       "controller.latency={latency}"]),

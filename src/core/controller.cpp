@@ -22,7 +22,7 @@ ControllerParams ControllerParams::paperPreset() {
   p.estimate_latency = p.estimate_response = p.limit_cycle_guard = false;
   p.velocity_ramp = false;
   p.estimate_disturbance = false;
-  p.estimate_offset = false;
+  p.estimate_offset = p.offset_slope = false;
   return p;
 }
 
@@ -107,6 +107,10 @@ const ParamTable<ControllerParams>& ControllerParams::params() {
                   "row's response (the affine term of the response estimate) and compensate it "
                   "in eq. (7) and the predictors; ignored with estimate_disturbance (false in the "
                   "paper preset)"),
+        makeParam("offset_slope", &P::offset_slope, Range{}, "",
+                  "estimate_offset: the offset of each velocity row affine in its own velocity "
+                  "(c0 + c1 v, recursive least squares): a steady-state gain error is "
+                  "compensated at every speed (false in the paper preset)"),
         makeParam("offset_gain", &P::offset_gain, Range::openClosed(0.0, 1.0), "",
                   "estimate_offset: the weight per sample with which the law's offset follows "
                   "the observers' (smaller: slower, less noise)"),
@@ -274,6 +278,8 @@ void LinearAlgebraController::reset() {
   latency_ = params_.latency;
   forgetResponse();
   delta_ = delta_law_ = Disturbance{};
+  slope_law_ = Vec2::Zero();
+  affine_of_ = {-1, -1, -1};
   guard_.clear();
   degrade_level_ = 0;
 }
@@ -302,18 +308,95 @@ void LinearAlgebraController::updateDisturbance(const State& measured) {
   delta_.domega = std::clamp(delta_.domega, -dw_max, dw_max);
 }
 
-void LinearAlgebraController::updateLawDelta() {
+void LinearAlgebraController::updateLawDelta(const State& measured) {
   if (params_.estimate_disturbance) {
     delta_law_ = delta_;
+    slope_law_ = Vec2::Zero();
   } else if (params_.estimate_offset) {
     // The observers' offsets follow every miss within ≈ 2 s; the law takes their slow mean
     // (offset_gain per sample), so that noise and the transients of a turn are not compensated.
-    const Disturbance o = responseOffset();
-    delta_law_.du += params_.offset_gain * (o.du - delta_law_.du);
-    delta_law_.domega += params_.offset_gain * (o.domega - delta_law_.domega);
+    Disturbance o;
+    Vec2 slope = Vec2::Zero();
+    if (params_.offset_slope)
+      updateAffine(measured, o, slope);
+    else
+      o = responseOffset();
+    const double g = params_.offset_gain;
+    delta_law_.du += g * (o.du - delta_law_.du);
+    delta_law_.domega += g * (o.domega - delta_law_.domega);
+    slope_law_ += g * (slope - slope_law_);
   } else {
     delta_law_ = Disturbance{};
+    slope_law_ = Vec2::Zero();
   }
+}
+
+void LinearAlgebraController::updateAffine(const State& measured, Disturbance& at_zero,
+                                           Vec2& slope) {
+  if (!params_.estimate_latency || !latency_decided_ || observe_u_.empty() ||
+      params_.kinematic_only)
+    return;
+  const double To = params_.period;
+  const int n = std::min(static_cast<int>(observe_u_.size()) - 1,
+                         static_cast<int>(std::lround(latency_ / To)));
+  const Theta th = scaledTheta();
+  const double zu = th.theta4 * To / th.theta1;
+  const double Au = std::exp(-zu), bu = To * phi1(zu) / th.theta1;
+  const double zw = (th.theta5 * prev_.u + th.theta6) * To / th.theta2;
+  const double Aw = std::exp(-zw), bw = To * phi1(zw) / th.theta2;
+  const double vs_u = params_.u_max, vs_w = params_.omega_max;  // φ's scale
+  if (affine_of_ != std::array<int, 3>{n, scale_u_, scale_w_}) {
+    // A new candidate in use: start from the measurement, its observer's offset, no slope.
+    affine_of_ = {n, scale_u_, scale_w_};
+    const auto& ou = observe_u_[static_cast<std::size_t>(n)][static_cast<std::size_t>(scale_u_)];
+    const auto& ow = observe_w_[static_cast<std::size_t>(n)][static_cast<std::size_t>(scale_w_)];
+    affine_[0] = AffineRow{measured.u, ou.offset, 0.0, kAffineP, 0.0, kAffineP};
+    affine_[1] = AffineRow{measured.omega, ow.offset, 0.0, kAffineP, 0.0, kAffineP};
+  } else {
+    const Command c = sentAgo(n + 1);
+    auto fit = [](AffineRow& o, double A, double b, double input, double meas, double vs) {
+      const double x1 = o.v / vs;
+      const double pred = A * o.v + b * input + o.c0 + o.c1 * x1;
+      const double r = meas - pred;
+      const double q0 = o.p00 + o.p01 * x1, q1 = o.p01 + o.p11 * x1;  // P φ
+      const double den = kLatencyForgetting + q0 + x1 * q1;
+      const double k0 = q0 / den, k1 = q1 / den;
+      o.c0 += k0 * r;
+      o.c1 += k1 * r;
+      o.p00 = (o.p00 - k0 * q0) / kLatencyForgetting;
+      o.p01 = (o.p01 - k0 * q1) / kLatencyForgetting;
+      o.p11 = (o.p11 - k1 * q1) / kLatencyForgetting;
+      const double trace = o.p00 + o.p11;  // a direction the data do not excite must not wind up
+      if (trace > 2.0 * kAffineP) {
+        const double f = 2.0 * kAffineP / trace;
+        o.p00 *= f;
+        o.p01 *= f;
+        o.p11 *= f;
+      }
+      o.v = pred + kObserverGain * r;
+    };
+    fit(affine_[0], Au, bu, c.u + prior_.theta3 * prev_.omega * prev_.omega, measured.u, vs_u);
+    fit(affine_[1], Aw, bw, c.omega, measured.omega, vs_w);
+  }
+  // An offset o per period is a δ of o / (To φ(z)) (eq. 3's δ enters as θ δ beside c).
+  const double su = To * phi1(zu), sw = To * phi1(zw);
+  at_zero.du = affine_[0].c0 / su;
+  at_zero.domega = affine_[1].c0 / sw;
+  slope = Vec2(affine_[0].c1 / (vs_u * su), affine_[1].c1 / (vs_w * sw));
+}
+
+Disturbance LinearAlgebraController::deltaAt(const State& x) const {
+  if (!params_.offset_slope || params_.estimate_disturbance) return delta_law_;
+  Disturbance d = delta_law_;
+  d.du += slope_law_.x() * x.u;
+  d.domega += slope_law_.y() * x.omega;
+  // Bounded like the δ observer: more than a quarter of the limits is a robot held or pushed.
+  const Theta& th = params_.model.theta;
+  const double du_max = 0.25 * params_.u_max / th.theta1;
+  const double dw_max = 0.25 * params_.omega_max / th.theta2;
+  d.du = std::clamp(d.du, -du_max, du_max);
+  d.domega = std::clamp(d.domega, -dw_max, dw_max);
+  return d;
 }
 
 Disturbance LinearAlgebraController::responseOffset() const {
@@ -503,7 +586,7 @@ State predictAhead(const ModelParams& model_params, const std::deque<Command>& s
 }
 
 State LinearAlgebraController::predict(const State& x) const {
-  return predictAhead(params_.model, sent_, x, latency_, params_.period, delta_law_);
+  return predictAhead(params_.model, sent_, x, latency_, params_.period, deltaAt(x));
 }
 
 void rememberSent(std::deque<Command>& sent, const Command& c, double longest, double To) {
@@ -558,7 +641,7 @@ ControllerOutput LinearAlgebraController::step(const State& measured, const Refe
   if (params_.estimate_disturbance && have_prev_ && !params_.kinematic_only &&
       (!params_.estimate_latency || latency_decided_))
     updateDisturbance(measured);
-  updateLawDelta();
+  updateLawDelta(measured);
   // The θ the law runs on: the configured one (with the response's scales), or the identifier's
   // while trusted; each trip of the limit-cycle guard halves θ1 and θ2 (less inverse dynamics).
   Theta in_use = params_.estimate_latency && params_.estimate_response ? scaledTheta() : prior_;
@@ -656,7 +739,7 @@ ControllerOutput LinearAlgebraController::law(const State& x, const State& from,
 
   // (A2) the desired velocities must be reachable; then (7) unless kinematic-only
   limitAndCompensate(p, th, uMin(), !p.kinematic_only && degrade_level_ < kGuardLevels, x, out,
-                     delta_law_);
+                     deltaAt(x));
 
   if (!out.command.isFinite() || !std::isfinite(out.psi_ez)) {  // cannot happen for finite input
     return ControllerOutput{};
@@ -680,7 +763,7 @@ ControllerOutput LinearAlgebraController::lawPredicted(const State& x, const Ref
   for (int pass = 0; pass < kPredictPasses; ++pass) {
     has_psi_ez_ = had;  // each pass starts from the same memory
     psi_ez_ = psi_ez;
-    next = model.rk4Step(x, guess, params_.period, kPredictSubsteps, delta_law_);
+    next = model.rk4Step(x, guess, params_.period, kPredictSubsteps, deltaAt(x));
     out = law(x, next, ref.next, ref.afterOrExtrapolated());
     if (!out.valid) break;
     guess = out.command;
@@ -712,7 +795,7 @@ ControllerOutput LinearAlgebraController::lawPredicted(const State& x, const Ref
   out.omega_d -= w * change.y();
   out.saturated_u = out.saturated_omega = false;
   limitAndCompensate(params_, th, uMin(), !params_.kinematic_only && degrade_level_ < kGuardLevels,
-                     x, out, delta_law_);
+                     x, out, deltaAt(x));
   if (!out.command.isFinite()) return ControllerOutput{};
   return out;
 }

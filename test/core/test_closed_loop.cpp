@@ -204,10 +204,11 @@ TEST(ClosedLoop, CalibratedDriverRobotTracksWithinTheAims) {
   }
 }
 
-// limit_cycle_guard, the safety net: with the response estimate off, the law over-drives the
-// driver robot into a limit cycle on the circle; the guard sees it (a third of the commands at a
-// limit, swinging) and softens eq. (7) — the saturated share falls at least threefold. On the
-// θ-model plants it does not trip (a turn onto the path holds a limit; it does not swing).
+// limit_cycle_guard, the safety net: with the response estimate and its offset off, the law
+// over-drives the driver robot into a limit cycle on the circle (the offset alone keeps it out);
+// the guard sees it (a third of the commands at a limit, swinging) and softens eq. (7) — the
+// saturated share falls at least threefold. On the θ-model plants it does not trip (a turn onto the
+// path holds a limit; it does not swing).
 TEST(ClosedLoop, LimitCycleGuardTripsOnlyOnALimitCycle) {
   CircleSpec cs;
   cs.duration = 40.0;
@@ -215,7 +216,7 @@ TEST(ClosedLoop, LimitCycleGuardTripsOnlyOnALimitCycle) {
   auto run = [&](bool guard, const ProfileParams& prof, const Theta& plant, const Trajectory& tr,
                  const State& x0, bool estimate, bool* tripped) {
     ControllerParams cp = ControllerParams::defaults();
-    cp.estimate_response = estimate;
+    cp.estimate_response = cp.estimate_offset = estimate;
     cp.limit_cycle_guard = guard;
     LinearAlgebraController c(cp);
     ClosedLoopConfig cfg;

@@ -648,7 +648,11 @@ double circleWithDelta(bool estimate_offset, const Disturbance& delta, Disturban
     const ControllerOutput o = c.step(x, *traj, t);
     x = plant.rk4Step(x, o.command, 0.1, 10, delta);
   }
-  if (in_use) *in_use = c.disturbance();
+  if (in_use) {  // the δ compensated at the robot's velocities (offset_slope: plus the slopes)
+    *in_use = c.disturbance();
+    in_use->du += c.offsetSlope().x() * x.u;
+    in_use->domega += c.offsetSlope().y() * x.omega;
+  }
   return worst;
 }
 }  // namespace
@@ -680,4 +684,50 @@ TEST(ResponseOffset, ZeroOnTheModelsOwnPlantAndOffInThePaperPreset) {
   EXPECT_NEAR(est.domega, 0.0, 1e-3);
   EXPECT_FALSE(ControllerParams::paperPreset().estimate_offset);
   EXPECT_TRUE(ControllerParams::defaults().estimate_offset);
+}
+
+// offset_slope: a robot whose angular velocity settles elsewhere than θ says — θ6 of the plant
+// 1.0 against the model's 1.09, as the driver robot turns at ωc where θ6 says ωc/1.09 — has an
+// offset linear in ω, δω = −(θ6' − θ6) ω / θ2: the slope the law estimates on two eights (ω
+// sweeps both ways) must be that closed form (and the u row's zero), and compensating it must
+// track the second eight better (RMS) than the offset alone.
+TEST(ResponseOffset, SlopeIsTheClosedFormOfAGainError) {
+  EightSpec es;
+  es.duration *= 2.0;
+  const TrajectoryPtr eight = makeEight(es);
+  auto run = [&](bool slope, Vec2* estimate) {
+    ControllerParams cp = ControllerParams::defaults();
+    cp.offset_slope = slope;
+    LinearAlgebraController c(cp);
+    ModelParams plant_params = cp.model;
+    plant_params.theta.theta6 = 1.0;
+    const DynamicModel plant(plant_params);
+    State x{0.5, 0.0, 0.0, 0.0, 0.0};
+    double sq = 0.0;
+    int n = 0;
+    Vec2 scale = Vec2::Ones();
+    for (int k = 0; k < 600; ++k) {
+      const double t = 0.1 * k;
+      if (t > 34.0) {
+        sq += (eight->position(t) - x.position()).squaredNorm();
+        ++n;
+      }
+      const ControllerOutput o = c.step(x, *eight, t);
+      scale = o.response_scale;
+      x = plant.rk4Step(x, o.command, 0.1, 10);
+    }
+    EXPECT_EQ(scale, Vec2(1.0, 1.0));  // the scales are not what is wrong
+    if (estimate) *estimate = c.offsetSlope();
+    return std::sqrt(sq / n);  // the RMS error over the second eight
+  };
+  const double expected = -(1.0 - Theta::nominal().theta6) / Theta::nominal().theta2;
+  Vec2 est;
+  const double with = run(true, &est), without = run(false, nullptr);
+  EXPECT_NEAR(est.y(), expected, 0.05 * std::abs(expected));
+  EXPECT_NEAR(est.x(), 0.0, 0.05 * std::abs(expected));
+  EXPECT_LT(with, without);
+  RecordProperty("slope_u", std::to_string(est.x()));
+  RecordProperty("slope_omega", std::to_string(est.y()));
+  RecordProperty("with_slope_rms_mm", std::to_string(with * 1e3));
+  RecordProperty("without_slope_rms_mm", std::to_string(without * 1e3));
 }

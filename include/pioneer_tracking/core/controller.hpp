@@ -103,6 +103,12 @@ struct ControllerParams {
   /// operating point. It is measured from the commands sent, compensation included, so it does
   /// not fight the feedforward. Ignored with estimate_disturbance (the δ observer then does this).
   bool estimate_offset = true;
+  /// With estimate_offset: each row's offset affine in that row's own velocity, c0 + c1 v, so
+  /// that a steady-state gain error is compensated wherever the robot drives (the driver robot
+  /// turns at ωc where θ6 says ωc/θ6; the loaded robot's θ4, θ6 are not the nominal ones), not
+  /// only at the operating point of the last seconds. Fitted by recursive least squares on the
+  /// misses of one observer of the candidate in use (latency and scales as adopted).
+  bool offset_slope = true;
   /// estimate_offset: the law's offset follows the observers' by this weight per sample (a slow
   /// mean of theirs, ≈ 3 s at 0.03; tuned like the gains on the seeds 1000-1009).
   double offset_gain = 0.03;
@@ -333,6 +339,9 @@ class LinearAlgebraController : public TrackingController {
   /// The δ of eq. (3) the law compensates [m/s², rad/s²]: the δ observer's estimate
   /// (estimate_disturbance), or estimate_offset's offsets as a δ; zero without either.
   const Disturbance& disturbance() const { return delta_law_; }
+  /// offset_slope: dδu/du [1/s] and dδω/dω [1/s], the slopes of the offsets the law compensates
+  /// (the δ at the velocities (u, ω) is disturbance() plus these times u, ω).
+  const Vec2& offsetSlope() const { return slope_law_; }
   /// The latency estimator's evidence: per candidate n = 0 … (whole samples), the discounted mean
   /// squared miss of the velocity predicted with the command sent n samples before each step,
   /// normalised by the smallest (1 for the best). Empty without estimate_latency.
@@ -415,7 +424,20 @@ class LinearAlgebraController : public TrackingController {
   /// estimate_offset: the offsets of the candidate in use, as eq. (3)'s δ (bounded).
   Disturbance responseOffset() const;
   /// delta_law_ for this step: the δ observer's, estimate_offset's slow mean, or zero.
-  void updateLawDelta();
+  void updateLawDelta(const State& measured);
+  /// offset_slope: one row's observer with the affine offset c0 + c1 v/v_s and its recursive
+  /// least squares (φ = (1, v/v_s), forgetting kLatencyForgetting, P bounded by kAffineP).
+  struct AffineRow {
+    double v = 0.0, c0 = 0.0, c1 = 0.0, p00 = 0.0, p01 = 0.0, p11 = 0.0;
+  };
+  static constexpr double kAffineP = 1.0;        ///< the initial P (and the bound of its trace / 2)
+  std::array<AffineRow, 2> affine_;              ///< the u row's and the ω row's
+  std::array<int, 3> affine_of_ = {-1, -1, -1};  ///< the candidate followed: latency, scales
+  Vec2 slope_law_ = Vec2::Zero();                ///< dδ/du, dδ/dω in use (offset_slope)
+  /// offset_slope: the affine observers one period on; the δ (at v = 0) and its slope per row.
+  void updateAffine(const State& measured, Disturbance& at_zero, Vec2& slope);
+  /// The δ the law compensates at the velocities of `x` (delta_law_ plus the slopes).
+  Disturbance deltaAt(const State& x) const;
   /// One step of the δ observer (estimate_disturbance).
   void updateDisturbance(const State& measured);
   bool has_psi_ez_ = false;
