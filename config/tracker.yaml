@@ -228,7 +228,7 @@ avoidance:
   # giving way: no closer than this to a static return at the side. [m] range [0, 5]
   wall_margin: 0.35
   # paced: a mover crossing ahead - the modified point waits short of the band it sweeps until it has passed (passing behind it, Section 4.2). bool
-  cross_hold: true
+  cross_hold: false
   # ... this far from that band (its radius + the body's half-width). [m] range [0, 2]
   cross_margin: 0.1
   # giving way where give_way_width and wall_margin do not fit: the body's edges at least this far from the mover and the wall (the free width shared in their proportion). [m] range [0, 1]

@@ -259,7 +259,8 @@ TEST(ForceFieldDynamic, WaitsShortOfACrossingMoversBand) {
   s.clusters[0].radius = 0.2;
   const State x{0.0, 0.0, 0.0, 0.3, 0.0};
   const ReferencePair ref{Vec2::Zero(), Vec2(0.03, 0.0)};
-  const ForceFieldParams p;
+  ForceFieldParams p;
+  p.cross_hold = true;
   const double entry = 1.5 - (0.2 + p.cross_margin);
   ForceField ff{p};
   double furthest = 0.0;

@@ -77,7 +77,7 @@ struct ForceFieldParams {
   double give_way_angle = M_PI / 6.0;  ///< [rad] … to movers heading this close to straight at it
   double lane_angle = 0.5;             ///< [rad] … in a lane change at most this far off the way
   double wall_margin = 0.35;           ///< [m] give way no closer than this to a static return
-  bool cross_hold = true;              ///< a mover crossing ahead: wait short of its lane
+  bool cross_hold = false;             ///< a mover crossing ahead: wait short of its lane
   double cross_margin = 0.1;           ///< [m] … this far from the band it sweeps
   double give_way_clearance = 0.05;    ///< [m] … or, where that does not fit, the body's edges
                                        ///< at least this far from the mover and the wall
