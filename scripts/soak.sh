@@ -78,6 +78,8 @@ end=$(date +%s.%N)
 kill -INT $monitor_pid $record_pid 2> /dev/null
 wait $monitor_pid $record_pid
 set -e
+# rosbag renames soak.bag.active only once its writer has flushed, after the wrapper exited
+for _ in $(seq 100); do [ -f "$out/soak.bag" ] && break; sleep 0.1; done
 [ -f "$out/soak.bag" ] || { echo "soak.sh: no bag (see $out/record.log)" >&2; exit 1; }
 lockstep_warnings=$(grep -c "lockstep: no command" "$out/roslaunch.log" || true)
 
