@@ -265,7 +265,7 @@ avoidance:
     # a cluster whose returns lie this close to its returns of a window ago is static. [m] range (0, 5]
     static_match: 0.03
     # only clusters this close to the laser are tracked (far ones: grazing pieces). [m] range (0, 100]
-    range: 4
+    range: 2.5
     # a track whose cluster radius changes more than this between scans restarts. [m] range (0, 10]
     size_jump: 0.1
     # clusters larger than this (and walls) are static, never tracked. [m] range (0, 10]

@@ -24,10 +24,11 @@ struct TrackingParams {
   double size_jump = 0.1;       ///< [m] a cluster radius jumping more restarts the track
   double static_match = 0.03;   ///< [m] a cluster whose returns lie this close to its returns
                                 ///< of a window ago has not moved, whatever its centre did
-  double range = 4.0;           ///< [m] only clusters this close to the laser are tracked (far
-                                ///< walls seen at grazing incidence break into sliding pieces);
-                                ///< a person walking at the robot must be known as a mover
-                                ///< early enough for a lane change: 4 s at 1 m/s closing
+  double range = 2.5;           ///< [m] only clusters this close to the laser are tracked (far
+                                ///< walls seen at grazing incidence break into sliding pieces).
+                                ///< 4 m knows a person walking at the robot early enough for a
+                                ///< lane change, but makes a Pioneer driving a parallel circle
+                                ///< 2.4 m away a threat to give way to (docs/algorithm.md, 22)
 
   static const ParamTable<TrackingParams>& params();
   ParamErrors validate() const;
