@@ -77,6 +77,7 @@ add_library(${PROJECT_NAME}_core
   src/core/scan_obstacles.cpp
   src/core/tracker.cpp
   src/core/trajectory.cpp
+  src/core/footprint_guard.cpp
   src/core/types.cpp
   src/core/validators.cpp
 )

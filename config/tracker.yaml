@@ -59,6 +59,12 @@ finish_behind: 0.25
 finish_timeout: 60
 # ... or once the error has not fallen (by 10 %, at least 5 mm) for this long after the end: hunting the end point, stop (0: off). [s] range [0, 3600]
 finish_stall_time: 10
+# footprint guard: a command whose arc would bring the footprint into a known return (seen or remembered) within this time is replaced (0: off). [s] range [0, 5]
+guard_time: 0.3
+# ... closer than this to the return (and closer than now). [m] range [0, 0.5]
+guard_margin: 0.03
+# ... by straight on without the turn, at the law's desired speed up to this (else the turn alone, else zero). [m/s] range [0, 1]
+guard_creep: 0.1
 
 controller:
   # paper or default: the base values the keys below override. (string)
@@ -209,7 +215,7 @@ avoidance:
   force_memory: false
   # paced: the modified point makes up lost time toward x_d at up to this x u_max (Remark 8; 0: the reference's own step). range [0, 1]
   catch_up: 0.7
-  # paced: ... but faster than the reference only while at most this far ahead of the robot. [m] range (0, 10]
+  # paced: ... but faster than the reference only while at most this far ahead of the robot along its way to x_d (a point behind or beside it always catches up). [m] range (0, 10]
   leash: 0.3
   # paced: give way to a mover whose predicted path meets the robot's. bool
   give_way: true

@@ -75,9 +75,10 @@ const ParamTable<ForceFieldParams>& ForceFieldParams::params() {
         makeParam("catch_up", &P::catch_up, Range::closed(0.0, 1.0), "",
                   "paced: the modified point makes up lost time toward x_d at up to this x u_max "
                   "(Remark 8; 0: the reference's own step)"),
-        makeParam("leash", &P::leash, Range::openClosed(0.0, 10.0), "m",
-                  "paced: ... but faster than the reference only while at most this far ahead "
-                  "of the robot"),
+        makeParam(
+            "leash", &P::leash, Range::openClosed(0.0, 10.0), "m",
+            "paced: ... but faster than the reference only while at most this far ahead "
+            "of the robot along its way to x_d (a point behind or beside it always catches up)"),
         makeParam("give_way", &P::give_way, Range{}, "",
                   "paced: give way to a mover whose predicted path meets the robot's"),
         makeParam("give_way_time", &P::give_way_time, Range::closed(0.0, 30.0), "s",
@@ -413,7 +414,7 @@ ForceFieldOutput ForceField::step(double t, const State& x, const ReferencePair&
   // distn: another obstacle in the normal direction (not the principal return's own segment).
   // (Not while giving way: a mover beside a wall is not a pocket to turn back out of.)
   if (p.escape && !giving && out.have_obstacle && out.dist <= p.D)
-    distnEscape(pr, obs, nearest, out);
+    distnEscape(pr, head, obs, nearest, out);
   const Vec2 b = eq18DesiredStep(ref, look, pr, head, u_max, period, giving, out);
   eq18Advance(pr, b, field_on, out);
   const double along = (out.reference.next - pr).dot(dir);
@@ -569,8 +570,8 @@ void ForceField::eq19Alpha(double psi, bool giving, ForceFieldOutput& out) {
   if (giving && !out.moving && out.dist > p.d + p.guard_band) out.alpha = 0.0;
 }
 
-void ForceField::distnEscape(const Vec2& centre, const ObstacleSet& obs, std::size_t nearest,
-                             ForceFieldOutput& out) {
+void ForceField::distnEscape(const Vec2& centre, const Vec2& head, const ObstacleSet& obs,
+                             std::size_t nearest, ForceFieldOutput& out) {
   const ForceFieldParams& p = params_;
   const Vec2 n = (out.obstacle - centre) / std::max(out.dist, 1e-9);
   const Vec2 left(-n.y(), n.x());
@@ -578,12 +579,16 @@ void ForceField::distnEscape(const Vec2& centre, const ObstacleSet& obs, std::si
   const std::size_t own = obs.segment.size() > nearest ? obs.segment[nearest] : 0;
   double dl = kInf, dr = kInf;
   const double D2 = p.D * p.D * (1.0 + 1e-12);
+  bool left_of_robot = false, right_of_robot = false;  // returns within D on either side
   for (std::size_t i = 0; i < obs.points.size(); ++i) {
-    if (i < obs.segment.size() && obs.segment[i] == own) continue;
     const Vec2 v = obs.points[i] - centre;
     if (v.squaredNorm() > D2) continue;  // surely r > D (see above): skipped unrooted
     const double r = v.norm();
     if (r > p.D || r < 1e-9) continue;
+    const double across = head.x() * v.y() - head.y() * v.x();
+    left_of_robot = left_of_robot || across > 0.0;
+    right_of_robot = right_of_robot || across < 0.0;
+    if (i < obs.segment.size() && obs.segment[i] == own) continue;
     const double lat = v.dot(left) / r;
     if (lat >= cone) dl = std::min(dl, r);
     if (-lat >= cone) dr = std::min(dr, r);
@@ -597,6 +602,13 @@ void ForceField::distnEscape(const Vec2& centre, const ObstacleSet& obs, std::si
     out.distn = toward;
     side_ = s;
     pocket_ = true;
+  } else if (p.variant == FieldVariant::kPaced && !(left_of_robot && right_of_robot)) {
+    // Paced: nothing on the side turned to, and no longer flanked within D on both sides — out
+    // of the pocket: the side is chosen afresh. (Kept for the rest of the avoidance, which in
+    // clutter lasts long, the pocket's side turned the robot into the next obstacle it passed on
+    // that side, and the point, losing its step toward it, stalled there. Released as soon as
+    // distn finds nothing, the side flipped inside the paper's V between two escapes: a loop.)
+    pocket_ = false;
   }
   out.alpha = std::clamp(out.alpha + out.escape * M_PI / 2.0, -M_PI, M_PI);
 }
@@ -631,7 +643,12 @@ Vec2 ForceField::eq18DesiredStep(const ReferencePair& ref, const Vec2& look, con
   const double len_ref = b.norm();
   Vec2 g = ref.next - xd_alpha_;
   double len_max = p.catch_up * u_max * period;
-  if ((xd_alpha_ - pr).norm() > p.leash) len_max = len_ref;
+  // (Ahead along its way to x_d: a point left behind or beside the robot — its escape turned it
+  // back, then the way cleared — always catches up; with the test on the distance, such a point
+  // after the trajectory's end, where the reference's step is 0, never moved again: the robot
+  // waited behind nothing until the timeout.)
+  const double gn0 = g.norm();
+  if (gn0 > 1e-9 && (xd_alpha_ - pr).dot(g) / gn0 > p.leash) len_max = len_ref;
   len_max = std::max(len_max, len_ref);
   if (!giving) {
     const double gn = g.norm();

@@ -45,6 +45,14 @@ const ParamTable<TrackerParams>& TrackerParams::params() {
       makeParam("finish_stall_time", &P::finish_stall_time, Range::closed(0.0, 3600.0), "s",
                 "... or once the error has not fallen (by 10 %, at least 5 mm) for this long "
                 "after the end: hunting the end point, stop (0: off)"),
+      makeParam("guard_time", &P::guard_time, Range::closed(0.0, 5.0), "s",
+                "footprint guard: a command whose arc would bring the footprint into a known "
+                "return (seen or remembered) within this time is replaced (0: off)"),
+      makeParam("guard_margin", &P::guard_margin, Range::closed(0.0, 0.5), "m",
+                "... closer than this to the return (and closer than now)"),
+      makeParam("guard_creep", &P::guard_creep, Range::closed(0.0, 1.0), "m/s",
+                "... by straight on without the turn, at the law's desired speed up to this "
+                "(else the turn alone, else zero)"),
   };
   return table;
 }
@@ -206,7 +214,7 @@ TrackerStep TrackerCore::onOdometry(const OdometryInput& in) {
   mode_ = TrackerMode::kTracking;
   const Command c = control(t, x, s);
   s.mode = mode_;
-  last_cmd_ = s.command = capped(t, c, s);
+  last_cmd_ = s.command = guarded(capped(t, c, s), Pose2{in.x, in.y, yaw}, s);
   controller_->sent(s.command);  // the predictor must know what the robot was told
   return s;
 }
@@ -331,6 +339,13 @@ Command TrackerCore::control(double t, const State& x, TrackerStep& s) {
     s.output.predicted = x;
   }
   return c;
+}
+
+Command TrackerCore::guarded(Command c, const Pose2& base, TrackerStep& s) const {
+  const Command g = footprintGuard(geometry_.footprint, base, c, s.output.u_d, obstacle_ahead_,
+                                   params_.guard_time, obstacles_.current().points,
+                                   params_.guard_margin, params_.guard_creep, s.turn_held);
+  return s.turn_held ? limited(g) : c;
 }
 
 Command TrackerCore::capped(double t, Command c, TrackerStep& s) const {

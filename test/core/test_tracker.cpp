@@ -317,3 +317,60 @@ TEST(TrackerCore, TimeJumpingBackRestartsTheRun) {
   EXPECT_DOUBLE_EQ(s.t_trajectory, 0.0);
   EXPECT_EQ(tr.rejectedOdometry().total(), 0u);
 }
+
+// The footprint guard against hand-computed geometry: the Pioneer's box (x from −0.301 to 0.210,
+// |y| ≤ 0.2125 about the axle) and a return 0.05 m behind its rear edge, 0.15 m to the left.
+// Turning left (ω = 1 rad/s, 0.3 s) the rear's left part swings back: after 0.2 rad the point,
+// seen from the body, is at R(−0.2)(−0.351, 0.15) = (−0.314, 0.217), 0.0136 m from the corner
+// (−0.301, 0.2125): within a margin of 0.03 (not of 0.01: after 0.1 and 0.3 rad it is 0.033 and
+// 0.035 away). Turning right takes the rear away from it. The same in a rotated, shifted frame.
+TEST(FootprintGuard, ATurnSwingingTheRearIntoAReturnIsHeldTheOtherWayIsNot) {
+  const Shape fp = RobotGeometry{}.footprint;
+  const Vec2 q(-0.351, 0.15);
+  for (const Pose2& base : {Pose2{0.0, 0.0, 0.0}, Pose2{1.0, 2.0, 2.0}}) {
+    const double c = std::cos(base.yaw), s = std::sin(base.yaw);
+    const std::vector<Vec2> pts{
+        Vec2(base.x + c * q.x() - s * q.y(), base.y + s * q.x() + c * q.y())};
+    EXPECT_TRUE(motionBringsInto(fp, base, 0.0, 1.0, 0.3, pts, 0.03));
+    EXPECT_FALSE(motionBringsInto(fp, base, 0.0, 1.0, 0.3, pts, 0.01));
+    EXPECT_FALSE(motionBringsInto(fp, base, 0.0, -1.0, 0.3, pts, 0.03));
+    EXPECT_FALSE(motionBringsInto(fp, base, 0.3, 0.0, 0.3, pts, 0.03));  // forward: away
+    EXPECT_TRUE(motionBringsInto(fp, base, -0.3, 0.0, 0.3, pts, 0.03));  // reversing into it
+  }
+  // Touching already, a turn that does not bring it closer is not held (nor is no motion).
+  const std::vector<Vec2> touching{Vec2(-0.301, 0.0)};
+  EXPECT_FALSE(motionBringsInto(fp, Pose2{}, 0.3, 0.0, 0.3, touching, 0.03));
+  EXPECT_FALSE(motionBringsInto(fp, Pose2{}, 0.0, 0.0, 0.3, touching, 0.03));
+  EXPECT_FALSE(motionBringsInto(fp, Pose2{}, 0.0, 1.0, std::nan(""), touching, 0.03));
+}
+
+// The replacement's order: straight on at max(u, min(creep, wanted)) when that is safe, else the
+// turn alone, else zero. A return 0.04 m ahead of the front (0.25, 0): driving on reaches it
+// (0.09 m in 0.3 s), and a turn in place brings the front edge closer too (0.25 cos 0.3 = 0.239:
+// 0.029 m from the front), so (0.3, 1) becomes zero; with the return behind the rear instead,
+// the turn becomes a creep straight on.
+TEST(FootprintGuard, ReplacesByStraightOnThenTheTurnThenZero) {
+  const Shape fp = RobotGeometry{}.footprint;
+  bool held = false;
+  Command c = footprintGuard(fp, Pose2{}, Command{0.3, 1.0}, 0.5, false, 0.3, {Vec2(0.25, 0.0)},
+                             0.03, 0.1, held);
+  EXPECT_TRUE(held);
+  EXPECT_EQ(c.u, 0.0);
+  EXPECT_EQ(c.omega, 0.0);
+  c = footprintGuard(fp, Pose2{}, Command{0.0, 1.0}, 0.5, false, 0.3, {Vec2(-0.351, 0.15)}, 0.03,
+                     0.1, held);
+  EXPECT_TRUE(held);
+  EXPECT_DOUBLE_EQ(c.u, 0.1);  // the creep (the law wanted 0.5)
+  EXPECT_EQ(c.omega, 0.0);
+  c = footprintGuard(fp, Pose2{}, Command{0.0, 1.0}, 0.05, false, 0.3, {Vec2(-0.351, 0.15)}, 0.03,
+                     0.1, held);
+  EXPECT_DOUBLE_EQ(c.u, 0.05);  // ... at most what it wanted
+  c = footprintGuard(fp, Pose2{}, Command{0.0, 1.0}, 0.5, true, 0.3, {Vec2(-0.351, 0.15)}, 0.03,
+                     0.1, held);
+  EXPECT_EQ(c.u, 0.0);  // the stop zone holds the front: no creep
+  EXPECT_EQ(c.omega, 0.0);
+  c = footprintGuard(fp, Pose2{}, Command{0.0, -1.0}, 0.5, false, 0.3, {Vec2(-0.351, 0.15)}, 0.03,
+                     0.1, held);
+  EXPECT_FALSE(held);  // the other way round is safe: unchanged
+  EXPECT_EQ(c.omega, -1.0);
+}

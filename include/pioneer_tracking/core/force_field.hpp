@@ -219,8 +219,8 @@ class ForceField {
   /// the side already chosen, first left; behind a crossing mover), times |F|.
   void eq19Alpha(double psi, bool giving, ForceFieldOutput& out);
   /// distn_k: another obstacle normal to the principal one adds ±π/2 to α (the pocket escape).
-  void distnEscape(const Vec2& centre, const ObstacleSet& obs, std::size_t nearest,
-                   ForceFieldOutput& out);
+  void distnEscape(const Vec2& centre, const Vec2& head, const ObstacleSet& obs,
+                   std::size_t nearest, ForceFieldOutput& out);
   /// The desired step of eq. (18) before its rotation, and σ_k (into out.sigma).
   Vec2 eq18DesiredStep(const ReferencePair& ref, const Vec2& look, const Vec2& pr, const Vec2& head,
                        double u_max, double period, bool giving, ForceFieldOutput& out);

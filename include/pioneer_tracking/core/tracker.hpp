@@ -14,6 +14,7 @@
 
 #include "pioneer_tracking/core/baselines.hpp"
 #include "pioneer_tracking/core/controller.hpp"
+#include "pioneer_tracking/core/footprint_guard.hpp"
 #include "pioneer_tracking/core/force_field.hpp"
 #include "pioneer_tracking/core/parameters.hpp"
 #include "pioneer_tracking/core/robot_geometry.hpp"
@@ -47,6 +48,12 @@ struct TrackerParams {
   /// (Long enough for a robot that overshot the end to turn round; time spent avoiding does not
   /// count.)
   double finish_stall_time = 10.0;
+  /// The footprint guard (footprint_guard.hpp): a command whose arc over the next guard_time
+  /// [s] would bring the body within guard_margin [m] of a known return is replaced (0: off) —
+  /// straight on at up to guard_creep [m/s], or the turn alone, or zero.
+  double guard_time = 0.3;
+  double guard_margin = 0.03;
+  double guard_creep = 0.1;
 
   static const ParamTable<TrackerParams>& params();
   ParamErrors validate() const;
@@ -68,6 +75,7 @@ struct TrackerStep {
   TrackerMode mode = TrackerMode::kWaiting;
   std::string fault;  ///< "" or why the robot is stopping (stale_odometry, stale_scan, …)
   bool obstacle_ahead = false;      ///< a return in the stop zone capped the forward speed
+  bool turn_held = false;           ///< the footprint guard replaced the command
   double stamp = 0.0;               ///< [s] time of the input that produced this step
   double t_trajectory = 0.0;        ///< [s] stamp − start
   Vec2 reference = Vec2::Zero();    ///< x_ref(t)
@@ -157,6 +165,8 @@ class TrackerCore {
   Command control(double t, const State& x, TrackerStep& s);
   /// Cap: arrival braking after the end, the stop zone, the limits.
   Command capped(double t, Command c, TrackerStep& s) const;
+  /// The footprint guard (footprint_guard.hpp) on the command, the body's axle at `base`.
+  Command guarded(Command c, const Pose2& base, TrackerStep& s) const;
   /// The baselines (ForceFieldParams::method ≠ force_field): the command of the potential field
   /// or the dynamic window, and the avoidance state in the force field's terms.
   ForceFieldOutput baselineStep(double t, const State& x, const ReferencePair& ref,
