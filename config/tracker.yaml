@@ -221,6 +221,8 @@ avoidance:
   give_way: true
   # give way to a meeting predicted within this time. [s] range [0, 30]
   give_way_time: 5
+  # ... a new meeting predicted in this many consecutive cycles (1: at once; a track's velocity glitches for a scan or two). range [1, 100]
+  give_way_confirm: 1
   # giving way: lateral distance of the controlled point from the mover's centre. [m] range (0, 5]
   give_way_width: 0.55
   # giving way: only to a mover heading within this of straight at the robot's way (crossing movers are passed behind). [rad] range [0, 1.5707963267948966]

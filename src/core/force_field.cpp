@@ -83,6 +83,9 @@ const ParamTable<ForceFieldParams>& ForceFieldParams::params() {
                   "paced: give way to a mover whose predicted path meets the robot's"),
         makeParam("give_way_time", &P::give_way_time, Range::closed(0.0, 30.0), "s",
                   "give way to a meeting predicted within this time"),
+        makeParam("give_way_confirm", &P::give_way_confirm, Range::closed(1, 100), "",
+                  "... a new meeting predicted in this many consecutive cycles (1: at once; a "
+                  "track's velocity glitches for a scan or two)"),
         makeParam("give_way_width", &P::give_way_width, Range::openClosed(0.0, 5.0), "m",
                   "giving way: lateral distance of the controlled point from the mover's centre"),
         makeParam("give_way_angle", &P::give_way_angle, Range::closed(0.0, M_PI / 2.0), "rad",
@@ -177,6 +180,8 @@ void ForceField::reset() {
   gw_until_ = -kInf;
   gw_yield_ = false;
   gw_track_ = -1;
+  gw_pending_track_ = -1;
+  gw_pending_count_ = 0;
 }
 
 namespace {
@@ -206,7 +211,23 @@ bool ForceField::giveWay(double t, const State& x, const ReferencePair& ref, con
     dir = Vec2(std::cos(x.psi), std::sin(x.psi));
   else
     dir /= dir.norm();
-  const GiveWayMeeting m = nearestMeeting(x.position(), ref, obs, dir, vr);
+  const int track_before = gw_track_;
+  GiveWayMeeting m = nearestMeeting(x.position(), ref, obs, dir, vr);
+  // A new threat counts once predicted in give_way_confirm consecutive cycles: a track's velocity
+  // glitches for a scan or two (a box turning shows the laser another face, and its centre
+  // jumps), and with a longer tracking range such a glitch made a Pioneer on a parallel circle
+  // 2.4 m away a mover coming at the robot.
+  if (m.threat && gw_side_ == 0) {
+    gw_pending_count_ = gw_track_ == gw_pending_track_ ? gw_pending_count_ + 1 : 1;
+    gw_pending_track_ = gw_track_;
+    if (gw_pending_count_ < params_.give_way_confirm) {
+      m.threat = false;
+      gw_track_ = track_before;
+    }
+  } else if (!m.threat) {
+    gw_pending_count_ = 0;
+    gw_pending_track_ = -1;
+  }
   if (m.threat && !takeGiveWaySide(t, x, ref, obs, dir, vref, m)) return false;
   if (gw_side_ != 0 && t > gw_until_) {
     gw_side_ = 0;

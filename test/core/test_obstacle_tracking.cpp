@@ -310,3 +310,25 @@ TEST(ForceFieldDynamic, PredictedDistanceIsEq21) {
   EXPECT_EQ(off.mode, AvoidanceMode::kFree);
   EXPECT_FALSE(off.moving);
 }
+
+TEST(ForceFieldDynamic, AMeetingMustBePredictedInConsecutiveCyclesWithGiveWayConfirm) {
+  // The person of GivesWayToAPersonWalkingAtTheRobot (giving way from the first cycle by
+  // default): with give_way_confirm 3 the robot gives way only at the third cycle in a row that
+  // predicts the meeting; one cycle without the prediction (its velocity glitched away: the
+  // person standing still) starts the count again.
+  const ObstacleSet coming = corridorWith(Vec2(2.0, 0.05), Vec2(-0.5, 0.0));
+  const ObstacleSet still = corridorWith(Vec2(2.0, 0.05), Vec2(0.0, 0.0));
+  const State x{0.0, 0.0, 0.0, 0.3, 0.0};
+  const ReferencePair ref{Vec2::Zero(), Vec2(0.03, 0.0)};
+  ForceField at_once{giveWay()};
+  EXPECT_LT(at_once.step(0.0, x, ref, Vec2(0.6, 0.0), coming, 0.6, 0.1, 0.2).give_way, -0.5);
+  ForceFieldParams p = giveWay();
+  p.give_way_confirm = 3;
+  ForceField ff{p};
+  const std::vector<const ObstacleSet*> seq{&coming, &coming, &still, &coming, &coming, &coming};
+  const std::vector<bool> giving{false, false, false, false, false, true};
+  for (std::size_t k = 0; k < seq.size(); ++k) {
+    const ForceFieldOutput o = ff.step(0.1 * k, x, ref, Vec2(0.6, 0.0), *seq[k], 0.6, 0.1, 0.2);
+    EXPECT_EQ(o.give_way != 0.0, giving[k]) << "cycle " << k;
+  }
+}

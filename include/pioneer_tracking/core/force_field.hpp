@@ -73,6 +73,7 @@ struct ForceFieldParams {
   double leash = 0.3;            ///< [m] paced: ... but only while it is at most this far ahead
   bool give_way = true;          ///< paced: give way to movers coming at the robot
   double give_way_time = 5.0;    ///< [s] react to a meeting predicted within this time
+  int give_way_confirm = 1;      ///< … predicted in this many consecutive cycles (1: at once)
   double give_way_width = 0.55;  ///< [m] lateral distance of the robot from a mover's centre
   double give_way_angle = M_PI / 6.0;  ///< [rad] … to movers heading this close to straight at it
   double lane_angle = 0.5;             ///< [rad] … in a lane change at most this far off the way
@@ -155,14 +156,16 @@ class ForceField {
   Vec2 xd_alpha_ = Vec2::Zero();
   double t_enter_ = 0.0;
   int side_ = 0;
-  bool pocket_ = false;       ///< the escape acted in this avoidance: side_ is kept
-  double last_error_ = kInf;  ///< |x_ref − point| at the previous step
-  double last_step_ = 0.0;    ///< the reference's last displacement per period while it moved
-  int gw_side_ = 0;           ///< giving way: +1 left, −1 right, 0 not
-  double gw_offset_ = 0.0;    ///< … to this lateral offset from the reference [m]
-  double gw_until_ = -kInf;   ///< … until this time (held after the last threat) [s]
-  bool gw_yield_ = false;     ///< … without room: waiting
-  int gw_track_ = -1;         ///< … to this mover's track
+  bool pocket_ = false;        ///< the escape acted in this avoidance: side_ is kept
+  double last_error_ = kInf;   ///< |x_ref − point| at the previous step
+  double last_step_ = 0.0;     ///< the reference's last displacement per period while it moved
+  int gw_side_ = 0;            ///< giving way: +1 left, −1 right, 0 not
+  double gw_offset_ = 0.0;     ///< … to this lateral offset from the reference [m]
+  double gw_until_ = -kInf;    ///< … until this time (held after the last threat) [s]
+  bool gw_yield_ = false;      ///< … without room: waiting
+  int gw_track_ = -1;          ///< … to this mover's track
+  int gw_pending_track_ = -1;  ///< a threat not yet confirmed: its track …
+  int gw_pending_count_ = 0;   ///< … and the consecutive cycles it was predicted
   double body_half_width_ = RobotGeometry{}.halfWidth();  ///< [m] setBodyHalfWidth
   /// The nearest predicted meeting with a mover coming at the robot (giveWay).
   struct GiveWayMeeting {
