@@ -74,17 +74,15 @@ controller:
   # sample period To the law is designed for (the odometry period). [s] range (0, 1]
   period: 0.1
   # weight of the x error in the desired point, eq. (A13). range (0, 1)
-  k_x: 0.7
+  k_x: 0.8
   # weight of the y error in the desired point, eq. (A13). range (0, 1)
-  k_y: 0.92
+  k_y: 0.9
   # weight of the heading error, eq. (A14); 0 in the paper preset. range [0, 1)
-  k_psi: 0
+  k_psi: 0.3
   # scale of the desired linear velocity, eq. (15); < 1 leaves a lag. range (0, 1]
   k_u: 1
   # scale of the desired angular velocity, eq. (15). range (0, 1]
   k_omega: 1
-  # the least reduction of each axis's error per sample in eq. (A13) (its error then shrinks as min(k e, e - approach_step), at least to 0): the approach's tail ends on the path in finite time instead of geometrically; 0: (A13) as printed (the paper preset). [m] range [0, 0.1]
-  approach_step: 0.0015
   # limit on |u| and |uc| (A2); the Pioneer 3-DX's absolute maximum is 2.2 m/s. [m/s] range (0, 2.2]
   u_max: 0.6
   # limit on |omega| and |omega_c| (A2); absolute maximum 500 deg/s. [rad/s] range (0, 8.726646259971647]
@@ -118,7 +116,7 @@ controller:
   # estimate_offset: the offset of each velocity row affine in its own velocity (c0 + c1 v, recursive least squares): a steady-state gain error is compensated at every speed (false in the paper preset). bool
   offset_slope: true
   # estimate_offset: the weight per sample with which the law's offset follows the observers' (smaller: slower, less noise). range (0, 1]
-  offset_gain: 0.1
+  offset_gain: 0.03
   # estimate eq. (3)'s uncertainty delta online (Remark 1 sets it to 0) from the miss of the predicted velocity, and compensate it: integral action against a plant that differs from theta (false in the paper preset). bool
   estimate_disturbance: false
   # gain per sample of the delta observer (smaller: slower, less noise). range (0, 1]

@@ -8,8 +8,7 @@ Usage: bench_tracking.py [--runner PATH] [--seeds N] [--first-seed S] [--jobs N]
 Methods (all through the same runner, limits and plant): linear_algebra with the paper preset
 (the law as printed, reversing allowed as (A2) prints it) and with the project's default preset
 (the law with mid_heading, predict_step, exact_inverse, estimate_latency, estimate_response and
-estimate_offset with offset_slope, approach_step); the default with each of those switched off
-in turn, with the latency told
+estimate_offset with offset_slope); the default with each of those switched off in turn, with the latency told
 instead of estimated, with online theta, with velocity_ramp and with the delta observer; the baselines: the paper's kinematic part only (kinematic_only),
 Kanayama et al. (1990), the same through the default's inverse dynamics (kanayama_dynamic) and
 through eq. (7) as printed, with the latency told to its Smith predictor, and pure pursuit
@@ -53,11 +52,6 @@ from .stats import median, percentile
 
 IMAGE = os.path.join(ROOT, "docs", "images", "bench_tracking.png")
 
-# The kinematic-only baseline keeps the gains it was reported with (the default law's before it
-# gained approach_step and its retuned gains): a baseline's gains do not follow the default's.
-KINEMATIC_GAINS = ["--set", "controller.k_x=0.8", "--set", "controller.k_y=0.9", "--set",
-                   "controller.k_psi=0.3", "--set", "controller.offset_gain=0.03", "--set",
-                   "controller.approach_step=0"]
 # label -> runner arguments; {latency} is the profile's actuation latency [s].
 METHODS = [
     ("linear_algebra, paper preset", ["--preset", "paper"]),
@@ -75,8 +69,6 @@ METHODS = [
                                          "controller.estimate_offset=false"]),
     ("default without offset_slope", ["--preset", "default", "--set",
                                       "controller.offset_slope=false"]),
-    ("default without approach_step", ["--preset", "default", "--set",
-                                       "controller.approach_step=0"]),
     ("default, latency told instead of estimated",
      ["--preset", "default", "--set", "controller.estimate_latency=false", "--set",
       "controller.latency={latency}"]),
@@ -89,7 +81,7 @@ METHODS = [
     # as the default (exact_inverse), and through eq. (7) as printed in its own row.
     ("kinematic-only (linear_algebra without eq. 7)",
      ["--preset", "default", "--set", "controller.kinematic_only=true", "--set",
-      "controller.mid_heading=false", "--set", "controller.predict_step=false"] + KINEMATIC_GAINS),
+      "controller.mid_heading=false", "--set", "controller.predict_step=false"]),
     ("kanayama", ["--preset", "default", "--set", "controller.method=kanayama"]),
     ("kanayama_dynamic", ["--preset", "default", "--set", "controller.method=kanayama_dynamic"]),
     ("kanayama_dynamic + latency told",

@@ -8,8 +8,7 @@ Criterion (lower is better): the mean over the trajectories circle, eight and ra
 scripts/bench_tracking.py, same generator) of the p95 over the tuning seeds of the max error
 after reaching the path [mm], under the `lab` profile (laser plant, noise, one sample of
 latency) for the baselines; for the default linear-algebra law (`--method linear_algebra`: k_x,
-k_y, k_psi, approach_step, offset_gain) under every profile of the suite (ideal, lab, lab+loaded,
-lab_jitter+loaded, driver: PROFILES below; `--profiles` chooses others); for NMPC
+k_y, k_psi) under lab, lab+loaded and lab_jitter+loaded (PROFILES below); for NMPC
 (`--method nmpc`: horizon, rate and terminal weights) on its row with the latency told to its
 predictor (`lab` has 100 ms of it, which the default law estimates), under `lab` as the
 baselines. A run that never
@@ -39,10 +38,9 @@ GRIDS = {
     "pure_pursuit": [("pursuit_lookahead", [0.3, 0.5, 0.8, 1.0, 1.5, 2.0, 3.0]),
                      ("pursuit_k_v", [0.0, 0.5, 1.0, 2.0, 3.0, 5.0])],
     # The project's default law (mid_heading, predict_step, exact_inverse, estimate_latency).
-    "linear_algebra": [("k_x", [0.7, 0.75, 0.8, 0.85, 0.88, 0.9, 0.92, 0.95]),
-                       ("k_y", [0.7, 0.75, 0.8, 0.85, 0.88, 0.9, 0.92, 0.95]),
+    "linear_algebra": [("k_x", [0.8, 0.85, 0.88, 0.9, 0.92, 0.95]),
+                       ("k_y", [0.8, 0.85, 0.88, 0.9, 0.92, 0.95]),
                        ("k_psi", [0.0, 0.1, 0.3, 0.5]),
-                       ("approach_step", [0.0, 0.0005, 0.001, 0.0015, 0.002, 0.003]),
                        ("offset_gain", [0.01, 0.02, 0.03, 0.05, 0.1])],
     # Nonlinear MPC (nmpc.hpp): the horizon [samples] and the weights of its objective.
     # (NMPC is slow, several ms per sample: a coarse grid, one pass is what fits; the terminal
@@ -58,14 +56,12 @@ SHARED = {"kanayama": ["kanayama", "kanayama_dynamic"], "pure_pursuit": ["pure_p
 # The profiles of the criterion: the baselines were tuned under `lab`; the default law under lab,
 # lab with the loaded plant and lab_jitter with it, since its gains must not trade robustness to
 # the plant for precision on the nominal one (k_x = 0.85 is best under lab alone and loses the
-# loaded eight); since approach_step (whose gain is the approach's end, seen best without noise)
-# under every profile of the suite, ideal and the driver robot included.
+# loaded eight).
 PROFILES = {"kanayama": ["lab"], "pure_pursuit": ["lab"],
-            "linear_algebra": ["ideal", "lab", "lab+loaded", "lab_jitter+loaded", "driver"],
-            "nmpc": ["lab"]}
+            "linear_algebra": ["lab", "lab+loaded", "lab_jitter+loaded"], "nmpc": ["lab"]}
 START = {"kanayama_k_x": 2.0, "kanayama_k_y": 16.0, "kanayama_k_theta": 8.0,
          "pursuit_lookahead": 0.8, "pursuit_k_v": 1.0,  # = the defaults before tuning
-         "k_x": 0.9, "k_y": 0.9, "k_psi": 0.0, "offset_gain": 0.05, "approach_step": 0.0,
+         "k_x": 0.9, "k_y": 0.9, "k_psi": 0.0, "offset_gain": 0.05,
          "nmpc_horizon": 15, "nmpc_rate_weight": 1e-3}
 PENALTY_MM = 1000.0
 
@@ -103,8 +99,6 @@ def main(argv=None):
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "tune_baselines"))
     ap.add_argument("--method", action="append", choices=sorted(GRIDS))
-    ap.add_argument("--profiles", help="comma-separated profiles of the criterion instead of "
-                    "the method's own (PROFILES)")
     args = ap.parse_args(argv)
     lo, hi = (int(x) for x in args.seeds.split("-"))
     seeds = list(range(lo, hi + 1))
@@ -123,8 +117,7 @@ def main(argv=None):
                 key = tuple(sorted(g.items()))
                 if key not in cache:
                     cache[key] = evaluate(args.runner, SHARED[method], g, seeds, tmp, scen_dir,
-                                          args.jobs, args.profiles.split(",")
-                                          if args.profiles else PROFILES[method])
+                                          args.jobs, PROFILES[method])
                     log.append(dict(method=method, **g, cost_mm=cache[key][0],
                                     **{"p95 %s mm" % t: c for t, c in cache[key][1]}))
                 return cache[key][0]

@@ -14,7 +14,6 @@ ControllerParams ControllerParams::paperPreset() {
   p.k_x = p.k_y = 0.9;
   p.k_psi = 0.0;
   p.k_u = p.k_omega = 1.0;
-  p.approach_step = 0.0;
   p.u_max = 0.6;
   p.omega_max = 60.0 * M_PI / 180.0;
   p.allow_reverse = true;  // (A2) is symmetric: |u| <= u_max
@@ -61,11 +60,6 @@ const ParamTable<ControllerParams>& ControllerParams::params() {
                   "scale of the desired linear velocity, eq. (15); < 1 leaves a lag"),
         makeParam("k_omega", &P::k_omega, Range::openClosed(0.0, 1.0), "",
                   "scale of the desired angular velocity, eq. (15)"),
-        makeParam("approach_step", &P::approach_step, Range::closed(0.0, 0.1), "m",
-                  "the least reduction of each axis's error per sample in eq. (A13) (its error "
-                  "then shrinks as min(k e, e - approach_step), at least to 0): the approach's "
-                  "tail ends on the path in finite time instead of geometrically; 0: (A13) as "
-                  "printed (the paper preset)"),
         makeParam("u_max", &P::u_max, Range::openClosed(0.0, 2.2), "m/s",
                   "limit on |u| and |uc| (A2); the Pioneer 3-DX's absolute maximum is 2.2 m/s"),
         makeParam("omega_max", &P::omega_max, Range::openClosed(0.0, 500.0 * M_PI / 180.0), "rad/s",
@@ -621,12 +615,6 @@ double clampTo(double v, double lo, double hi, bool& saturated) {
 }
 }  // namespace
 
-double shrinkError(double e, double k, double step) {
-  if (!(step > 0.0)) return k * e;  // (A13) as printed
-  const double m = std::max(0.0, std::min(k * std::abs(e), std::abs(e) - step));
-  return std::copysign(m, e);
-}
-
 void limitAndCompensate(const ControllerParams& p, const Theta& theta, double u_min, bool dynamic,
                         const State& x, ControllerOutput& out, const Disturbance& delta) {
   const double ud = clampTo(out.u_d, u_min, p.u_max, out.saturated_u);
@@ -719,9 +707,9 @@ ControllerOutput LinearAlgebraController::law(const State& x, const State& from,
   const double a = p.model.a;
   const Theta& th = p.model.theta;
 
-  // (A13) desired next position; approach_step: each axis's error shrinks by at least that
-  out.desired = Vec2(ref_next.x() - shrinkError(ref_now.x() - from.x, p.k_x, p.approach_step),
-                     ref_next.y() - shrinkError(ref_now.y() - from.y, p.k_y, p.approach_step));
+  // (A13) desired next position
+  out.desired = Vec2(ref_next.x() - p.k_x * (ref_now.x() - from.x),
+                     ref_next.y() - p.k_y * (ref_now.y() - from.y));
   const double dx = out.desired.x() - from.x;
   const double dy = out.desired.y() - from.y;
   const double psi_ez_k = has_psi_ez_ ? psi_ez_ : from.psi;

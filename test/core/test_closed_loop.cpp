@@ -264,9 +264,6 @@ TEST(ClosedLoop, VelocityRampTracksTheIdealEightWithinTwoMillimetres) {
   for (int ramp = 0; ramp < 2; ++ramp) {
     ControllerParams cp = ControllerParams::defaults();
     cp.velocity_ramp = ramp == 1;
-    // approach_step's dead-beat tail removes the same transient's residue on the ideal plant
-    // (0.46 mm without the ramp); off, so that what the ramp removes is what is measured.
-    cp.approach_step = 0.0;
     LinearAlgebraController c(cp);
     ClosedLoopConfig cfg;
     cfg.initial = State{0.5, 0.0, 0.0, 0.0, 0.0};

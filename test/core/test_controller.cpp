@@ -75,11 +75,6 @@ TEST(LinearAlgebraController, LimitCycleGuardWatchesTheTrajectoryNotTheFieldsPoi
     ControllerParams cp = ControllerParams::defaults();
     cp.estimate_latency = cp.estimate_response = false;
     cp.limit_cycle_guard = true;
-    // The synthetic swing (a reference jumping from side to side of a robot held still) swings
-    // ω between its limits only with a heading weight: k_ψ = 0.3, the default's before the
-    // gains were tuned with approach_step (with k_ψ = 0 the same commands swing less than the
-    // guard's 20 u_max in its window).
-    cp.k_psi = 0.3;
     LinearAlgebraController c(cp);
     const State x{0.0, 0.0, 0.0, 0.0, 0.0};
     bool degraded = false;
@@ -630,61 +625,6 @@ TEST(LinearAlgebraController, PredictedStepDecaysAtKxWithoutOvershoot) {
   }
 }
 
-// approach_step: (A13)'s error term by hand — geometric above d / (1 − k), at least d less per
-// sample below, zero (dead-beat) once the error is under d; odd in e; k e when d = 0.
-TEST(LinearAlgebraController, ApproachStepShrinksByAtLeastTheStepByHand) {
-  EXPECT_DOUBLE_EQ(shrinkError(0.05, 0.9, 0.002), 0.045);    // k e: above d / (1 − k) = 20 mm
-  EXPECT_DOUBLE_EQ(shrinkError(0.01, 0.9, 0.002), 0.008);    // e − d (k e would be 9 mm)
-  EXPECT_DOUBLE_EQ(shrinkError(-0.01, 0.9, 0.002), -0.008);  // odd
-  EXPECT_DOUBLE_EQ(shrinkError(0.0015, 0.9, 0.002), 0.0);    // below d: on the path
-  EXPECT_DOUBLE_EQ(shrinkError(0.02, 0.9, 0.002), 0.018);    // the boundary d / (1 − k)
-  EXPECT_DOUBLE_EQ(shrinkError(0.01, 0.9, 0.0), 0.009);      // (A13) as printed
-  EXPECT_EQ(ControllerParams::paperPreset().approach_step, 0.0);
-}
-
-// approach_step in the closed loop: on a straight line from 2 cm beside it (model = plant,
-// predict_step and exact_inverse, no limits) the lateral error follows the recurrence
-// e(k+1) = max(0, min(k e, e − d)) by hand: it reaches the line (within 5 µm) at the sample the
-// recurrence counts, give or take one (the first command acts from the second sample on), and
-// then stays within 0.25 mm (the end of the constant-rate tail is a velocity step the heading's
-// return rings with: 0.17 mm measured). (A13) as printed is geometric there: k^(n−1) e0 ± 25 %.
-TEST(LinearAlgebraController, ApproachStepReachesTheLineWhenTheRecurrenceSays) {
-  const double k = 0.9, d = 0.001, e0 = 0.02;
-  int expected = 0;
-  for (double e = e0; e > 1e-6; ++expected) e = std::max(0.0, std::min(k * e, e - d));
-  LineSpec ls;
-  ls.start = Vec2(0.0, 0.0);
-  ls.end = Vec2(20.0, 0.0);
-  ls.speed = 0.3;
-  const TrajectoryPtr line = makeLine(ls);
-  auto lateral = [&](double step) {
-    ControllerParams p = unlimited();
-    p.k_x = p.k_y = k;
-    p.exact_inverse = p.predict_step = true;
-    p.approach_step = step;
-    LinearAlgebraController c(p);
-    const DynamicModel plant(p.model);
-    State x{0.0, e0, 0.0, 0.3, 0.0};
-    std::vector<double> ys;
-    for (int n = 0; n < 60; ++n) {
-      ys.push_back(x.y);
-      x = plant.rk4Step(x, c.step(x, *line, 0.1 * n).command, 0.1, 10);
-    }
-    return ys;
-  };
-  const std::vector<double> ours = lateral(d), paper = lateral(0.0);
-  int first = -1;
-  double after = 0.0;
-  for (std::size_t n = 0; n < ours.size(); ++n) {
-    if (first < 0 && std::abs(ours[n]) < 5e-6) first = static_cast<int>(n);
-    if (first >= 0) after = std::max(after, std::abs(ours[n]));
-  }
-  EXPECT_NEAR(first, expected + 1, 1) << "the recurrence: " << expected + 1;
-  EXPECT_LT(after, 2.5e-4);
-  const double geometric = std::pow(k, expected) * e0;  // ≈ 3.3 mm at sample 18
-  EXPECT_NEAR(paper[static_cast<std::size_t>(expected + 1)], geometric, 0.25 * geometric);
-}
-
 // ---------------------------------------------------------------------------------------------
 // estimate_offset: the steady-state offset of each velocity row's response.
 
@@ -695,9 +635,6 @@ namespace {
 double circleWithDelta(bool estimate_offset, const Disturbance& delta, Disturbance* in_use) {
   ControllerParams cp = ControllerParams::defaults();
   cp.estimate_offset = estimate_offset;
-  // approach_step's dead-beat tail pushes back on a steady offset by itself (the circle without
-  // the estimate: 0.7 mm instead of 4.4); off, so that the offset's part is what is measured.
-  cp.approach_step = 0.0;
   LinearAlgebraController c(cp);
   const DynamicModel plant(cp.model);
   CircleSpec cs;

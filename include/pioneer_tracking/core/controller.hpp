@@ -39,22 +39,14 @@ struct ControllerParams {
   ModelParams model;    ///< the controller's internal model (θ and a); nominal θ by default
   double period = 0.1;  ///< To [s], the sample period the law is designed for
   // The default law's gains: tuned by scripts/tune_baselines.py --method linear_algebra on the
-  // tuning seeds 1000-1009, never the reported ones, together with approach_step and offset_gain
-  // (docs/algorithm.md, "Gains"). The paper preset keeps 0.9, 0.9, 0.
-  double k_x = 0.7;      ///< weight of the x error, (A13), in (0, 1)
-  double k_y = 0.92;     ///< weight of the y error, (A13), in (0, 1)
-  double k_psi = 0.0;    ///< weight of the heading error, (A14), in [0, 1)
+  // tuning seeds 1000-1009, never the reported ones (docs/algorithm.md, "Gains"). The paper
+  // preset keeps 0.9, 0.9, 0.
+  double k_x = 0.8;      ///< weight of the x error, (A13), in (0, 1)
+  double k_y = 0.9;      ///< weight of the y error, (A13), in (0, 1)
+  double k_psi = 0.3;    ///< weight of the heading error, (A14), in [0, 1)
   double k_u = 1.0;      ///< scale of ud, eq. (15), in (0, 1]
   double k_omega = 1.0;  ///< scale of ωd, eq. (15), in (0, 1]
-  /// The approach's tail [m]. (A13) shrinks each axis's error geometrically, e(k+1) = k e(k):
-  /// the last millimetres take as long as the first centimetres (k_y = 0.9: 1 mm → 0.1 mm in
-  /// 22 samples). With approach_step d > 0 each axis's error shrinks by at least d per sample,
-  ///     e(k+1) = sign(e) max(0, min(k |e|, |e| − d)),
-  /// so the tail is crossed in |e|/d samples and ends on the path (dead-beat below d) instead of
-  /// creeping toward it; above |e| = d / (1 − k) it is (A13) unchanged. 0: (A13) as printed
-  /// (the paper preset). 1.5 mm: tuned with the gains (scripts/tune_baselines.py).
-  double approach_step = 0.0015;
-  double u_max = 0.6;  ///< [m/s] limit on |u| (A2); the paper uses 0.6 (0.4 in the office)
+  double u_max = 0.6;    ///< [m/s] limit on |u| (A2); the paper uses 0.6 (0.4 in the office)
   double omega_max = 60.0 * M_PI / 180.0;  ///< [rad/s] limit on |ω| (A2); the paper: 60 °/s
   bool allow_reverse = false;              ///< allow uc < 0 (the LMS200 sees only forward)
   bool kinematic_only = false;             ///< skip eq. (7): send (ud, ωd) directly (a baseline)
@@ -118,8 +110,8 @@ struct ControllerParams {
   /// misses of one observer of the candidate in use (latency and scales as adopted).
   bool offset_slope = true;
   /// estimate_offset: the law's offset follows the observers' by this weight per sample (a slow
-  /// mean of theirs, ≈ 1 s at 0.1; tuned like the gains on the seeds 1000-1009).
-  double offset_gain = 0.1;
+  /// mean of theirs, ≈ 3 s at 0.03; tuned like the gains on the seeds 1000-1009).
+  double offset_gain = 0.03;
   /// The safety net: when more than kGuardFraction of the commands of the last kGuardWindow
   /// samples were at a limit while the robot was on the path (within kGuardError), and the
   /// command swung meanwhile through more than kGuardSwing × u_max (a turn onto the path holds a
@@ -272,10 +264,6 @@ void rememberSent(std::deque<Command>& sent, const Command& c, double longest, d
 /// The caller changed the last command after the step (a cap, a stop): the memory holds what was
 /// really sent. Non-finite commands are ignored.
 void replaceLastSent(std::deque<Command>& sent, const Command& c);
-
-/// (A13)'s error term with approach_step: k e when `step` is 0 (as printed), else
-/// sign(e) max(0, min(k |e|, |e| − step)) — the error one sample on shrinks by at least `step`.
-double shrinkError(double e, double k, double step);
 
 /// The limits (A2) on the desired velocities out.u_d, out.omega_d (u in [u_min, u_max]), then
 /// eq. (7) with `theta` when `dynamic` (else the limited velocities are the command), then the
