@@ -189,6 +189,13 @@ double cosPhi(const Vec2& pr, const Vec2& pd, const Vec2& po) {
   return a.dot(b) / (na * nb);
 }
 
+// Whether any cluster of `obs` is a confirmed mover.
+bool hasMover(const ObstacleSet& obs) {
+  for (const ObstacleCluster& c : obs.clusters)
+    if (c.moving) return true;
+  return false;
+}
+
 Vec2 rotate(const Vec2& v, double ang) {
   const double c = std::cos(ang), s = std::sin(ang);
   return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
@@ -446,15 +453,26 @@ std::size_t ForceField::eq21Nearest(const State& x, const Vec2& look, const Obst
   };
   // A static return further than both the nearest so far and the zone changes nothing: skipped on
   // its squared distance (with a margin of 1e-12, far above the rounding, so that only returns
-  // whose distance is surely ≥ out.dist and > zone_hold are skipped: the same decisions).
+  // whose distance is surely ≥ the nearest so far and > zone_hold are skipped: the same
+  // decisions). The nearest so far in locals, the arrays through pointers (the loop writes none):
+  // the usual return costs a squared distance and a comparison (a mover is looked up if any).
   const double zone_hold2 = zone_hold * zone_hold;
-  for (std::size_t i = 0; i < obs.points.size(); ++i) {
-    const Vec2& q = obs.points[i];
-    const std::size_t ci = i < obs.cluster.size() ? obs.cluster[i] : obs.clusters.size();
-    const bool mover = p.dynamic && ci < obs.clusters.size() && obs.clusters[ci].moving;
+  const std::size_t n = obs.points.size(), n_cluster = obs.cluster.size(),
+                    n_clusters = obs.clusters.size();
+  const Vec2* points = obs.points.data();
+  const std::size_t* cluster = obs.cluster.data();
+  const ObstacleCluster* clusters = obs.clusters.data();
+  const bool any_mover = p.dynamic && hasMover(obs);
+  double best = out.dist, best_now = out.dist_now;
+  double skip2 = std::max(best * best, zone_hold2) * (1.0 + 1e-12);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& q = points[i];
     const double sq = (q - centre).squaredNorm();
-    if (!mover && sq > std::max(out.dist * out.dist, zone_hold2) * (1.0 + 1e-12)) continue;
-    const Vec2 vo = mover ? obs.clusters[ci].velocity : Vec2::Zero();
+    if (sq > skip2 && !any_mover) continue;
+    const std::size_t ci = i < n_cluster ? cluster[i] : n_clusters;
+    const bool mover = any_mover && ci < n_clusters && clusters[ci].moving;
+    if (!mover && sq > skip2) continue;
+    const Vec2 vo = mover ? clusters[ci].velocity : Vec2::Zero();
     const double now_dist = std::sqrt(sq);
     const double dist =
         mover ? ((q + vo * p.predict_time) - (centre + vr * p.predict_time)).norm() : now_dist;
@@ -464,10 +482,11 @@ std::size_t ForceField::eq21Nearest(const State& x, const Vec2& look, const Obst
       if (counts && use_cone && now_dist > 1e-9)
         counts = (q - centre).dot(head) >= cone_cos * now_dist;
     }
-    if (counts && dist < out.dist) {
-      out.dist = dist;
-      out.dist_now = now_dist;
+    if (counts && dist < best) {
+      best = dist;
+      best_now = now_dist;
       nearest = i;
+      skip2 = std::max(best * best, zone_hold2) * (1.0 + 1e-12);
     }
     if (std::min(dist, now_dist) > zone_hold) continue;
     const Vec2 qp = q + vo * p.predict_time;
@@ -479,6 +498,8 @@ std::size_t ForceField::eq21Nearest(const State& x, const Vec2& look, const Obst
     if (!hold && (inWay(q, p.release_cos, w) || (mover && inWay(qp, p.release_cos, w))))
       hold = true;
   }
+  out.dist = best;
+  out.dist_now = best_now;
   out.have_obstacle = std::min(out.dist, out.dist_now) <= zone_hold;
   if (out.have_obstacle) {
     out.obstacle = obs.points[nearest];
