@@ -387,7 +387,8 @@ ForceFieldOutput TrackerCore::baselineStep(double /*t*/, const State& x, const R
 }
 
 Reject TrackerCore::onScan(const ScanInput& scan, const Pose2& laser_in_base) {
-  const Reject r = checkScan(scan, scratch_, &beams_);
+  double nearest = kInf;  // the smallest range of the scan's points
+  const Reject r = checkScan(scan, scratch_, &beams_, &nearest);
   if (r != Reject::kNone) {
     scan_rejects_.add(r);
     return r;
@@ -423,8 +424,13 @@ Reject TrackerCore::onScan(const ScanInput& scan, const Pose2& laser_in_base) {
     for (const double cy : {-y_hi, y_hi}) reach = std::max(reach, (Vec2(cx, cy) - at).norm());
   const double reach2 = (reach + 1e-6) * (reach + 1e-6);
   obstacle_ahead_ = false;
+  // Every point's squared norm is its range squared within a relative 1e-15 (the rounding of
+  // d cos, d sin and their squares): when the nearest range is beyond reach with a margin of 1e-9,
+  // no point passes the test below, and the loop is not needed (the usual scan).
+  const bool all_beyond = nearest * nearest * (1.0 - 1e-9) > reach2;
   const PoseTransform mount(laser_in_base);
-  for (const auto& pl : scratch_) {
+  for (std::size_t i = 0, n = all_beyond ? 0 : scratch_.size(); i < n; ++i) {
+    const Vec2& pl = scratch_[i];
     if (!(pl.squaredNorm() <= reach2)) continue;
     const Vec2 p = mount.apply(pl);
     if (p.x() >= x_lo && p.x() <= x_hi && std::abs(p.y()) <= y_hi) {

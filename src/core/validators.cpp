@@ -1,5 +1,6 @@
 #include "pioneer_tracking/core/validators.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pioneer_tracking {
@@ -70,8 +71,9 @@ Reject OdometryValidator::check(const OdometryInput& in, double& yaw) {
   return Reject::kNone;
 }
 
-Reject checkScan(const ScanInput& in, std::vector<Vec2>& pts, BeamTable* table) {
+Reject checkScan(const ScanInput& in, std::vector<Vec2>& pts, BeamTable* table, double* nearest) {
   pts.clear();
+  if (nearest) *nearest = INFINITY;
   if (in.ranges.empty()) return Reject::kEmptyScan;
   if (in.ranges.size() > 10000) return Reject::kTooManyBeams;
   if (!std::isfinite(in.angle_min) || !std::isfinite(in.angle_max) ||
@@ -107,6 +109,7 @@ Reject checkScan(const ScanInput& in, std::vector<Vec2>& pts, BeamTable* table) 
   size_t kept = 0;
   const float* ranges = in.ranges.data();
   const double range_min = in.range_min, range_max = in.range_max;
+  double closest = INFINITY;
   for (size_t i = 0; i < n; ++i) {
     const double r = ranges[i];
     double d;
@@ -119,6 +122,7 @@ Reject checkScan(const ScanInput& in, std::vector<Vec2>& pts, BeamTable* table) 
       // beyond range_max (discarded).
       continue;
     }
+    closest = std::min(closest, d);
     if (table) {
       out[kept++] = Vec2(d * table->cos[i], d * table->sin[i]);
     } else {
@@ -127,6 +131,7 @@ Reject checkScan(const ScanInput& in, std::vector<Vec2>& pts, BeamTable* table) 
     }
   }
   pts.resize(kept);
+  if (nearest) *nearest = closest;
   return Reject::kNone;
 }
 

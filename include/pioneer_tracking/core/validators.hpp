@@ -88,6 +88,9 @@ struct BeamTable {
 /// laser frame: NaN and values above range_max or negative (finite) are dropped, +Inf is free
 /// (dropped), −Inf, 0 and anything in [0, range_min] mean "something too close" (a point at
 /// range_min). A negative angle_increment is legal. `table` (optional) caches the beams' cos/sin.
-Reject checkScan(const ScanInput& in, std::vector<Vec2>& points_laser, BeamTable* table = nullptr);
+/// `nearest` (optional): the smallest range of the points (+Inf when there are none), so that a
+/// caller can tell that no point lies within some distance without looking at each.
+Reject checkScan(const ScanInput& in, std::vector<Vec2>& points_laser, BeamTable* table = nullptr,
+                 double* nearest = nullptr);
 
 }  // namespace pioneer_tracking
