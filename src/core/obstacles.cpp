@@ -77,35 +77,24 @@ void furthestFromChord(const ObstacleSet& s, std::size_t i, std::size_t j, doubl
       const Vec2& p = s.points[k];
       return std::abs(d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()));
     };
-    // Two running maxima (even and odd returns, each keeping its first index), then the larger,
-    // the earlier on a tie: the first return of the largest cross product, as one loop finds it.
-    double top = -1.0, top1 = -1.0;
-    std::size_t at1 = i, k = i + 1;
-    for (; k + 1 < j; k += 2) {
-      const double c0 = cross(k), c1 = cross(k + 1);
-      if (c0 > top) {
-        top = c0;
-        at = k;
-      }
-      if (c1 > top1) {
-        top1 = c1;
-        at1 = k + 1;
-      }
+    // The largest cross product first: four running maxima, no index kept (a maximum is exact in
+    // any order). Most chords split nothing, and need no more.
+    double t0 = -1.0, t1 = -1.0, t2 = -1.0, t3 = -1.0;
+    std::size_t k = i + 1;
+    for (; k + 3 < j; k += 4) {
+      t0 = std::max(t0, cross(k));
+      t1 = std::max(t1, cross(k + 1));
+      t2 = std::max(t2, cross(k + 2));
+      t3 = std::max(t3, cross(k + 3));
     }
-    if (k < j && cross(k) > top) {
-      top = cross(k);
-      at = k;
-    }
-    if (top1 > top || (top1 == top && at1 < at)) {
-      top = top1;
-      at = at1;
-    }
+    for (; k < j; ++k) t0 = std::max(t0, cross(k));
+    const double top = std::max(std::max(t0, t1), std::max(t2, t3));
     if (top >= 0.0) worst = top / n;
-    // Where it splits, at the first return of the largest distance as divided: an earlier cross
-    // product a few ulp below the largest may round to the same distance (then it is that one).
+    // Where it splits: the first return whose distance, as divided, is the largest — the first of
+    // the largest cross product, or an earlier one a few ulp below it that rounds to the same.
     if (worst > tol) {
       const double near = top * (1.0 - 1e-15);
-      for (std::size_t e = i + 1; e < at; ++e) {
+      for (std::size_t e = i + 1; e < j; ++e) {
         const double c = cross(e);
         if (c >= near && c / n == worst) {
           at = e;
@@ -341,11 +330,15 @@ void closeCluster(ObstacleSet& out, const std::vector<Vec2>& points_laser, Obsta
     out.clusters.push_back(c);  // (not truncated: every return surely inside)
     return;
   }
-  for (std::size_t i = begin; i < k && !c.truncated; ++i) {
-    if (edge.inside.surelyInside(points_laser[work.source[i]])) continue;
+  // Truncated: any return outside. The returns run with the beams, so a cluster at the edge has
+  // its edge return first or last: those two are tested first (an "or" in any order is the same).
+  const auto outside = [&](std::size_t i) {
+    if (edge.inside.surelyInside(points_laser[work.source[i]])) return false;
     const double b = bearingOf(points_laser, work, i);
-    c.truncated = b <= edge.lo || b >= edge.hi;
-  }
+    return b <= edge.lo || b >= edge.hi;
+  };
+  c.truncated = outside(k - 1) || outside(begin);
+  for (std::size_t i = begin + 1; i + 1 < k && !c.truncated; ++i) c.truncated = outside(i);
   out.clusters.push_back(c);
 }
 
@@ -364,8 +357,10 @@ void memoryCandidates(const ObstacleSet& before, double now, const Pose2& L,
   const Vec2* points = before.points.data();
   const double* seen = before.seen.data();
   for (std::size_t i = 0; i < n; ++i) {
-    const double age = now - (i < n_seen ? seen[i] : before.stamp);
+    // Surely beyond memory_range (the usual return): decided on the squared distance alone.
     const Vec2 v = points[i] - at;
+    if (v.squaredNorm() > too_far.above2) continue;
+    const double age = now - (i < n_seen ? seen[i] : before.stamp);
     if (!(age <= p.memory_time) || too_far(v)) continue;
     if (in_view.surelyInside(Vec2(cy * v.x() + sy * v.y(), cy * v.y() - sy * v.x()))) continue;
     out.push_back(i);
@@ -422,13 +417,15 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
   source.resize(points_laser.size());
   out.points.resize(points_laser.size());
   const PoseTransform to_odom(laser_in_odom);
+  const Vec2 origin(to_odom.x, to_odom.y), cs(to_odom.c, to_odom.s), sc(-to_odom.s, to_odom.c);
   const NormAbove too_far(p.max_range);
   std::size_t kept = 0;
   for (std::size_t i = 0; i < points_laser.size(); ++i) {
     const Vec2& pl = points_laser[i];
     // (A squared norm surely below max_range² is finite: the usual return needs no more tests.)
     if (!too_far.surelyWithin(pl) && (!pl.allFinite() || too_far(pl))) continue;
-    out.points[kept] = to_odom.apply(pl);
+    // (x + c·lx − s·ly, y + s·lx + c·ly) as PoseTransform::apply computes it, in two-wide steps.
+    out.points[kept] = (origin + cs * pl.x()) + sc * pl.y();
     source[kept] = i;
     ++kept;
   }
@@ -473,8 +470,15 @@ void rememberObstacles(const ObstacleSet& before, double fov_min, double fov_max
   memoryCandidates(before, now.stamp, L, BearingWindow(fov_min, fov_max), p, work.candidates);
   std::vector<std::size_t>& seg_map = work.seg_map;
   std::vector<std::size_t>& clu_map = work.clu_map;
-  seg_map.assign(before.segments.size(), static_cast<std::size_t>(-1));
-  clu_map.assign(before.clusters.size(), static_cast<std::size_t>(-1));
+  const std::size_t n_clusters = before.clusters.size(), n_segments = before.segments.size();
+  const std::size_t none = static_cast<std::size_t>(-1), n_seen = before.seen.size();
+  seg_map.assign(n_segments, none);
+  clu_map.assign(n_clusters, none);
+  const std::size_t room = first_point + work.candidates.size();  // (no-ops once grown)
+  now.points.reserve(room);
+  now.segment.reserve(room);
+  now.cluster.reserve(room);
+  now.seen.reserve(room);
   for (const std::size_t i : work.candidates) {
     const Vec2& q = before.points[i];
     const Vec2 v = q - at;
@@ -484,8 +488,8 @@ void rememberObstacles(const ObstacleSet& before, double fov_min, double fov_max
       if (bearing >= fov_min && bearing <= fov_max) continue;  // in view: the new scan has it
     }
     const std::size_t oc = before.cluster[i], os = before.segment[i];
-    if (oc < before.clusters.size() && before.clusters[oc].moving) continue;  // it has moved on
-    if (oc < clu_map.size() && clu_map[oc] == static_cast<std::size_t>(-1)) {
+    if (oc < n_clusters && before.clusters[oc].moving) continue;  // it has moved on
+    if (oc < n_clusters && clu_map[oc] == none) {
       clu_map[oc] = now.clusters.size();
       ObstacleCluster c;
       c.begin = c.end = now.points.size();
@@ -493,19 +497,22 @@ void rememberObstacles(const ObstacleSet& before, double fov_min, double fov_max
       c.wall = before.clusters[oc].wall;
       now.clusters.push_back(c);
     }
-    if (os < seg_map.size() && seg_map[os] == static_cast<std::size_t>(-1)) {
+    if (os < n_segments && seg_map[os] == none) {
       seg_map[os] = now.segments.size();
       ObstacleSegment sg;
       sg.first = sg.last = now.points.size();
       sg.a = sg.b = q;
       now.segments.push_back(sg);
     }
-    const std::size_t nc = oc < clu_map.size() ? clu_map[oc] : now.clusters.size() - 1;
-    const std::size_t ns = os < seg_map.size() ? seg_map[os] : now.segments.size() - 1;
+    const std::size_t nc = oc < n_clusters ? clu_map[oc] : now.clusters.size() - 1;
+    const std::size_t ns = os < n_segments ? seg_map[os] : now.segments.size() - 1;
     ObstacleSegment& sg = now.segments[ns];
     sg.last = now.points.size();
     sg.b = q;
-    now.push(q, ns, nc, i < before.seen.size() ? before.seen[i] : before.stamp);
+    now.points.push_back(q);
+    now.segment.push_back(ns);
+    now.cluster.push_back(nc);
+    now.seen.push_back(i < n_seen ? before.seen[i] : before.stamp);
     ObstacleCluster& c = now.clusters[nc];
     c.end = now.points.size();
     c.seg_end = std::max(c.seg_end, ns + 1);
