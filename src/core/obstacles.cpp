@@ -313,15 +313,17 @@ void closeCluster(ObstacleSet& out, const std::vector<Vec2>& points_laser, Obsta
   // running maxima (a maximum is exact in any order).
   double radius2 = 0.0, radius2_odd = 0.0;
   const std::size_t index = out.clusters.size();
+  const Vec2* pts = out.points.data();
+  std::size_t* cluster = out.cluster.data();
   std::size_t r = begin;
   for (; r + 1 < k; r += 2) {
-    radius2 = std::max(radius2, (out.points[r] - c.centre).squaredNorm());
-    radius2_odd = std::max(radius2_odd, (out.points[r + 1] - c.centre).squaredNorm());
-    out.cluster[r] = out.cluster[r + 1] = index;
+    radius2 = std::max(radius2, (pts[r] - c.centre).squaredNorm());
+    radius2_odd = std::max(radius2_odd, (pts[r + 1] - c.centre).squaredNorm());
+    cluster[r] = cluster[r + 1] = index;
   }
   if (r < k) {
-    radius2 = std::max(radius2, (out.points[r] - c.centre).squaredNorm());
-    out.cluster[r] = index;
+    radius2 = std::max(radius2, (pts[r] - c.centre).squaredNorm());
+    cluster[r] = index;
   }
   c.radius = std::sqrt(std::max(radius2, radius2_odd));
   for (std::size_t s = c.seg_begin; s < c.seg_end; ++s)
@@ -378,9 +380,12 @@ void finishRemembered(ObstacleSet& now, std::size_t first_point, std::size_t fir
   std::vector<std::size_t>& sizes = work.sizes;
   sums.assign(count, Vec2::Zero());
   sizes.assign(count, 0);
-  for (std::size_t i = first_point; i < now.points.size(); ++i) {
-    sums[now.cluster[i] - first_cluster] += now.points[i];
-    ++sizes[now.cluster[i] - first_cluster];
+  const std::size_t n = now.points.size();
+  const Vec2* pts = now.points.data();
+  const std::size_t* cluster = now.cluster.data();
+  for (std::size_t i = first_point; i < n; ++i) {
+    sums[cluster[i] - first_cluster] += pts[i];
+    ++sizes[cluster[i] - first_cluster];
   }
   for (std::size_t k = 0; k < count; ++k)
     now.clusters[first_cluster + k].centre =
@@ -388,11 +393,11 @@ void finishRemembered(ObstacleSet& now, std::size_t first_point, std::size_t fir
   // Radii: the root of the largest squared distance (sqrt is monotone: the largest distance).
   std::vector<double>& radius2 = work.radius2;
   radius2.assign(count, 0.0);
-  for (std::size_t i = first_point; i < now.points.size(); ++i) {
-    const std::size_t k = now.cluster[i] - first_cluster;
-    radius2[k] =
-        std::max(radius2[k], (now.points[i] - now.clusters[now.cluster[i]].centre).squaredNorm());
-  }
+  const ObstacleCluster* clusters = now.clusters.data();
+  double* r2 = radius2.data();
+  for (std::size_t i = first_point; i < n; ++i)
+    r2[cluster[i] - first_cluster] = std::max(r2[cluster[i] - first_cluster],
+                                              (pts[i] - clusters[cluster[i]].centre).squaredNorm());
   for (std::size_t k = 0; k < count; ++k)
     now.clusters[first_cluster + k].radius =
         std::max(now.clusters[first_cluster + k].radius, std::sqrt(radius2[k]));
@@ -420,13 +425,17 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
   const Vec2 origin(to_odom.x, to_odom.y), cs(to_odom.c, to_odom.s), sc(-to_odom.s, to_odom.c);
   const NormAbove too_far(p.max_range);
   std::size_t kept = 0;
-  for (std::size_t i = 0; i < points_laser.size(); ++i) {
-    const Vec2& pl = points_laser[i];
+  const std::size_t beams = points_laser.size();
+  const Vec2* in = points_laser.data();
+  Vec2* odom = out.points.data();
+  std::size_t* from = source.data();
+  for (std::size_t i = 0; i < beams; ++i) {
+    const Vec2& pl = in[i];
     // (A squared norm surely below max_range² is finite: the usual return needs no more tests.)
     if (!too_far.surelyWithin(pl) && (!pl.allFinite() || too_far(pl))) continue;
     // (x + c·lx − s·ly, y + s·lx + c·ly) as PoseTransform::apply computes it, in two-wide steps.
-    out.points[kept] = (origin + cs * pl.x()) + sc * pl.y();
-    source[kept] = i;
+    odom[kept] = (origin + cs * pl.x()) + sc * pl.y();
+    from[kept] = i;
     ++kept;
   }
   out.points.resize(kept);
@@ -442,8 +451,11 @@ void extractObstacles(const std::vector<Vec2>& points_laser, double angle_increm
   std::size_t begin = 0;
   // The cluster's sum so far, in order, kept in registers: only a copy's address is passed on.
   Vec2 sum = Vec2::Zero();
+  const Vec2* pts = out.points.data();  // (closeCluster writes other arrays, never the points)
   for (std::size_t k = 1; k <= n; ++k) {
-    sum += out.points[k - 1];
+    sum += pts[k - 1];
+    // A step surely not above cluster_gap (the usual one) is never a cut: decided here, inline.
+    if (k != n && (pts[k] - pts[k - 1]).squaredNorm() < near_gap.below2) continue;
     if (k != n && !isCut(out, points_laser, work, begin, k, inc, p, near_gap)) continue;
     const Vec2 total = sum;
     closeCluster(out, points_laser, work, begin, k, total, edge, p);

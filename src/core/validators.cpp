@@ -110,6 +110,9 @@ Reject checkScan(const ScanInput& in, std::vector<Vec2>& pts, BeamTable* table, 
   const float* ranges = in.ranges.data();
   const double range_min = in.range_min, range_max = in.range_max;
   double closest = INFINITY;
+  // The table's arrays read through pointers (the points' stores cannot move them).
+  const double* cos_table = table ? table->cos.data() : nullptr;
+  const double* sin_table = table ? table->sin.data() : nullptr;
   for (size_t i = 0; i < n; ++i) {
     const double r = ranges[i];
     double d;
@@ -123,12 +126,16 @@ Reject checkScan(const ScanInput& in, std::vector<Vec2>& pts, BeamTable* table, 
       continue;
     }
     closest = std::min(closest, d);
+    double c, s;
     if (table) {
-      out[kept++] = Vec2(d * table->cos[i], d * table->sin[i]);
+      c = cos_table[i];
+      s = sin_table[i];
     } else {
       const double a = in.angle_min + static_cast<double>(i) * in.angle_increment;
-      out[kept++] = Vec2(d * std::cos(a), d * std::sin(a));
+      c = std::cos(a);
+      s = std::sin(a);
     }
+    out[kept++] = Vec2(d * c, d * s);
   }
   pts.resize(kept);
   if (nearest) *nearest = closest;
