@@ -68,21 +68,26 @@ Vec2 slope(const std::vector<std::pair<double, Vec2>>& h) {
   }
   return stt > 1e-12 ? Vec2(stp / stt) : Vec2::Zero();
 }
-// The smallest squared distance from q to the points of `old` (kInf when there are none). Four
-// running minima, combined at the end: a minimum is exact, so the order does not change it.
+// The smallest squared distance from q to the points of `old` (kInf when there are none): each
+// dx² + dy² as Vec2::squaredNorm computes it, two points at a time (their x and their y side by
+// side), in two running minima per lane, combined at the end (a minimum is exact in any order).
 double nearestSquared(const Vec2& q, const std::vector<Vec2>& old) {
-  double m0 = kInf, m1 = kInf, m2 = kInf, m3 = kInf;
+  using Pair = Eigen::Array2d;
   const std::size_t n = old.size();
   const Vec2* o = old.data();
+  const Pair qx = Pair::Constant(q.x()), qy = Pair::Constant(q.y());
+  Pair m0 = Pair::Constant(kInf), m1 = Pair::Constant(kInf);
   std::size_t k = 0;
   for (; k + 4 <= n; k += 4) {
-    m0 = std::min(m0, (q - o[k]).squaredNorm());
-    m1 = std::min(m1, (q - o[k + 1]).squaredNorm());
-    m2 = std::min(m2, (q - o[k + 2]).squaredNorm());
-    m3 = std::min(m3, (q - o[k + 3]).squaredNorm());
+    const Pair dx0 = qx - Pair(o[k].x(), o[k + 1].x()), dy0 = qy - Pair(o[k].y(), o[k + 1].y());
+    const Pair dx1 = qx - Pair(o[k + 2].x(), o[k + 3].x());
+    const Pair dy1 = qy - Pair(o[k + 2].y(), o[k + 3].y());
+    m0 = m0.min(dx0 * dx0 + dy0 * dy0);
+    m1 = m1.min(dx1 * dx1 + dy1 * dy1);
   }
-  for (; k < n; ++k) m0 = std::min(m0, (q - o[k]).squaredNorm());
-  return std::min(std::min(m0, m1), std::min(m2, m3));
+  double m = std::min(m0.minCoeff(), m1.minCoeff());
+  for (; k < n; ++k) m = std::min(m, (q - o[k]).squaredNorm());
+  return m;
 }
 }  // namespace
 
