@@ -183,10 +183,11 @@ BENCHMARK(BM_FullCycle);
 void BM_CycleValidation(benchmark::State& st) {
   const Scene& s = scene();
   std::vector<Vec2> pts;
-  BeamTable beams;  // as the core keeps it
+  BeamTable beams;       // as the core keeps it
+  double nearest = 0.0;  // (the stop zone's shortcut, as the core asks for it)
   std::size_t i = 0;
   for (auto _ : st) {
-    benchmark::DoNotOptimize(checkScan(s.cycles[i].scan, pts, &beams));
+    benchmark::DoNotOptimize(checkScan(s.cycles[i].scan, pts, &beams, &nearest));
     benchmark::DoNotOptimize(pts.data());
     i = (i + 1) % s.cycles.size();
   }

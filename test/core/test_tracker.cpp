@@ -1,6 +1,7 @@
 // The tracker's logic without ROS: input validation and TrackerCore's behaviour.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -207,6 +208,67 @@ TEST(TrackerCore, ReturnInTheStopZoneCapsForwardSpeed) {
   side.ranges[0] = 0.4f;
   tr.onScan(side, Pose2{0.02, 0, 0});
   EXPECT_GT(tr.onOdometry(odom(0.1, 0, 0, 0)).command.u, 0.0);
+}
+
+TEST(ScanValidator, NearestIsTheSmallestRangeOfThePoints) {
+  // checkScan's `nearest`: the smallest range of the points it keeps (range_min for a "too close"
+  // beam), +Inf without points; the same with and without the beam table.
+  std::vector<Vec2> pts;
+  BeamTable table;
+  double nearest = 0.0;
+  ScanInput s = freeScan(0.0);
+  s.range_min = 0.05;
+  ASSERT_EQ(checkScan(s, pts, &table, &nearest), Reject::kNone);
+  EXPECT_EQ(nearest, kInf);  // free everywhere
+  s.ranges[5] = NAN;
+  s.ranges[6] = -1.0f;  // dropped
+  s.ranges[7] = 9.0f;   // beyond range_max: dropped
+  s.ranges[50] = 3.0f;
+  s.ranges[60] = 1.25f;
+  ASSERT_EQ(checkScan(s, pts, &table, &nearest), Reject::kNone);
+  EXPECT_EQ(nearest, 1.25);
+  s.ranges[70] = 0.02f;  // too close: a point at range_min
+  for (BeamTable* t : {&table, static_cast<BeamTable*>(nullptr)}) {
+    ASSERT_EQ(checkScan(s, pts, t, &nearest), Reject::kNone);
+    EXPECT_EQ(nearest, s.range_min);
+    EXPECT_EQ(pts.size(), 3u);
+  }
+}
+
+TEST(TrackerCore, StopZoneSeesAReturnJustInsideItsFarCorner) {
+  // The per-point test is skipped only when the nearest range is beyond the zone's reach: a return
+  // just inside the zone's far edge, near its corner (nearly at that reach), still stops it; just
+  // beyond the edge it does not.
+  ForceFieldParams off;
+  off.enabled = false;
+  const RobotGeometry g;
+  double front = -1e9, half = 0.0;
+  for (const auto& p : g.footprint.points) {
+    front = std::max(front, p.x());
+    half = std::max(half, std::abs(p.y()));
+  }
+  const TrackerParams tp;
+  const double x_far = front + tp.stop_distance, y_edge = half + tp.stop_margin;
+  const Pose2 mount{0.02, 0, 0};
+  // The beam whose ray meets the far edge closest to the corner, still inside the zone.
+  const ScanInput base = freeScan(0.0);
+  int beam = -1;
+  for (int i = 0; i < static_cast<int>(base.ranges.size()); ++i) {
+    const double a = base.angle_min + i * base.angle_increment;
+    if (std::cos(a) <= 0.0) continue;
+    const double y = (x_far - mount.x) * std::tan(a);
+    if (std::abs(y) < y_edge - 1e-3) beam = i;  // (the last: the leftmost inside)
+  }
+  ASSERT_GE(beam, 0);
+  const double a = base.angle_min + beam * base.angle_increment;
+  ASSERT_GT(std::abs((x_far - mount.x) * std::tan(a)), 0.5 * y_edge);  // near the corner
+  for (const double dx : {-2e-3, 2e-3}) {
+    TrackerCore tr = makeTracker(tp, ControllerParams::defaults(), off);
+    ScanInput s = base;
+    s.ranges[beam] = static_cast<float>((x_far + dx - mount.x) / std::cos(a));
+    tr.onScan(s, mount);
+    EXPECT_EQ(tr.onOdometry(odom(0.0, 0, 0, 0)).obstacle_ahead, dx < 0.0) << dx;
+  }
 }
 
 TEST(TrackerCore, StaleOdometryDeceleratesToZero) {
