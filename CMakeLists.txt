@@ -65,6 +65,7 @@ add_library(${PROJECT_NAME}_core
   src/core/calibration.cpp
   src/core/controller.cpp
   src/core/dynamic_model.cpp
+  src/core/footprint_guard.cpp
   src/core/force_field.cpp
   src/core/geometry.cpp
   src/core/identification.cpp
@@ -77,7 +78,6 @@ add_library(${PROJECT_NAME}_core
   src/core/scan_obstacles.cpp
   src/core/tracker.cpp
   src/core/trajectory.cpp
-  src/core/footprint_guard.cpp
   src/core/types.cpp
   src/core/validators.cpp
 )
