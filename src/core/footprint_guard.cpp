@@ -5,15 +5,6 @@
 
 namespace pioneer_tracking {
 
-namespace {
-double reachOf(const Shape& fp) {
-  if (fp.kind == Shape::Kind::kCircle) return fp.center.norm() + std::max(fp.radius, 0.0);
-  double r = 0.0;
-  for (const Vec2& q : fp.points) r = std::max(r, q.norm());
-  return r;
-}
-}  // namespace
-
 bool motionBringsInto(const Shape& footprint, const Pose2& base, double u, double omega,
                       double time, const std::vector<Vec2>& points, double margin) {
   if (!(std::isfinite(u) && std::isfinite(omega) && std::isfinite(time) && time > 0.0 &&
@@ -37,7 +28,11 @@ bool motionBringsInto(const Shape& footprint, const Pose2& base, double u, doubl
     ps[k] = std::sin(th);
   }
   const double m = std::max(margin, 0.0);
-  const double reach = reachOf(footprint) + std::abs(u) * time + m;
+  // Every point of the footprint lies within |c| + r of the axle (its enclosing circle).
+  Vec2 bc;
+  double br = 0.0;
+  footprint.boundingCircle(bc, br);
+  const double reach = bc.norm() + br + std::abs(u) * time + m;
   const Vec2 origin(base.x, base.y);
   const double c = std::cos(base.yaw), s = std::sin(base.yaw);
   for (const Vec2& p : points) {
